@@ -1,0 +1,71 @@
+cmake_minimum_required(VERSION 3.16)
+project(CGAL_bof VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "3D-model retrieval with a bag of closed curves, in CGAL package style")
+
+set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(CGAL_BOF_BUILD_TESTS "Build the GoogleTest test executables" ON)
+option(CGAL_BOF_BUILD_EXAMPLES "Build the example programs" ON)
+option(CGAL_BOF_BUILD_BENCHMARKS "Build bof_benchmark and the Google Benchmark programs" ON)
+option(CGAL_BOF_BUILD_DOC "Add the Doxygen target 'doc'" OFF)
+option(CGAL_BOF_USE_CCACHE "Use ccache when it is installed" ON)
+
+if(CGAL_BOF_USE_CCACHE)
+  find_program(CGAL_BOF_CCACHE ccache)
+  if(CGAL_BOF_CCACHE)
+    set(CMAKE_CXX_COMPILER_LAUNCHER ${CGAL_BOF_CCACHE})
+  endif()
+endif()
+
+find_package(CGAL 5.5 REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+include(CGAL_Eigen3_support)
+find_package(Spectra 1.0 REQUIRED CONFIG)
+find_package(Threads REQUIRED)
+
+add_library(CGAL_bof INTERFACE)
+add_library(CGAL_bof::CGAL_bof ALIAS CGAL_bof)
+target_include_directories(CGAL_bof INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_compile_features(CGAL_bof INTERFACE cxx_std_17)
+target_link_libraries(CGAL_bof INTERFACE CGAL::CGAL CGAL::Eigen3_support Spectra::Spectra Threads::Threads)
+
+# ---------------------------------------------------------------- install / export
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS CGAL_bof EXPORT CGAL_bofTargets)
+install(DIRECTORY include/CGAL_bof DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT CGAL_bofTargets NAMESPACE CGAL_bof::
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/CGAL_bof)
+configure_package_config_file(cmake/CGAL_bofConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/CGAL_bofConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/CGAL_bof)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/CGAL_bofConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMajorVersion ARCH_INDEPENDENT)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/CGAL_bofConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/CGAL_bofConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/CGAL_bof)
+
+# Where the real benchmark data lives (never copied into the repository).
+set(CGAL_BOF_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data" CACHE PATH
+    "Folder holding shrec10_subset25, shrec10_nonrigid, mcgill_3dsb (optional; tests skip without it)")
+set(CGAL_BOF_REFERENCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/reference" CACHE PATH
+    "Folder holding reference values of an independent implementation (optional)")
+
+if(CGAL_BOF_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(test)
+endif()
+if(CGAL_BOF_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(CGAL_BOF_BUILD_BENCHMARKS)
+  add_subdirectory(benchmark)
+endif()
+if(CGAL_BOF_BUILD_DOC)
+  add_subdirectory(doc)
+endif()

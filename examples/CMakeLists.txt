@@ -1,0 +1,16 @@
+# One small program per use case; each is also a listing of the manual.
+function(bof_add_example name)
+  if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cpp)
+    return()
+  endif()
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE CGAL_bof::CGAL_bof)
+endfunction()
+
+bof_add_example(quick_start)
+bof_add_example(laplace_beltrami_eigenbasis)
+bof_add_example(closed_curves)
+bof_add_example(elastic_curve_distance)
+bof_add_example(bag_of_features_retrieval)
+bof_add_example(pipeline_polyhedron)
+bof_add_example(partial_queries)

@@ -1,0 +1,308 @@
+// Copyright (c) 2026 CGAL_bof contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+#ifndef CGAL_BOF_PREPARATION_PREPARE_TRIANGLE_MESH_H
+#define CGAL_BOF_PREPARATION_PREPARE_TRIANGLE_MESH_H
+
+/// \file prepare_triangle_mesh.h
+/// Stage 0 of the pipeline: turns a triangle mesh into the canonical input of the spectral stage.
+///
+/// Outcome of each kind of input (the same rules apply to `read_triangle_mesh()`, which calls
+/// this function after reading and repairing the file):
+/// | input | outcome |
+/// |---|---|
+/// | no face, fewer than 3 vertices after cleaning, total area 0 | `Invalid_input` |
+/// | a non-finite (NaN, inf) coordinate | `Invalid_input` naming the vertex |
+/// | a face that is not a triangle | `Invalid_input` (`read_triangle_mesh()` triangulates polygons of a file instead) |
+/// | isolated vertices | removed, counted in the report |
+/// | several connected components | the component of largest area is kept, the others are dropped and counted |
+/// | non-manifold (pinched) vertices | split with `CGAL::Polygon_mesh_processing::duplicate_non_manifold_vertices()`, counted |
+/// | closed component oriented inwards | face orientations reversed, so that normals point outwards |
+/// | zero-area (degenerate) faces | kept and counted; the Laplacian handles them by intrinsic mollification (see `cotangent_laplacian()`) |
+/// | boundary (holes, partial models) | kept; counted in the report (the level-curve stage drops the loops that reach it) |
+///
+/// Then, by default, the mesh is translated so that its area-weighted centroid is the origin and
+/// scaled uniformly to unit total area; the scale factor is recorded in the report. After this
+/// stage every parameter of the later stages is scale free.
+
+#include <CGAL_bof/exceptions.h>
+#include <CGAL_bof/parameters.h>
+
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/Dynamic_property_map.h>
+#include <CGAL/Polygon_mesh_processing/connected_components.h>
+#include <CGAL/Polygon_mesh_processing/manifoldness.h>
+#include <CGAL/Polygon_mesh_processing/orientation.h>
+#include <CGAL/Polygon_mesh_processing/repair.h>
+
+#include <cmath>
+#include <cstddef>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+template <class P>
+class Surface_mesh;
+} // namespace CGAL
+
+namespace CGAL_bof {
+
+/// What stage 0 found and changed in a mesh. Filled by `prepare_triangle_mesh()` and
+/// `read_triangle_mesh()`.
+struct Mesh_preparation_report
+{
+  /// The file name (or `"mesh"` for a mesh given in memory).
+  std::string source = "mesh";
+  /// Vertices and faces as read (before any repair).
+  std::size_t input_vertices = 0, input_faces = 0;
+  /// Polygons with more than 3 vertices that were triangulated (files only).
+  std::size_t polygons_triangulated = 0;
+  /// Polygons removed because they had fewer than 3 distinct vertices or were duplicates (files only).
+  std::size_t invalid_polygons_removed = 0;
+  /// Points merged because they had the same coordinates as another point (files only).
+  std::size_t duplicate_points_merged = 0;
+  /// Points duplicated to resolve non-manifold edges / vertices or incompatible orientations of
+  /// the polygon soup (files only), plus pinched vertices split on the mesh.
+  std::size_t non_manifold_points_duplicated = 0;
+  /// Vertices not incident to any face, removed.
+  std::size_t isolated_vertices_removed = 0;
+  /// Connected components found, and the number dropped with their faces.
+  std::size_t components = 0, components_dropped = 0, faces_dropped = 0;
+  /// `true` if the face orientations were reversed so that a closed mesh is outward oriented.
+  bool orientation_reversed = false;
+  /// Faces of (numerically) zero area kept in the mesh.
+  std::size_t degenerate_faces = 0;
+  /// Border edges of the kept mesh (0 for a closed mesh).
+  std::size_t boundary_edges = 0;
+  /// Vertices and faces of the prepared mesh.
+  std::size_t vertices = 0, faces = 0;
+  /// Total area before rescaling, and the uniform scale factor applied (1 if not rescaled), so
+  /// that `prepared = scale_factor * (original - translation)`.
+  double original_area = 0, scale_factor = 1;
+  /// The translation applied before scaling (the area-weighted centroid, or 0).
+  double translation[3] = {0, 0, 0};
+
+  /// One line per non-trivial item, for logs ("" when nothing was changed).
+  std::string summary() const
+  {
+    std::ostringstream s;
+    auto item = [&s](std::size_t n, const char* what) {
+      if(n != 0) s << (s.tellp() > 0 ? "; " : "") << n << ' ' << what;
+    };
+    item(polygons_triangulated, "polygons triangulated");
+    item(invalid_polygons_removed, "invalid or duplicate polygons removed");
+    item(duplicate_points_merged, "duplicate points merged");
+    item(non_manifold_points_duplicated, "points duplicated to make the mesh manifold");
+    item(isolated_vertices_removed, "isolated vertices removed");
+    if(components_dropped != 0)
+      s << (s.tellp() > 0 ? "; " : "") << components_dropped << " of " << components
+        << " components dropped (" << faces_dropped << " faces)";
+    if(orientation_reversed) s << (s.tellp() > 0 ? "; " : "") << "orientation reversed";
+    item(degenerate_faces, "zero-area faces");
+    item(boundary_edges, "boundary edges");
+    return s.str();
+  }
+};
+
+namespace internal {
+
+// Removal in CGAL::Surface_mesh only marks elements as removed; the vertex indices stay those of
+// the full capacity until collect_garbage(). The library numbers vertices 0..n-1, so prepared
+// Surface_mesh objects are garbage-collected. Other FaceGraph models remove elements for real.
+template <class TriangleMesh>
+void collect_garbage_if_any(TriangleMesh&) {}
+
+template <class P>
+void collect_garbage_if_any(CGAL::Surface_mesh<P>& sm)
+{
+  if(sm.has_garbage()) sm.collect_garbage();
+}
+
+template <class Point>
+bool point_is_finite(const Point& p)
+{
+  return std::isfinite(CGAL::to_double(p.x())) && std::isfinite(CGAL::to_double(p.y())) &&
+         std::isfinite(CGAL::to_double(p.z()));
+}
+
+template <class Point>
+double triangle_area(const Point& a, const Point& b, const Point& c)
+{
+  const double ux = CGAL::to_double(b.x()) - CGAL::to_double(a.x());
+  const double uy = CGAL::to_double(b.y()) - CGAL::to_double(a.y());
+  const double uz = CGAL::to_double(b.z()) - CGAL::to_double(a.z());
+  const double vx = CGAL::to_double(c.x()) - CGAL::to_double(a.x());
+  const double vy = CGAL::to_double(c.y()) - CGAL::to_double(a.y());
+  const double vz = CGAL::to_double(c.z()) - CGAL::to_double(a.z());
+  const double cx = uy * vz - uz * vy, cy = uz * vx - ux * vz, cz = ux * vy - uy * vx;
+  return 0.5 * std::sqrt(cx * cx + cy * cy + cz * cz);
+}
+
+template <class TriangleMesh, class VPM>
+double face_area(typename boost::graph_traits<TriangleMesh>::face_descriptor f, const TriangleMesh& tm,
+                 const VPM& vpm)
+{
+  auto h = halfedge(f, tm);
+  return triangle_area(get(vpm, source(h, tm)), get(vpm, target(h, tm)), get(vpm, target(next(h, tm), tm)));
+}
+
+template <class TriangleMesh, class NamedParameters>
+Mesh_preparation_report prepare_triangle_mesh_impl(TriangleMesh& tm, const std::string& input_name,
+                                                   Mesh_preparation_report report, const NamedParameters& np)
+{
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  typedef boost::graph_traits<TriangleMesh> GT;
+  typedef typename GT::face_descriptor face_descriptor;
+  typedef typename GT::vertex_descriptor vertex_descriptor;
+  typedef typename CGAL::GetVertexPointMap<TriangleMesh, NamedParameters>::type VPM;
+  typedef typename boost::property_traits<VPM>::value_type Point;
+
+  VPM vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
+                             get_property_map(CGAL::vertex_point, tm));
+  const bool normalize = choose_parameter(get_parameter(np, internal_np::normalize_area), true);
+  const bool center = choose_parameter(get_parameter(np, internal_np::center_mesh), true);
+  const bool largest_only = choose_parameter(get_parameter(np, internal_np::keep_largest_component), true);
+
+  report.source = input_name;
+  if(report.input_vertices == 0 && report.input_faces == 0)
+  {
+    report.input_vertices = vertices(tm).size();
+    report.input_faces = faces(tm).size();
+  }
+  if(faces(tm).empty())
+    throw Invalid_input(input_name, "the mesh has no faces");
+  for(face_descriptor f : faces(tm))
+  {
+    std::size_t d = 0;
+    for(auto h : CGAL::halfedges_around_face(halfedge(f, tm), tm)) { (void)h; ++d; }
+    if(d != 3)
+      throw Invalid_input(input_name, "the mesh has a face with " + std::to_string(d) +
+                                      " vertices; CGAL_bof needs a triangle mesh (triangulate it first, e.g. "
+                                      "with CGAL::Polygon_mesh_processing::triangulate_faces(), or read the "
+                                      "file with CGAL_bof::read_triangle_mesh(), which triangulates polygons)");
+  }
+  {
+    std::size_t i = 0;
+    for(vertex_descriptor v : vertices(tm))
+    {
+      if(!point_is_finite(get(vpm, v)))
+        throw Invalid_input(input_name, "vertex " + std::to_string(i) + " has a non-finite coordinate");
+      ++i;
+    }
+  }
+
+  report.isolated_vertices_removed += PMP::remove_isolated_vertices(tm);
+  report.non_manifold_points_duplicated += PMP::duplicate_non_manifold_vertices(tm, CGAL::parameters::vertex_point_map(vpm));
+
+  // Connected components; keep the one of largest area.
+  {
+    auto fcc = get(CGAL::dynamic_face_property_t<std::size_t>(), tm);
+    report.components = PMP::connected_components(tm, fcc);
+    if(report.components > 1 && largest_only)
+    {
+      auto farea = get(CGAL::dynamic_face_property_t<double>(), tm);
+      for(face_descriptor f : faces(tm))
+        put(farea, f, face_area(f, tm, vpm));
+      const std::size_t before = faces(tm).size();
+      const std::size_t removed_cc =
+          PMP::keep_largest_connected_components(tm, 1, CGAL::parameters::face_size_map(farea));
+      report.components_dropped = removed_cc;
+      report.faces_dropped = before - faces(tm).size();
+      report.isolated_vertices_removed += PMP::remove_isolated_vertices(tm);
+    }
+  }
+
+  if(vertices(tm).size() < 3 || faces(tm).empty())
+    throw Invalid_input(input_name, "fewer than 3 vertices remain after cleaning");
+
+  // Orientation of closed meshes: outward normals.
+  if(CGAL::is_closed(tm) && (report.components <= 1 || largest_only))
+  {
+    if(!PMP::is_outward_oriented(tm, CGAL::parameters::vertex_point_map(vpm)))
+    {
+      PMP::reverse_face_orientations(tm);
+      report.orientation_reversed = true;
+    }
+  }
+
+  // Area, centroid, degenerate faces, border.
+  double area = 0, cx = 0, cy = 0, cz = 0, max_face = 0;
+  std::vector<double> areas;
+  areas.reserve(faces(tm).size());
+  for(face_descriptor f : faces(tm))
+  {
+    const double a = face_area(f, tm, vpm);
+    areas.push_back(a);
+    max_face = (std::max)(max_face, a);
+    auto h = halfedge(f, tm);
+    const Point& p = get(vpm, source(h, tm));
+    const Point& q = get(vpm, target(h, tm));
+    const Point& r = get(vpm, target(next(h, tm), tm));
+    area += a;
+    cx += a * (CGAL::to_double(p.x()) + CGAL::to_double(q.x()) + CGAL::to_double(r.x())) / 3;
+    cy += a * (CGAL::to_double(p.y()) + CGAL::to_double(q.y()) + CGAL::to_double(r.y())) / 3;
+    cz += a * (CGAL::to_double(p.z()) + CGAL::to_double(q.z()) + CGAL::to_double(r.z())) / 3;
+  }
+  if(!(area > 0) || !std::isfinite(area))
+    throw Invalid_input(input_name, "the total area of the mesh is zero or not finite");
+  for(double a : areas)
+    if(a <= 1e-12 * max_face) ++report.degenerate_faces;
+  report.boundary_edges = 0;
+  for(auto h : halfedges(tm))
+    if(is_border(h, tm)) ++report.boundary_edges;
+
+  report.original_area = area;
+  report.scale_factor = normalize ? 1.0 / std::sqrt(area) : 1.0;
+  if(center)
+  {
+    report.translation[0] = cx / area;
+    report.translation[1] = cy / area;
+    report.translation[2] = cz / area;
+  }
+  if(normalize || center)
+  {
+    const double s = report.scale_factor;
+    for(vertex_descriptor v : vertices(tm))
+    {
+      const Point& p = get(vpm, v);
+      put(vpm, v, Point(s * (CGAL::to_double(p.x()) - report.translation[0]),
+                        s * (CGAL::to_double(p.y()) - report.translation[1]),
+                        s * (CGAL::to_double(p.z()) - report.translation[2])));
+    }
+  }
+  collect_garbage_if_any(tm);
+  report.vertices = vertices(tm).size();
+  report.faces = faces(tm).size();
+  return report;
+}
+
+} // namespace internal
+
+/// \ingroup PkgCGAL_bofPreparation
+/// Prepares a triangle mesh in place for the pipeline (see the file documentation for the
+/// outcome of each kind of input) and returns what was found and changed.
+///
+/// \tparam TriangleMesh a model of `MutableFaceGraph` and `FaceListGraph`
+/// \param tm the mesh, modified in place
+/// \param np optional named parameters:
+/// | name | description | type | default |
+/// |---|---|---|---|
+/// | `vertex_point_map` | the point of each vertex | a model of `ReadWritePropertyMap` | `get(CGAL::vertex_point, tm)` |
+/// | `normalize_area` | scale the mesh uniformly to unit total area | `bool` | `true` |
+/// | `center_mesh` | translate the area-weighted centroid to the origin | `bool` | `true` |
+/// | `keep_largest_component` | drop every connected component but the one of largest area | `bool` | `true` |
+/// \throws Invalid_input when the mesh cannot be used (see the table of the file documentation)
+template <class TriangleMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
+Mesh_preparation_report prepare_triangle_mesh(TriangleMesh& tm,
+                                              const NamedParameters& np = CGAL::parameters::default_values())
+{
+  return internal::prepare_triangle_mesh_impl(tm, "mesh", Mesh_preparation_report(), np);
+}
+
+} // namespace CGAL_bof
+
+#endif // CGAL_BOF_PREPARATION_PREPARE_TRIANGLE_MESH_H

@@ -1,0 +1,284 @@
+// Copyright (c) 2026 CGAL_bof contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+#ifndef CGAL_BOF_PREPARATION_READ_TRIANGLE_MESH_H
+#define CGAL_BOF_PREPARATION_READ_TRIANGLE_MESH_H
+
+/// \file read_triangle_mesh.h
+/// Reads a mesh file (OFF, OBJ, PLY, STL; chosen by the extension, case-insensitive) into any
+/// `MutableFaceGraph`, repairs what can be repaired at the level of the polygon soup, and runs
+/// stage 0 (`prepare_triangle_mesh()`).
+///
+/// Soup-level outcomes, in order:
+/// | input | outcome |
+/// |---|---|
+/// | missing or unreadable file, empty file, unknown extension, parse error | `Invalid_input` naming the file and the reason |
+/// | OFF header announcing more elements than the file can hold | `Invalid_input` (no allocation is attempted) |
+/// | a face index out of range | `Invalid_input` naming the face |
+/// | a non-finite coordinate in a vertex used by a face | `Invalid_input` naming the vertex |
+/// | polygons with fewer than 3 distinct vertices, duplicated polygons | removed, counted |
+/// | points with identical coordinates | merged (this closes cracks of "duplicated vertices"), counted |
+/// | polygons with more than 3 vertices | triangulated by ear clipping in the plane of their Newell normal, counted |
+/// | non-manifold edges or vertices, inconsistent orientations | `CGAL::Polygon_mesh_processing::orient_polygon_soup()` orients the soup consistently and duplicates the points where no manifold orientation exists; counted |
+/// Then the rules of `prepare_triangle_mesh()` apply.
+
+#include <CGAL_bof/Preparation/prepare_triangle_mesh.h>
+
+#include <CGAL/IO/polygon_soup_io.h>
+#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
+#include <CGAL/boost/graph/helpers.h>
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cstdint>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace CGAL_bof {
+namespace internal {
+
+inline std::string lowercase_extension(const std::string& file)
+{
+  const std::size_t dot = file.find_last_of('.');
+  const std::size_t slash = file.find_last_of("/\\");
+  if(dot == std::string::npos || (slash != std::string::npos && dot < slash)) return std::string();
+  std::string ext = file.substr(dot + 1);
+  for(char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
+}
+
+// Checks the element counts of an OFF header against the size of the file, so that a corrupted
+// header cannot make the reader allocate gigabytes. Returns an empty string when plausible.
+inline std::string check_off_header(const std::string& file, std::uintmax_t file_size)
+{
+  std::ifstream in(file);
+  std::string word;
+  if(!(in >> word)) return "cannot read the OFF header";
+  std::string lower = word;
+  for(char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if(lower.find("off") == std::string::npos) return std::string(); // let CGAL report it
+  if(lower.find("binary") != std::string::npos) return std::string();
+  // skip comments
+  long long nv = -1, nf = -1, ne = -1;
+  std::string line;
+  while(std::getline(in, line))
+  {
+    const std::size_t start = line.find_first_not_of(" \t\r");
+    if(start == std::string::npos || line[start] == '#') continue;
+    std::istringstream ls(line);
+    ls >> nv >> nf >> ne;
+    break;
+  }
+  if(nv < 0 || nf < 0)
+    return "the OFF header does not give the numbers of vertices and faces";
+  // An ASCII vertex needs at least 6 bytes ("0 0 0\n"), a face at least 8 ("3 0 1 2\n").
+  const long double needed = 6.0L * nv + 8.0L * nf;
+  if(needed > static_cast<long double>(file_size) + 16)
+    return "the OFF header announces " + std::to_string(nv) + " vertices and " + std::to_string(nf) +
+           " faces, more than a file of " + std::to_string(file_size) + " bytes can hold (truncated file?)";
+  return std::string();
+}
+
+// After a parse failure: does the (text) file contain a "nan" or "inf" token, which CGAL's text
+// readers do not parse? Used only to give a precise reason.
+inline bool text_has_non_finite_number(const std::string& file)
+{
+  std::ifstream in(file);
+  std::string token;
+  std::size_t guard = 0;
+  while(in >> token && ++guard < 50000000)
+  {
+    std::string t;
+    for(char c : token) t += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if(!t.empty() && (t[0] == '-' || t[0] == '+')) t.erase(0, 1);
+    if(t == "nan" || t == "inf" || t == "infinity" || t.rfind("nan(", 0) == 0) return true;
+  }
+  return false;
+}
+
+// Ear clipping of one simple polygon (indices into `pts`) projected on the plane orthogonal to
+// its Newell normal. Falls back to a fan when no ear is found (self-intersecting polygon).
+template <class Point>
+void triangulate_polygon(const std::vector<std::size_t>& poly, const std::vector<Point>& pts,
+                         std::vector<std::vector<std::size_t>>& out)
+{
+  const std::size_t m = poly.size();
+  double nx = 0, ny = 0, nz = 0;
+  for(std::size_t i = 0; i < m; ++i)
+  {
+    const Point& a = pts[poly[i]];
+    const Point& b = pts[poly[(i + 1) % m]];
+    const double ax = CGAL::to_double(a.x()), ay = CGAL::to_double(a.y()), az = CGAL::to_double(a.z());
+    const double bx = CGAL::to_double(b.x()), by = CGAL::to_double(b.y()), bz = CGAL::to_double(b.z());
+    nx += (ay - by) * (az + bz);
+    ny += (az - bz) * (ax + bx);
+    nz += (ax - bx) * (ay + by);
+  }
+  // Drop the coordinate of largest normal component.
+  int drop = 2;
+  if(std::abs(nx) >= std::abs(ny) && std::abs(nx) >= std::abs(nz)) drop = 0;
+  else if(std::abs(ny) >= std::abs(nz)) drop = 1;
+  const double sign = (drop == 0 ? nx : drop == 1 ? ny : nz) >= 0 ? 1.0 : -1.0;
+  std::vector<std::array<double, 2>> uv(m);
+  for(std::size_t i = 0; i < m; ++i)
+  {
+    const Point& p = pts[poly[i]];
+    const double c[3] = {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+    uv[i] = {c[(drop + 1) % 3], c[(drop + 2) % 3]};
+  }
+  auto cross = [&](std::size_t a, std::size_t b, std::size_t c) {
+    return sign * ((uv[b][0] - uv[a][0]) * (uv[c][1] - uv[a][1]) - (uv[b][1] - uv[a][1]) * (uv[c][0] - uv[a][0]));
+  };
+  std::vector<std::size_t> ring(m);
+  for(std::size_t i = 0; i < m; ++i) ring[i] = i;
+  std::size_t guard = 0;
+  while(ring.size() > 3 && guard < 4 * m * m)
+  {
+    bool clipped = false;
+    const std::size_t r = ring.size();
+    for(std::size_t i = 0; i < r; ++i, ++guard)
+    {
+      const std::size_t a = ring[(i + r - 1) % r], b = ring[i], c = ring[(i + 1) % r];
+      if(cross(a, b, c) <= 0) continue; // reflex or flat
+      bool inside = false;
+      for(std::size_t j = 0; j < r && !inside; ++j)
+      {
+        const std::size_t p = ring[j];
+        if(p == a || p == b || p == c) continue;
+        inside = cross(a, b, p) >= 0 && cross(b, c, p) >= 0 && cross(c, a, p) >= 0;
+      }
+      if(inside) continue;
+      out.push_back({poly[a], poly[b], poly[c]});
+      ring.erase(ring.begin() + static_cast<std::ptrdiff_t>(i));
+      clipped = true;
+      break;
+    }
+    if(!clipped) break;
+  }
+  // Fan on what is left (a triangle, or a polygon without ears).
+  for(std::size_t i = 1; i + 1 < ring.size(); ++i)
+    out.push_back({poly[ring[0]], poly[ring[i]], poly[ring[i + 1]]});
+}
+
+} // namespace internal
+
+/// \ingroup PkgCGAL_bofPreparation
+/// Reads `file` into `tm` (cleared first), repairs the polygon soup, and prepares the mesh with
+/// `prepare_triangle_mesh()` (same named parameters; `vertex_point_map` is not used for reading:
+/// the mesh's internal point map receives the points). See the file documentation for the outcome
+/// of every kind of bad input.
+///
+/// \tparam TriangleMesh a model of `MutableFaceGraph` and `FaceListGraph` with an internal
+///         `CGAL::vertex_point_t` property map
+/// \returns what was found and changed
+/// \throws Invalid_input with the file name and the reason when the file cannot give a usable mesh
+template <class TriangleMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
+Mesh_preparation_report read_triangle_mesh(const std::string& file, TriangleMesh& tm,
+                                           const NamedParameters& np = CGAL::parameters::default_values())
+{
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  typedef typename boost::property_traits<
+      typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::type>::value_type Point;
+
+  const std::string ext = internal::lowercase_extension(file);
+  if(ext != "off" && ext != "obj" && ext != "ply" && ext != "stl")
+    throw Invalid_input(file, "unsupported file extension '" + ext + "' (expected .off, .obj, .ply or .stl)");
+  std::uintmax_t size = 0;
+  {
+    std::ifstream probe(file, std::ios::binary | std::ios::ate);
+    if(!probe) throw Invalid_input(file, "cannot open the file (missing or unreadable)");
+    const std::streamoff end = probe.tellg();
+    if(end <= 0) throw Invalid_input(file, "the file is empty");
+    size = static_cast<std::uintmax_t>(end);
+  }
+  if(ext == "off")
+  {
+    const std::string problem = internal::check_off_header(file, size);
+    if(!problem.empty()) throw Invalid_input(file, problem);
+  }
+
+  std::vector<Point> points;
+  std::vector<std::vector<std::size_t>> polygons;
+  bool ok = false;
+  try
+  {
+    ok = CGAL::IO::read_polygon_soup(file, points, polygons);
+  }
+  catch(const std::exception& e)
+  {
+    throw Invalid_input(file, std::string("the reader failed: ") + e.what());
+  }
+  if(!ok)
+  {
+    if(internal::text_has_non_finite_number(file))
+      throw Invalid_input(file, "a vertex has a non-finite coordinate (nan or inf in the file)");
+    throw Invalid_input(file, "cannot be parsed as a ." + ext + " file (malformed or truncated)");
+  }
+  if(points.empty()) throw Invalid_input(file, "the file has no vertices");
+  if(polygons.empty()) throw Invalid_input(file, "the file has no faces");
+
+  Mesh_preparation_report report;
+  report.input_vertices = points.size();
+  report.input_faces = polygons.size();
+
+  std::vector<char> used(points.size(), 0);
+  for(std::size_t f = 0; f < polygons.size(); ++f)
+    for(std::size_t i : polygons[f])
+    {
+      if(i >= points.size())
+        throw Invalid_input(file, "face " + std::to_string(f) + " refers to vertex " + std::to_string(i) +
+                                      " but the file has only " + std::to_string(points.size()) + " vertices");
+      used[i] = 1;
+    }
+  for(std::size_t i = 0; i < points.size(); ++i)
+    if(used[i] && !internal::point_is_finite(points[i]))
+      throw Invalid_input(file, "vertex " + std::to_string(i) + " has a non-finite coordinate");
+  // Unused non-finite points are harmless: repair_polygon_soup removes isolated points, but it
+  // compares coordinates first, so drop them now.
+  {
+    std::vector<std::size_t> remap(points.size(), 0);
+    std::vector<Point> kept;
+    kept.reserve(points.size());
+    for(std::size_t i = 0; i < points.size(); ++i)
+      if(used[i]) { remap[i] = kept.size(); kept.push_back(points[i]); }
+    report.isolated_vertices_removed = points.size() - kept.size();
+    for(auto& poly : polygons)
+      for(std::size_t& i : poly) i = remap[i];
+    points.swap(kept);
+  }
+
+  const std::size_t n_points = points.size(), n_polygons = polygons.size();
+  PMP::repair_polygon_soup(points, polygons);
+  report.duplicate_points_merged = n_points - points.size();
+  report.invalid_polygons_removed = n_polygons - polygons.size();
+  if(polygons.empty()) throw Invalid_input(file, "no valid face remains (every face is degenerate)");
+
+  {
+    std::vector<std::vector<std::size_t>> triangles;
+    triangles.reserve(polygons.size());
+    for(const auto& poly : polygons)
+    {
+      if(poly.size() == 3) { triangles.push_back(poly); continue; }
+      ++report.polygons_triangulated;
+      internal::triangulate_polygon(poly, points, triangles);
+    }
+    polygons.swap(triangles);
+  }
+
+  const std::size_t before_orient = points.size();
+  PMP::orient_polygon_soup(points, polygons);
+  report.non_manifold_points_duplicated = points.size() - before_orient;
+
+  clear(tm);
+  PMP::polygon_soup_to_polygon_mesh(points, polygons, tm);
+  if(faces(tm).empty()) throw Invalid_input(file, "no face could be built from the file");
+  return internal::prepare_triangle_mesh_impl(tm, file, report, np);
+}
+
+} // namespace CGAL_bof
+
+#endif // CGAL_BOF_PREPARATION_READ_TRIANGLE_MESH_H

@@ -1,0 +1,36 @@
+// Copyright (c) 2026 CGAL_bof contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+#ifndef CGAL_BOF_SPECTRAL_EIGENSOLVER_REPORT_H
+#define CGAL_BOF_SPECTRAL_EIGENSOLVER_REPORT_H
+
+/// \file Eigensolver_report.h
+/// What a model of `SpectralTraits` reports about one generalised eigensolve.
+
+#include <cstddef>
+#include <string>
+
+namespace CGAL_bof {
+
+/// \ingroup PkgCGAL_bofSpectral
+/// Outcome of one call of `SpectralTraits::solve_generalized_eigenproblem()`.
+struct Eigensolver_report
+{
+  /// `true` when the requested eigenpairs were computed to the tolerance.
+  bool converged = false;
+  /// Eigenpairs requested by the caller, and computed internally (requested + margin).
+  std::size_t requested = 0, computed = 0;
+  /// Attempts made (1 when the first attempt converged; retries enlarge the Krylov space, then
+  /// change the shift).
+  std::size_t attempts = 0;
+  /// Restarts and operator applications (linear solves) of the successful attempt.
+  std::size_t iterations = 0, operations = 0;
+  /// Krylov subspace dimension and shift of the successful (or last) attempt.
+  std::size_t subspace_dimension = 0;
+  double shift = 0;
+  /// Empty on success, else why the solve failed.
+  std::string message;
+};
+
+} // namespace CGAL_bof
+
+#endif // CGAL_BOF_SPECTRAL_EIGENSOLVER_REPORT_H

@@ -1,0 +1,76 @@
+// Copyright (c) 2026 CGAL_bof contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// X-macro list of the named parameters of CGAL_bof (no include guard on purpose: it is included
+// several times with different definitions of CGAL_BOF_add_named_parameter, like CGAL's own
+// CGAL/STL_Extension/internal/parameters_interface.h).
+// Columns: tag type, tag value, creator / member function name.
+// Named parameters that CGAL already has (vertex_point_map, vertex_index_map, geom_traits,
+// random_seed, verbose, number_of_iterations, ...) are reused, never redefined here.
+
+// ---- stage 0: preparation
+CGAL_BOF_add_named_parameter(normalize_area_t, normalize_area, normalize_area)
+CGAL_BOF_add_named_parameter(center_mesh_t, center_mesh, center_mesh)
+CGAL_BOF_add_named_parameter(preparation_report_t, preparation_report, preparation_report)
+CGAL_BOF_add_named_parameter(keep_largest_component_t, keep_largest_component, keep_largest_component)
+
+// ---- stage 1: spectral
+CGAL_BOF_add_named_parameter(number_of_eigenpairs_t, number_of_eigenpairs, number_of_eigenpairs)
+CGAL_BOF_add_named_parameter(mass_matrix_type_t, mass_matrix_type, mass_matrix_type)
+CGAL_BOF_add_named_parameter(spectral_traits_t, spectral_traits, spectral_traits)
+CGAL_BOF_add_named_parameter(eigen_shift_t, eigen_shift, eigen_shift)
+CGAL_BOF_add_named_parameter(eigenpair_margin_t, eigenpair_margin, eigenpair_margin)
+CGAL_BOF_add_named_parameter(cotangent_epsilon_t, cotangent_epsilon, cotangent_epsilon)
+CGAL_BOF_add_named_parameter(eigenbasis_cache_t, eigenbasis_cache, eigenbasis_cache)
+
+// ---- stage 2: feature points
+CGAL_BOF_add_named_parameter(feature_detector_t, feature_detector, feature_detector)
+CGAL_BOF_add_named_parameter(large_diffusion_time_t, large_diffusion_time, large_diffusion_time)
+CGAL_BOF_add_named_parameter(small_diffusion_time_t, small_diffusion_time, small_diffusion_time)
+CGAL_BOF_add_named_parameter(extremum_rule_t, extremum_rule, extremum_rule)
+CGAL_BOF_add_named_parameter(merge_radius_t, merge_radius, merge_radius)
+CGAL_BOF_add_named_parameter(intersection_radius_t, intersection_radius, intersection_radius)
+CGAL_BOF_add_named_parameter(feature_points_output_t, feature_points_output, feature_points_output)
+
+// ---- stage 3: mapping function
+CGAL_BOF_add_named_parameter(spectral_distance_t, spectral_distance, spectral_distance)
+CGAL_BOF_add_named_parameter(mapping_aggregation_t, mapping_aggregation, mapping_aggregation)
+CGAL_BOF_add_named_parameter(vertex_mapping_map_t, vertex_mapping_map, vertex_mapping_map)
+CGAL_BOF_add_named_parameter(source_vertex_output_t, source_vertex_output, source_vertex_output)
+
+// ---- stage 4: level curves
+CGAL_BOF_add_named_parameter(curve_extractor_t, curve_extractor, curve_extractor)
+CGAL_BOF_add_named_parameter(number_of_levels_t, number_of_levels, number_of_levels)
+CGAL_BOF_add_named_parameter(number_of_samples_per_curve_t, number_of_samples_per_curve, number_of_samples_per_curve)
+CGAL_BOF_add_named_parameter(minimum_loop_size_t, minimum_loop_size, minimum_loop_size)
+CGAL_BOF_add_named_parameter(minimum_loop_length_t, minimum_loop_length, minimum_loop_length)
+CGAL_BOF_add_named_parameter(keep_surface_locations_t, keep_surface_locations, keep_surface_locations)
+
+// ---- stage 5: curve distance
+CGAL_BOF_add_named_parameter(curve_distance_t, curve_distance, curve_distance)
+CGAL_BOF_add_named_parameter(allow_reflection_t, allow_reflection, allow_reflection)
+CGAL_BOF_add_named_parameter(seed_search_t, seed_search, seed_search)
+CGAL_BOF_add_named_parameter(number_of_seed_candidates_t, number_of_seed_candidates, number_of_seed_candidates)
+CGAL_BOF_add_named_parameter(use_reparametrization_t, use_reparametrization, use_reparametrization)
+CGAL_BOF_add_named_parameter(dp_neighborhood_t, dp_neighborhood, dp_neighborhood)
+CGAL_BOF_add_named_parameter(dp_band_width_t, dp_band_width, dp_band_width)
+CGAL_BOF_add_named_parameter(use_closure_projection_t, use_closure_projection, use_closure_projection)
+CGAL_BOF_add_named_parameter(closure_tolerance_t, closure_tolerance, closure_tolerance)
+CGAL_BOF_add_named_parameter(closure_max_iterations_t, closure_max_iterations, closure_max_iterations)
+CGAL_BOF_add_named_parameter(alignment_refinements_t, alignment_refinements, alignment_refinements)
+
+// ---- stages 6-9: vocabulary, bag of features, retrieval, evaluation
+CGAL_BOF_add_named_parameter(number_of_keyshapes_t, number_of_keyshapes, number_of_keyshapes)
+CGAL_BOF_add_named_parameter(clustering_method_t, clustering_method, clustering_method)
+CGAL_BOF_add_named_parameter(number_of_restarts_t, number_of_restarts, number_of_restarts)
+CGAL_BOF_add_named_parameter(pca_dimension_t, pca_dimension, pca_dimension)
+CGAL_BOF_add_named_parameter(karcher_sample_size_t, karcher_sample_size, karcher_sample_size)
+CGAL_BOF_add_named_parameter(number_of_threads_t, number_of_threads, number_of_threads)
+CGAL_BOF_add_named_parameter(soft_assignment_t, soft_assignment, soft_assignment)
+CGAL_BOF_add_named_parameter(histogram_normalization_t, histogram_normalization, histogram_normalization)
+CGAL_BOF_add_named_parameter(histogram_distance_t, histogram_distance, histogram_distance)
+CGAL_BOF_add_named_parameter(number_of_level_bands_t, number_of_level_bands, number_of_level_bands)
+CGAL_BOF_add_named_parameter(include_query_t, include_query, include_query)
+CGAL_BOF_add_named_parameter(e_measure_cutoff_t, e_measure_cutoff, e_measure_cutoff)
+CGAL_BOF_add_named_parameter(number_of_recall_levels_t, number_of_recall_levels, number_of_recall_levels)
+CGAL_BOF_add_named_parameter(progress_callback_t, progress_callback, progress_callback)

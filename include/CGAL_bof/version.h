@@ -1,0 +1,20 @@
+// Copyright (c) 2026 CGAL_bof contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+#ifndef CGAL_BOF_VERSION_H
+#define CGAL_BOF_VERSION_H
+
+/// \file version.h
+/// Version of the CGAL_bof package.
+
+/// Major version.
+#define CGAL_BOF_VERSION_MAJOR 0
+/// Minor version.
+#define CGAL_BOF_VERSION_MINOR 1
+/// Patch version.
+#define CGAL_BOF_VERSION_PATCH 0
+/// `MMmmpp` as one integer (0.1.0 -> 100).
+#define CGAL_BOF_VERSION_NR (CGAL_BOF_VERSION_MAJOR * 10000 + CGAL_BOF_VERSION_MINOR * 100 + CGAL_BOF_VERSION_PATCH)
+/// The version as a string.
+#define CGAL_BOF_VERSION_STRING "0.1.0"
+
+#endif // CGAL_BOF_VERSION_H

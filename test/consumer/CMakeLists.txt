@@ -1,0 +1,5 @@
+cmake_minimum_required(VERSION 3.16)
+project(CGAL_bof_consumer LANGUAGES CXX)
+find_package(CGAL_bof 0.1 REQUIRED)
+add_executable(consumer consumer.cpp)
+target_link_libraries(consumer PRIVATE CGAL_bof::CGAL_bof)

@@ -1,0 +1,332 @@
+// Stage 1: cotangent Laplacian, eigenbasis, spectral distances, eigenbasis cache.
+#include <CGAL_bof/Preparation/read_triangle_mesh.h>
+#include <CGAL_bof/Spectral/Dense_eigen_traits.h>
+#include <CGAL_bof/Spectral/compute_laplace_beltrami_eigenbasis.h>
+#include <CGAL_bof/Spectral/spectral_distances.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <gtest/gtest.h>
+
+#include "test_meshes.h"
+
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+namespace bp = CGAL_bof::parameters;
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef CGAL::Surface_mesh<K::Point_3> Mesh;
+
+namespace {
+
+double max_rel_diff(const Eigen::VectorXd& a, const Eigen::VectorXd& b, Eigen::Index from = 0)
+{
+  double m = 0;
+  for(Eigen::Index i = from; i < a.size(); ++i) m = std::max(m, std::abs(a[i] - b[i]) / std::max(1e-300, std::abs(b[i])));
+  return m;
+}
+
+} // namespace
+
+TEST(CotangentLaplacian, RegularTetrahedronHasExactEntries)
+{
+  const Mesh tm = bof_test::to_mesh<Mesh>(bof_test::tetrahedron());
+  Eigen::SparseMatrix<double> S, M;
+  const double area = CGAL_bof::cotangent_laplacian(tm, S, M);
+  // All angles are 60 degrees: S_ij = -(2 cot 60)/2 = -1/sqrt(3), S_ii = 3/sqrt(3).
+  for(int i = 0; i < 4; ++i)
+    for(int j = 0; j < 4; ++j)
+      EXPECT_NEAR(S.coeff(i, j), i == j ? std::sqrt(3.0) : -1.0 / std::sqrt(3.0), 1e-12);
+  // Edge 2*sqrt(2): face area = sqrt(3)/4 * 8 = 2 sqrt(3); each vertex gets 3 * area/3.
+  EXPECT_NEAR(area, 8 * std::sqrt(3.0), 1e-12);
+  for(int i = 0; i < 4; ++i) EXPECT_NEAR(M.coeff(i, i), 2 * std::sqrt(3.0), 1e-12);
+}
+
+TEST(CotangentLaplacian, CubeHasExactEntries)
+{
+  const Mesh tm = bof_test::to_mesh<Mesh>(bof_test::cube());
+  Eigen::SparseMatrix<double> S, M;
+  const double area = CGAL_bof::cotangent_laplacian(tm, S, M);
+  EXPECT_NEAR(area, 6.0, 1e-12);
+  // Cube edges are legs of right isosceles triangles on both sides: -(cot 45 + cot 45)/2 = -1.
+  // Face diagonals are opposite right angles on both sides: 0. Diagonal: 3 cube edges per vertex.
+  const Eigen::MatrixXd D(S);
+  for(int i = 0; i < 8; ++i)
+    for(int j = 0; j < 8; ++j)
+    {
+      const int differing = __builtin_popcount(unsigned(i ^ j));
+      const double expected = i == j ? 3.0 : (differing == 1 ? -1.0 : 0.0);
+      EXPECT_NEAR(D(i, j), expected, 1e-12) << i << ' ' << j;
+    }
+}
+
+TEST(CotangentLaplacian, IsSymmetricWithConstantKernelAndPositiveMass)
+{
+  const Mesh tm = bof_test::to_mesh<Mesh>(bof_test::perturbed(bof_test::icosphere(3), 0.05, 7));
+  for(auto type : {CGAL_bof::Mass_matrix_type::LUMPED_BARYCENTRIC, CGAL_bof::Mass_matrix_type::LUMPED_MIXED_VORONOI,
+                   CGAL_bof::Mass_matrix_type::FULL_FEM})
+  {
+    Eigen::SparseMatrix<double> S, M;
+    const double area = CGAL_bof::cotangent_laplacian(tm, S, M, bp::mass_matrix_type(type));
+    const Eigen::MatrixXd D(S);
+    EXPECT_LT((D - D.transpose()).cwiseAbs().maxCoeff(), 1e-12);
+    EXPECT_LT((D * Eigen::VectorXd::Ones(D.rows())).cwiseAbs().maxCoeff(), 1e-10);
+    const Eigen::MatrixXd Md(M);
+    EXPECT_NEAR(Md.sum(), area, 1e-10 * area);
+    EXPECT_GT(Md.diagonal().minCoeff(), 0.0);
+    EXPECT_LT((Md - Md.transpose()).cwiseAbs().maxCoeff(), 1e-14);
+  }
+}
+
+TEST(CotangentLaplacian, DegenerateTrianglesKeepTheStiffnessPositiveSemiDefinite)
+{
+  // A grid with one vertex moved onto the segment of two neighbours (zero-area triangles).
+  bof_test::Soup s = bof_test::grid(6);
+  // vertex 8 = (1,1) moved onto the edge (7, 15) of its triangle (7, 8, 15): zero area.
+  s.points[8] = {0.5 * (s.points[7][0] + s.points[15][0]), 0.5 * (s.points[7][1] + s.points[15][1]), 0};
+  const Mesh tm = bof_test::to_mesh<Mesh>(s);
+  Eigen::SparseMatrix<double> S, M;
+  CGAL_bof::cotangent_laplacian(tm, S, M);
+  const Eigen::MatrixXd D(S);
+  ASSERT_TRUE(D.allFinite());
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(D);
+  EXPECT_GT(es.eigenvalues().minCoeff(), -1e-9);
+  EXPECT_LT(es.eigenvalues()[1], 1e3); // connected: a single zero eigenvalue
+  EXPECT_GT(es.eigenvalues()[1], 1e-6);
+  EXPECT_GT(Eigen::VectorXd(Eigen::MatrixXd(M).diagonal()).minCoeff(), 0.0);
+}
+
+TEST(Eigenbasis, PerturbedUnitSphereSpectrumIsLTimesLPlusOne)
+{
+  const Mesh tm = bof_test::to_mesh<Mesh>(bof_test::perturbed(bof_test::icosphere(4), 1e-3, 3));
+  const auto basis = CGAL_bof::compute_laplace_beltrami_eigenbasis(tm, bp::number_of_eigenpairs(25).normalize_area(false));
+  ASSERT_EQ(basis.size(), 25u);
+  EXPECT_NEAR(basis.eigenvalue(0), 0.0, 1e-8);
+  std::size_t i = 1;
+  for(int l = 1; i < 25; ++l)
+    for(int m = 0; m < 2 * l + 1 && i < 25; ++m, ++i)
+      EXPECT_NEAR(basis.eigenvalue(i), l * (l + 1), 0.01 * l * (l + 1)) << "eigenvalue " << i << " (l = " << l << ")";
+}
+
+TEST(Eigenbasis, AgreesWithDenseSolverOnSmallPerturbedMeshes)
+{
+  for(int level : {2, 3})
+  {
+    const Mesh tm = bof_test::to_mesh<Mesh>(bof_test::perturbed(bof_test::icosphere(level), 0.03, 11 + level));
+    const std::size_t k = level == 2 ? 40 : 100;
+    for(auto type : {CGAL_bof::Mass_matrix_type::LUMPED_BARYCENTRIC, CGAL_bof::Mass_matrix_type::FULL_FEM})
+    {
+      const auto sparse = CGAL_bof::compute_laplace_beltrami_eigenbasis(tm, bp::number_of_eigenpairs(k).mass_matrix_type(type));
+      const auto dense = CGAL_bof::compute_laplace_beltrami_eigenbasis(
+          tm, bp::number_of_eigenpairs(k).mass_matrix_type(type).spectral_traits(CGAL_bof::Dense_eigen_traits()));
+      ASSERT_EQ(sparse.size(), k);
+      EXPECT_LT(max_rel_diff(sparse.eigenvalues(), dense.eigenvalues(), 1), 1e-8) << "level " << level;
+      EXPECT_NEAR(sparse.eigenvalue(0), 0.0, 1e-8);
+    }
+  }
+}
+
+TEST(Eigenbasis, EigenvectorsAreMassOrthonormal)
+{
+  const Mesh tm = bof_test::to_mesh<Mesh>(bof_test::perturbed(bof_test::icosphere(4), 0.02, 5));
+  for(auto type : {CGAL_bof::Mass_matrix_type::LUMPED_BARYCENTRIC, CGAL_bof::Mass_matrix_type::FULL_FEM})
+  {
+    const auto basis = CGAL_bof::compute_laplace_beltrami_eigenbasis(tm, bp::number_of_eigenpairs(60).mass_matrix_type(type));
+    Eigen::SparseMatrix<double> S, M;
+    const double area = CGAL_bof::cotangent_laplacian(tm, S, M, bp::mass_matrix_type(type));
+    M /= area; // the basis is that of the unit-area mesh
+    const Eigen::MatrixXd& U = basis.eigenvectors();
+    const Eigen::MatrixXd G = U.transpose() * (M * U);
+    EXPECT_LT((G - Eigen::MatrixXd::Identity(60, 60)).cwiseAbs().maxCoeff(), 1e-10);
+    // residual of S u = λ M u, in the unit-area scaling (S is scale invariant)
+    const Eigen::MatrixXd R = S * U - M * U * basis.eigenvalues().asDiagonal();
+    EXPECT_LT(R.cwiseAbs().maxCoeff() / basis.eigenvalues().maxCoeff(), 1e-7);
+  }
+}
+
+TEST(Eigenbasis, RepeatedEigenvaluesOfASymmetricSphereAreAllFound)
+{
+  // The exact icosphere has 3-fold, 5-fold and 7-fold (split 4+3 by icosahedral symmetry) clusters.
+  const Mesh tm = bof_test::to_mesh<Mesh>(bof_test::icosphere(3));
+  const std::size_t k = 30;
+  const auto sparse = CGAL_bof::compute_laplace_beltrami_eigenbasis(tm, bp::number_of_eigenpairs(k));
+  const auto dense = CGAL_bof::compute_laplace_beltrami_eigenbasis(
+      tm, bp::number_of_eigenpairs(k).spectral_traits(CGAL_bof::Dense_eigen_traits()));
+  EXPECT_LT(max_rel_diff(sparse.eigenvalues(), dense.eigenvalues(), 1), 1e-8);
+}
+
+TEST(SpectralDistances, CommuteTimeIsInvariantToRigidMotionAndScale)
+{
+  const bof_test::Soup s = bof_test::perturbed(bof_test::icosphere(3), 0.1, 21);
+  const Mesh a = bof_test::to_mesh<Mesh>(s);
+  const Mesh b = bof_test::to_mesh<Mesh>(bof_test::transformed(s, 1.1, {1, 2, 3}, 37.5, {5, -2, 100}));
+  const Mesh c = bof_test::to_mesh<Mesh>(bof_test::transformed(s, -0.4, {0, 1, 0}, 1e-3, {0, 0, 0}));
+  const auto ba = CGAL_bof::compute_laplace_beltrami_eigenbasis(a, bp::number_of_eigenpairs(50));
+  const auto bb = CGAL_bof::compute_laplace_beltrami_eigenbasis(b, bp::number_of_eigenpairs(50));
+  const auto bc = CGAL_bof::compute_laplace_beltrami_eigenbasis(c, bp::number_of_eigenpairs(50));
+  const std::vector<std::size_t> src = {0, 17, 400};
+  for(int which = 0; which < 2; ++which)
+  {
+    Eigen::MatrixXd da, db, dc;
+    if(which == 0)
+    {
+      da = CGAL_bof::distances_from_sources(ba, CGAL_bof::Commute_time_distance(), src);
+      db = CGAL_bof::distances_from_sources(bb, CGAL_bof::Commute_time_distance(), src);
+      dc = CGAL_bof::distances_from_sources(bc, CGAL_bof::Commute_time_distance(), src);
+    }
+    else
+    {
+      const CGAL_bof::Diffusion_distance dd(0.01);
+      da = CGAL_bof::distances_from_sources(ba, dd, src);
+      db = CGAL_bof::distances_from_sources(bb, dd, src);
+      dc = CGAL_bof::distances_from_sources(bc, dd, src);
+    }
+    const double scale = da.cwiseAbs().maxCoeff();
+    EXPECT_LT((da - db).cwiseAbs().maxCoeff() / scale, 1e-9) << (which == 0 ? "commute time" : "diffusion");
+    EXPECT_LT((da - dc).cwiseAbs().maxCoeff() / scale, 1e-9) << (which == 0 ? "commute time" : "diffusion");
+  }
+}
+
+TEST(SpectralDistances, CommuteTimeWithoutAreaNormalizationIsStillScaleInvariant)
+{
+  // d_CT^2 = sum phi^2/lambda with M-orthonormal phi is scale invariant in 2-D (algorithms.md 4.4).
+  const bof_test::Soup s = bof_test::perturbed(bof_test::icosphere(3), 0.1, 4);
+  const Mesh a = bof_test::to_mesh<Mesh>(s);
+  const Mesh b = bof_test::to_mesh<Mesh>(bof_test::transformed(s, 0.0, {0, 0, 1}, 20.0, {0, 0, 0}));
+  const auto np = bp::number_of_eigenpairs(40).normalize_area(false);
+  const auto da = CGAL_bof::distances_from_sources(CGAL_bof::compute_laplace_beltrami_eigenbasis(a, np),
+                                                   CGAL_bof::Commute_time_distance(), {3});
+  const auto db = CGAL_bof::distances_from_sources(CGAL_bof::compute_laplace_beltrami_eigenbasis(b, np),
+                                                   CGAL_bof::Commute_time_distance(), {3});
+  EXPECT_LT((da - db).cwiseAbs().maxCoeff() / da.maxCoeff(), 1e-9);
+}
+
+TEST(SpectralDistances, HeatKernelSignatureMatchesTheBasisQueries)
+{
+  const Mesh tm = bof_test::to_mesh<Mesh>(bof_test::perturbed(bof_test::icosphere(3), 0.1, 8));
+  const auto basis = CGAL_bof::compute_laplace_beltrami_eigenbasis(tm, bp::number_of_eigenpairs(50));
+  const auto range = CGAL_bof::heat_kernel_signature_time_range(basis);
+  const auto times = CGAL_bof::logarithmic_times(range.first, range.second, 5);
+  EXPECT_NEAR(times.front(), range.first, 1e-15 * range.first);
+  EXPECT_NEAR(times.back(), range.second, 1e-12 * range.second);
+  const Eigen::MatrixXd hks = CGAL_bof::heat_kernel_signatures(basis, times, false);
+  const Eigen::MatrixXd hksn = CGAL_bof::heat_kernel_signatures(basis, times, true);
+  for(std::size_t v : {0u, 100u, 500u})
+    for(std::size_t j = 0; j < times.size(); ++j)
+    {
+      EXPECT_NEAR(hks(v, j), basis.heat_kernel_signature(times[j], v), 1e-12 * hks(v, j));
+      EXPECT_NEAR(hksn(v, j), hks(v, j) / basis.heat_trace(times[j]), 1e-12 * hksn(v, j));
+    }
+  // Diffusion distance^2 = K(x,x) + K(y,y) - 2 K(x,y) at time 2t (skipping the constant term,
+  // which cancels).
+  const double t = 0.02;
+  const CGAL_bof::Spectral_embedding e(basis, CGAL_bof::Diffusion_distance(t));
+  const double d2 = std::pow(e.distance(3, 300), 2);
+  const double k2 = basis.heat_kernel(2 * t, 3, 3) + basis.heat_kernel(2 * t, 300, 300) - 2 * basis.heat_kernel(2 * t, 3, 300);
+  EXPECT_NEAR(d2, k2, 1e-10 * k2);
+}
+
+TEST(EigenbasisCache, RoundTripsAndRejectsCorruptOrStaleEntries)
+{
+  const std::string dir = bof_test::scratch_dir() + "/cache_test";
+  ASSERT_EQ(std::system(("rm -rf '" + dir + "' && mkdir -p '" + dir + "'").c_str()), 0);
+  CGAL_bof::Eigenbasis_cache cache(dir);
+  const Mesh tm = bof_test::to_mesh<Mesh>(bof_test::perturbed(bof_test::icosphere(2), 0.05, 2));
+  const auto np = bp::number_of_eigenpairs(20).eigenbasis_cache(&cache);
+  const std::uint64_t key = CGAL_bof::eigenbasis_fingerprint(tm, np);
+  EXPECT_NE(key, CGAL_bof::eigenbasis_fingerprint(tm, bp::number_of_eigenpairs(21)));
+  const auto computed = CGAL_bof::compute_laplace_beltrami_eigenbasis(tm, np);
+  CGAL_bof::Laplace_beltrami_eigenbasis loaded;
+  ASSERT_EQ(cache.load(key, loaded), CGAL_bof::Eigenbasis_cache_status::LOADED);
+  EXPECT_EQ(loaded.eigenvalues(), computed.eigenvalues());
+  EXPECT_EQ(loaded.eigenvectors(), computed.eigenvectors());
+  EXPECT_EQ(loaded.mass(), computed.mass());
+
+  // Flip one byte in the payload: corrupt; the next computation rewrites a valid entry.
+  {
+    std::fstream f(cache.path(key), std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(200);
+    char c = 0;
+    f.read(&c, 1);
+    f.seekp(200);
+    c = static_cast<char>(c ^ 0x40);
+    f.write(&c, 1);
+  }
+  std::string why;
+  EXPECT_EQ(cache.load(key, loaded, &why), CGAL_bof::Eigenbasis_cache_status::CORRUPT) << why;
+  const auto recomputed = CGAL_bof::compute_laplace_beltrami_eigenbasis(tm, np);
+  EXPECT_EQ(recomputed.eigenvalues(), computed.eigenvalues());
+  EXPECT_EQ(cache.load(key, loaded), CGAL_bof::Eigenbasis_cache_status::LOADED);
+
+  // Truncated file.
+  {
+    std::ifstream in(cache.path(key), std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    bof_test::write_text(cache.path(key), bytes.substr(0, bytes.size() / 2));
+  }
+  EXPECT_EQ(cache.load(key, loaded), CGAL_bof::Eigenbasis_cache_status::CORRUPT);
+  // A header claiming a huge size is rejected before allocating.
+  {
+    std::string bytes(64, '\0');
+    bytes.replace(0, 8, "CGALBOFE");
+    bytes[8] = 1;
+    const std::uint64_t huge = 1ULL << 40;
+    std::memcpy(&bytes[16], &key, 8);
+    std::memcpy(&bytes[24], &huge, 8);
+    std::memcpy(&bytes[32], &huge, 8);
+    bof_test::write_text(cache.path(key), bytes);
+  }
+  EXPECT_EQ(cache.load(key, loaded), CGAL_bof::Eigenbasis_cache_status::CORRUPT);
+  EXPECT_EQ(cache.load(key ^ 1, loaded), CGAL_bof::Eigenbasis_cache_status::MISSING);
+  // Stale: an entry of another key stored under this key's name.
+  ASSERT_TRUE(cache.store(key ^ 1, computed));
+  ASSERT_EQ(std::rename(cache.path(key ^ 1).c_str(), cache.path(key).c_str()), 0);
+  EXPECT_EQ(cache.load(key, loaded), CGAL_bof::Eigenbasis_cache_status::STALE);
+}
+
+TEST(Eigenbasis, TooFewVerticesIsAClearError)
+{
+  const Mesh tm = bof_test::to_mesh<Mesh>(bof_test::tetrahedron());
+  try
+  {
+    CGAL_bof::compute_laplace_beltrami_eigenbasis(tm, bp::number_of_eigenpairs(10));
+    FAIL() << "expected Invalid_input";
+  }
+  catch(const CGAL_bof::Invalid_input& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("eigenpairs"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Eigenbasis, AgreesWithScipyOnRealMeshes)
+{
+  const std::string csv = bof_test::reference_dir() + "/eigenvalues_shrec10_subset25.csv";
+  const std::string meshes = bof_test::data_dir() + "/shrec10_subset25/meshes";
+  if(!bof_test::file_exists(csv) || !bof_test::file_exists(meshes + "/T8.off"))
+    GTEST_SKIP() << "reference data not found (" << csv << ")";
+  std::ifstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  int checked = 0;
+  double worst = 0;
+  while(std::getline(in, line))
+  {
+    std::stringstream ls(line);
+    std::string model, cell;
+    std::getline(ls, model, ',');
+    std::vector<double> ref;
+    while(std::getline(ls, cell, ',')) ref.push_back(std::stod(cell));
+    Mesh tm;
+    CGAL_bof::read_triangle_mesh(meshes + "/" + model + ".off", tm);
+    const auto basis = CGAL_bof::compute_laplace_beltrami_eigenbasis(tm, bp::number_of_eigenpairs(ref.size()));
+    for(std::size_t i = 1; i < ref.size(); ++i)
+      worst = std::max(worst, std::abs(basis.eigenvalue(i) - ref[i]) / ref[i]);
+    ++checked;
+  }
+  EXPECT_EQ(checked, 25);
+  EXPECT_LT(worst, 1e-8);
+  std::cout << "largest relative difference to scipy over 25 meshes x 49 eigenvalues: " << worst << std::endl;
+}
