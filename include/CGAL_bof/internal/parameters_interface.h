@@ -45,6 +45,8 @@ CGAL_BOF_add_named_parameter(number_of_samples_per_curve_t, number_of_samples_pe
 CGAL_BOF_add_named_parameter(minimum_loop_size_t, minimum_loop_size, minimum_loop_size)
 CGAL_BOF_add_named_parameter(minimum_loop_length_t, minimum_loop_length, minimum_loop_length)
 CGAL_BOF_add_named_parameter(keep_surface_locations_t, keep_surface_locations, keep_surface_locations)
+CGAL_BOF_add_named_parameter(curve_statistics_t, curve_statistics, curve_statistics)
+CGAL_BOF_add_named_parameter(eigenbasis_output_t, eigenbasis_output, eigenbasis_output)
 
 // ---- stage 5: curve distance
 CGAL_BOF_add_named_parameter(curve_distance_t, curve_distance, curve_distance)
@@ -58,6 +60,14 @@ CGAL_BOF_add_named_parameter(use_closure_projection_t, use_closure_projection, u
 CGAL_BOF_add_named_parameter(closure_tolerance_t, closure_tolerance, closure_tolerance)
 CGAL_BOF_add_named_parameter(closure_max_iterations_t, closure_max_iterations, closure_max_iterations)
 CGAL_BOF_add_named_parameter(alignment_refinements_t, alignment_refinements, alignment_refinements)
+CGAL_BOF_add_named_parameter(warp_refinement_iterations_t, warp_refinement_iterations, warp_refinement_iterations)
+CGAL_BOF_add_named_parameter(curve_distance_symmetrization_t, curve_distance_symmetrization, curve_distance_symmetrization)
+CGAL_BOF_add_named_parameter(karcher_step_size_t, karcher_step_size, karcher_step_size)
+CGAL_BOF_add_named_parameter(karcher_gradient_tolerance_t, karcher_gradient_tolerance, karcher_gradient_tolerance)
+CGAL_BOF_add_named_parameter(karcher_energy_tolerance_t, karcher_energy_tolerance, karcher_energy_tolerance)
+CGAL_BOF_add_named_parameter(initial_mean_t, initial_mean, initial_mean)
+CGAL_BOF_add_named_parameter(aligned_srv_output_t, aligned_srv_output, aligned_srv_output)
+CGAL_BOF_add_named_parameter(tangent_vector_output_t, tangent_vector_output, tangent_vector_output)
 
 // ---- stages 6-9: vocabulary, bag of features, retrieval, evaluation
 CGAL_BOF_add_named_parameter(number_of_keyshapes_t, number_of_keyshapes, number_of_keyshapes)
@@ -74,3 +84,7 @@ CGAL_BOF_add_named_parameter(include_query_t, include_query, include_query)
 CGAL_BOF_add_named_parameter(e_measure_cutoff_t, e_measure_cutoff, e_measure_cutoff)
 CGAL_BOF_add_named_parameter(number_of_recall_levels_t, number_of_recall_levels, number_of_recall_levels)
 CGAL_BOF_add_named_parameter(progress_callback_t, progress_callback, progress_callback)
+
+// ---- datasets: the synthetic default (Datasets/make_synthetic_dataset.h)
+CGAL_BOF_add_named_parameter(pose_index_t, pose_index, pose_index)
+CGAL_BOF_add_named_parameter(target_number_of_vertices_t, target_number_of_vertices, target_number_of_vertices)
