@@ -69,6 +69,17 @@ public:
   std::array<double, 3> centroid = {{0, 0, 0}};
   /// Number of crossing points of the original polyline (before resampling).
   std::size_t original_size = 0;
+  /// The normalisation that was applied: the position of sample `i` on the mesh is
+  /// `normalization_offset + normalization_scale * sample(i)` (see `position()`).
+  double normalization_scale = 1;
+  /// See `normalization_scale`.
+  std::array<double, 3> normalization_offset = {{0, 0, 0}};
+  /// The position of sample `i` in the coordinates of the mesh (before normalisation).
+  Eigen::Vector3d position(std::size_t i) const
+  {
+    return Eigen::Vector3d(normalization_offset[0], normalization_offset[1], normalization_offset[2]) +
+           normalization_scale * sample(i);
+  }
   /// Optional: the surface location of each sample (empty unless requested).
   std::vector<Surface_location> locations;
 

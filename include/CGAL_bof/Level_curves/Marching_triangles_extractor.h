@@ -242,6 +242,8 @@ public:
         const double resampled_length = internal::closed_polyline_length(S);
         if(!(resampled_length > 0)) { ++st.tiny_loops_dropped; continue; }
         S /= resampled_length;
+        curve.normalization_scale = resampled_length;
+        curve.normalization_offset = {mean[0], mean[1], mean[2]};
         curve.samples() = std::move(S);
         *out++ = std::move(curve);
         ++st.curves;

@@ -1,0 +1,519 @@
+// Copyright (c) 2026 CGAL_bof contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+#ifndef CGAL_BOF_DATASETS_READ_CLASSIFICATION_H
+#define CGAL_BOF_DATASETS_READ_CLASSIFICATION_H
+
+/// \file read_classification.h
+/// Class files of a retrieval benchmark: the Princeton Shape Benchmark `.cla` format and a
+/// `classes.csv` table; readers with precise errors, and writers.
+///
+/// **`.cla` (PSB format 1)**, whitespace-separated fields, one record per line, blank lines
+/// allowed anywhere, `\n` or `\r\n` line ends:
+/// \code
+/// PSB 1
+/// numClasses numModels
+/// name parent count      (one line per class; parent is 0, or a class defined above)
+/// id                     (count lines: the model ids of the class)
+/// ...
+/// \endcode
+/// Rejected, with `Invalid_input(file, "line L: ...")`: a header other than `PSB 1`; counts that
+/// are not non-negative integers; a class line without exactly 3 fields; fewer or more ids than a
+/// class announces; more or fewer classes or models than the header announces; an empty class
+/// (count 0: CGAL_bof does not support PSB's empty parent categories, DESIGN.md §5); a class
+/// name defined twice; an undefined parent; a model id listed twice. Model ids are arbitrary
+/// tokens (numeric in PSB files). The order of classes and of ids within a class is kept: it is
+/// the order psbTable numbers the models in.
+///
+/// **`classes.csv`**: a header line naming (at least) the columns `model` and `class`, in any
+/// order, other columns ignored (e.g. `model,class,group`), then one line per model. Fields are
+/// separated by commas, surrounding spaces are trimmed, double-quoted fields are allowed. Classes
+/// are numbered in order of first appearance, and the models are grouped class by class (in file
+/// order within a class) — the order in which a `.cla` file would list them.
+
+#include <CGAL_bof/exceptions.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cstddef>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace CGAL_bof {
+
+/// \ingroup PkgCGAL_bofDatasets
+/// A classification of models into classes, in file order.
+struct Classification
+{
+  /// One class.
+  struct Class
+  {
+    std::string name;                      ///< class name (no white space)
+    std::string parent = "0";              ///< parent class in a `.cla` file, `0` for none
+    std::vector<std::string> models;       ///< model ids, in file order
+    std::size_t line = 0;                  ///< line of the class in its file (1-based; 0 if not read from a file)
+    std::vector<std::size_t> model_lines;  ///< line of each model id (empty if not read from a file)
+  };
+
+  std::string file;            ///< the file it was read from (empty if built in memory)
+  std::vector<Class> classes;  ///< the classes, in file order
+
+  /// Number of classes.
+  std::size_t number_of_classes() const { return classes.size(); }
+  /// Total number of models.
+  std::size_t number_of_models() const
+  {
+    std::size_t n = 0;
+    for(const Class& c : classes) n += c.models.size();
+    return n;
+  }
+  /// Adds a class with the given models at the end; returns it.
+  Class& add_class(const std::string& name, const std::vector<std::string>& models, const std::string& parent = "0")
+  {
+    Class c;
+    c.name = name;
+    c.parent = parent;
+    c.models = models;
+    classes.push_back(c);
+    return classes.back();
+  }
+};
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+
+struct Text_line
+{
+  std::size_t number = 0;           // 1-based
+  std::string text;                 // without the line end
+  std::vector<std::string> fields;  // white-space separated
+};
+
+inline std::vector<std::string> split_whitespace(const std::string& s)
+{
+  std::vector<std::string> out;
+  std::size_t i = 0;
+  while(i < s.size())
+  {
+    while(i < s.size() && std::isspace(static_cast<unsigned char>(s[i]))) ++i;
+    if(i >= s.size()) break;
+    std::size_t j = i;
+    while(j < s.size() && !std::isspace(static_cast<unsigned char>(s[j]))) ++j;
+    out.push_back(s.substr(i, j - i));
+    i = j;
+  }
+  return out;
+}
+
+// The lines of a text file (a UTF-8 byte-order mark and '\r' line ends removed).
+inline std::vector<Text_line> read_text_lines(const std::string& file, const char* what)
+{
+  std::ifstream in(file, std::ios::binary);
+  if(!in) throw Invalid_input(file, std::string("cannot open the ") + what + " (missing or unreadable)");
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  std::string all = buffer.str();
+  if(all.size() >= 3 && static_cast<unsigned char>(all[0]) == 0xEF && static_cast<unsigned char>(all[1]) == 0xBB &&
+     static_cast<unsigned char>(all[2]) == 0xBF)
+    all.erase(0, 3);
+  std::vector<Text_line> lines;
+  std::size_t start = 0, number = 1;
+  while(start <= all.size())
+  {
+    std::size_t end = all.find('\n', start);
+    if(end == std::string::npos) end = all.size();
+    Text_line l;
+    l.number = number++;
+    l.text = all.substr(start, end - start);
+    if(!l.text.empty() && l.text.back() == '\r') l.text.pop_back();
+    l.fields = split_whitespace(l.text);
+    lines.push_back(std::move(l));
+    if(end == all.size()) break;
+    start = end + 1;
+  }
+  return lines;
+}
+
+// A non-negative decimal integer made of digits only (at most 18 of them).
+inline bool parse_count(const std::string& s, std::size_t& value)
+{
+  if(s.empty() || s.size() > 18) return false;
+  std::size_t v = 0;
+  for(char c : s)
+  {
+    if(c < '0' || c > '9') return false;
+    v = 10 * v + static_cast<std::size_t>(c - '0');
+  }
+  value = v;
+  return true;
+}
+
+inline std::string at_line(std::size_t line) { return "line " + std::to_string(line) + ": "; }
+
+inline std::string quoted(const std::string& s) { return "'" + s + "'"; }
+
+// "1 model", "3 models"
+inline std::string count_of(std::size_t n, const std::string& word)
+{
+  const bool es = !word.empty() && word.back() == 's';
+  return std::to_string(n) + " " + word + (n == 1 ? "" : es ? "es" : "s");
+}
+
+// Splits one CSV line (double quotes allowed, "" inside quotes is a quote); trims spaces outside quotes.
+inline bool split_csv_line(const std::string& line, std::vector<std::string>& fields)
+{
+  fields.clear();
+  std::string cur;
+  bool in_quotes = false, was_quoted = false;
+  auto flush = [&]() {
+    if(!was_quoted)
+    {
+      const std::size_t b = cur.find_first_not_of(" \t");
+      const std::size_t e = cur.find_last_not_of(" \t");
+      cur = b == std::string::npos ? std::string() : cur.substr(b, e - b + 1);
+    }
+    fields.push_back(cur);
+    cur.clear();
+    was_quoted = false;
+  };
+  for(std::size_t i = 0; i < line.size(); ++i)
+  {
+    const char c = line[i];
+    if(in_quotes)
+    {
+      if(c == '"')
+      {
+        if(i + 1 < line.size() && line[i + 1] == '"') { cur += '"'; ++i; }
+        else in_quotes = false;
+      }
+      else cur += c;
+    }
+    else if(c == '"')
+    {
+      const bool blank = cur.find_first_not_of(" \t") == std::string::npos;
+      if(!blank) return false; // a quote in the middle of an unquoted field
+      cur.clear();
+      in_quotes = true;
+      was_quoted = true;
+    }
+    else if(c == ',') flush();
+    else if(was_quoted)
+    {
+      if(c != ' ' && c != '\t') return false; // text after a closing quote
+    }
+    else cur += c;
+  }
+  if(in_quotes) return false;
+  flush();
+  return true;
+}
+
+inline std::string lowercase(std::string s)
+{
+  for(char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+inline bool has_whitespace(const std::string& s)
+{
+  for(char c : s)
+    if(std::isspace(static_cast<unsigned char>(c))) return true;
+  return false;
+}
+
+// Checks that a classification can be written (names and ids are non-empty tokens, no class is
+// empty, no duplicate class or model). `forbidden` lists extra forbidden characters.
+inline void check_writable_classification(const std::string& file, const Classification& c, const std::string& forbidden)
+{
+  if(c.classes.empty()) throw Invalid_input(file, "cannot write a classification without classes");
+  std::vector<std::string> names, ids;
+  auto check_token = [&](const std::string& s, const std::string& what) {
+    if(s.empty()) throw Invalid_input(file, what + " is empty");
+    if(has_whitespace(s)) throw Invalid_input(file, what + " " + quoted(s) + " contains white space");
+    if(s.find_first_of(forbidden) != std::string::npos)
+      throw Invalid_input(file, what + " " + quoted(s) + " contains one of the characters " + quoted(forbidden));
+  };
+  for(const Classification::Class& k : c.classes)
+  {
+    check_token(k.name, "a class name");
+    check_token(k.parent, "the parent of class " + quoted(k.name));
+    for(const std::string& n : names)
+      if(n == k.name) throw Invalid_input(file, "class " + quoted(k.name) + " appears twice");
+    if(k.models.empty()) throw Invalid_input(file, "class " + quoted(k.name) + " has no model (empty classes are not allowed)");
+    names.push_back(k.name);
+    for(const std::string& id : k.models) check_token(id, "a model id of class " + quoted(k.name));
+    ids.insert(ids.end(), k.models.begin(), k.models.end());
+  }
+  std::vector<std::string> sorted = ids;
+  std::sort(sorted.begin(), sorted.end());
+  for(std::size_t i = 1; i < sorted.size(); ++i)
+    if(sorted[i] == sorted[i - 1]) throw Invalid_input(file, "model id " + quoted(sorted[i]) + " appears twice");
+}
+
+} // namespace internal
+/// \endcond
+
+/// \ingroup PkgCGAL_bofDatasets
+/// Reads a PSB `.cla` file (format in the file documentation).
+/// \throws Invalid_input naming the file and, for a malformed file, the line number and the reason
+inline Classification read_cla(const std::string& file)
+{
+  using internal::at_line;
+  using internal::quoted;
+  const std::vector<internal::Text_line> lines = internal::read_text_lines(file, "classification file");
+  std::size_t li = 0;
+  auto next_nonblank = [&]() -> const internal::Text_line* {
+    while(li < lines.size() && lines[li].fields.empty()) ++li;
+    return li < lines.size() ? &lines[li++] : nullptr;
+  };
+  const std::size_t last_line = lines.empty() ? 1 : lines.back().number;
+  const std::string at_end = "end of file (line " + std::to_string(last_line) + "): ";
+
+  const internal::Text_line* header = next_nonblank();
+  if(header == nullptr) throw Invalid_input(file, "the file is empty (expected the header 'PSB 1')");
+  if(header->fields[0] != "PSB")
+    throw Invalid_input(file, at_line(header->number) + "expected the header 'PSB 1', found " + quoted(header->text) +
+                                  " (not a PSB .cla file)");
+  if(header->fields.size() != 2)
+    throw Invalid_input(file, at_line(header->number) + "expected the header 'PSB 1' alone on its line, found " +
+                                  quoted(header->text));
+  if(header->fields[1] != "1")
+    throw Invalid_input(file, at_line(header->number) + "unsupported PSB format " + quoted(header->fields[1]) +
+                                  " (only 'PSB 1' is read)");
+
+  const internal::Text_line* counts = next_nonblank();
+  if(counts == nullptr)
+    throw Invalid_input(file, at_end + "expected 'numClasses numModels' after the header, found nothing");
+  std::size_t n_classes = 0, n_models = 0;
+  if(counts->fields.size() != 2 || !internal::parse_count(counts->fields[0], n_classes) ||
+     !internal::parse_count(counts->fields[1], n_models))
+    throw Invalid_input(file, at_line(counts->number) +
+                                  "expected 'numClasses numModels' (two non-negative integers), found " + quoted(counts->text));
+  if(n_classes == 0) throw Invalid_input(file, at_line(counts->number) + "the header announces 0 classes");
+  if(n_models == 0) throw Invalid_input(file, at_line(counts->number) + "the header announces 0 models");
+  const std::string header_counts = "the header (line " + std::to_string(counts->number) + ")";
+
+  Classification result;
+  result.file = file;
+  struct Seen
+  {
+    std::string id;
+    std::size_t line;
+    std::size_t cls;
+  };
+  std::vector<Seen> seen; // sorted by id, for duplicates
+  std::size_t total = 0;
+  for(;;)
+  {
+    const internal::Text_line* l = next_nonblank();
+    if(l == nullptr) break;
+    const Classification::Class* previous = result.classes.empty() ? nullptr : &result.classes.back();
+    const std::string previous_says =
+        previous == nullptr ? std::string()
+                            : "class " + quoted(previous->name) + " (line " + std::to_string(previous->line) + ") announces " +
+                                  internal::count_of(previous->models.size(), "model");
+    if(result.classes.size() == n_classes)
+    {
+      if(l->fields.size() == 1)
+        throw Invalid_input(file, at_line(l->number) + "unexpected " + quoted(l->text) + " after the last class: " +
+                                      previous_says + " but lists more");
+      throw Invalid_input(file, at_line(l->number) + header_counts + " announces " + internal::count_of(n_classes, "class") +
+                                    ", but more follow (" + quoted(l->text) + ")");
+    }
+    if(l->fields.size() == 1 && previous != nullptr)
+      throw Invalid_input(file, at_line(l->number) + "expected a class line 'name parent count', found " + quoted(l->text) +
+                                    ": " + previous_says + " but lists more");
+    if(l->fields.size() != 3)
+      throw Invalid_input(file, at_line(l->number) + "a class line has 3 fields 'name parent count', found " +
+                                    std::to_string(l->fields.size()) + ": " + quoted(l->text));
+    Classification::Class k;
+    k.name = l->fields[0];
+    k.parent = l->fields[1];
+    k.line = l->number;
+    std::size_t count = 0;
+    if(!internal::parse_count(l->fields[2], count))
+      throw Invalid_input(file, at_line(l->number) + "the model count " + quoted(l->fields[2]) + " of class " +
+                                    quoted(k.name) + " is not a non-negative integer");
+    if(count == 0)
+      throw Invalid_input(file, at_line(l->number) + "class " + quoted(k.name) +
+                                    " is empty (0 models); every class needs at least one model");
+    if(k.name == "0") throw Invalid_input(file, at_line(l->number) + "'0' is reserved for 'no parent' and cannot name a class");
+    for(const Classification::Class& other : result.classes)
+      if(other.name == k.name)
+        throw Invalid_input(file, at_line(l->number) + "class " + quoted(k.name) + " is already defined at line " +
+                                      std::to_string(other.line));
+    if(k.parent != "0")
+    {
+      bool defined = false;
+      for(const Classification::Class& other : result.classes) defined = defined || other.name == k.parent;
+      if(!defined)
+        throw Invalid_input(file, at_line(l->number) + "the parent " + quoted(k.parent) + " of class " + quoted(k.name) +
+                                      " is not a class defined above (0 means no parent)");
+    }
+    const std::string announces =
+        "class " + quoted(k.name) + " (line " + std::to_string(k.line) + ") announces " + internal::count_of(count, "model");
+    for(std::size_t i = 0; i < count; ++i)
+    {
+      const internal::Text_line* m = next_nonblank();
+      if(m == nullptr)
+        throw Invalid_input(file, at_end + announces + " but lists only " + std::to_string(i));
+      if(m->fields.size() == 3)
+        throw Invalid_input(file, at_line(m->number) + announces + " but lists only " + std::to_string(i) +
+                                      ": found the class line " + quoted(m->text) + " where model " + std::to_string(i + 1) +
+                                      " was expected");
+      if(m->fields.size() != 1)
+        throw Invalid_input(file, at_line(m->number) + "expected one model id per line (model " + std::to_string(i + 1) +
+                                      " of " + std::to_string(count) + " of class " + quoted(k.name) + "), found " +
+                                      std::to_string(m->fields.size()) + " fields: " + quoted(m->text));
+      const std::string& id = m->fields[0];
+      ++total;
+      if(total > n_models)
+        throw Invalid_input(file, at_line(m->number) + "model " + quoted(id) + " is model number " + std::to_string(total) +
+                                      ", but " + header_counts + " announces " + internal::count_of(n_models, "model"));
+      auto pos = std::lower_bound(seen.begin(), seen.end(), id, [](const Seen& s, const std::string& v) { return s.id < v; });
+      if(pos != seen.end() && pos->id == id)
+        throw Invalid_input(file, at_line(m->number) + "model id " + quoted(id) + " is already listed at line " +
+                                      std::to_string(pos->line) + " (class " + quoted(result.classes.size() > pos->cls
+                                                                                          ? result.classes[pos->cls].name
+                                                                                          : k.name) +
+                                      ")");
+      seen.insert(pos, Seen{id, m->number, result.classes.size()});
+      k.models.push_back(id);
+      k.model_lines.push_back(m->number);
+    }
+    result.classes.push_back(std::move(k));
+  }
+  if(result.classes.size() != n_classes)
+    throw Invalid_input(file, at_end + header_counts + " announces " + internal::count_of(n_classes, "class") +
+                                  ", the file defines " + std::to_string(result.classes.size()));
+  if(total != n_models)
+    throw Invalid_input(file, at_end + header_counts + " announces " + std::to_string(n_models) +
+                                  " models, the classes list " + std::to_string(total));
+  return result;
+}
+
+/// \ingroup PkgCGAL_bofDatasets
+/// Reads a `classes.csv` file (`model,class` header; format in the file documentation).
+/// \throws Invalid_input naming the file and, for a malformed file, the line number and the reason
+inline Classification read_classes_csv(const std::string& file)
+{
+  using internal::at_line;
+  using internal::quoted;
+  const std::vector<internal::Text_line> lines = internal::read_text_lines(file, "classification file");
+  std::size_t li = 0;
+  while(li < lines.size() && lines[li].fields.empty()) ++li;
+  if(li == lines.size()) throw Invalid_input(file, "the file is empty (expected the header 'model,class')");
+  const internal::Text_line& header = lines[li++];
+  std::vector<std::string> fields;
+  if(!internal::split_csv_line(header.text, fields))
+    throw Invalid_input(file, at_line(header.number) + "malformed quotes in the header " + quoted(header.text));
+  std::size_t model_col = fields.size(), class_col = fields.size();
+  for(std::size_t i = 0; i < fields.size(); ++i)
+  {
+    const std::string f = internal::lowercase(fields[i]);
+    if(f == "model" && model_col == fields.size()) model_col = i;
+    if(f == "class" && class_col == fields.size()) class_col = i;
+  }
+  if(model_col == fields.size() || class_col == fields.size())
+    throw Invalid_input(file, at_line(header.number) + "the header must name the columns 'model' and 'class', found " +
+                                  quoted(header.text));
+  const std::size_t n_fields = fields.size();
+
+  Classification result;
+  result.file = file;
+  std::vector<std::pair<std::string, std::size_t>> seen; // (id, line), sorted
+  for(; li < lines.size(); ++li)
+  {
+    const internal::Text_line& l = lines[li];
+    if(l.fields.empty()) continue;
+    if(!internal::split_csv_line(l.text, fields))
+      throw Invalid_input(file, at_line(l.number) + "malformed quotes in " + quoted(l.text));
+    if(fields.size() != n_fields)
+      throw Invalid_input(file, at_line(l.number) + std::to_string(fields.size()) + " fields, but the header (line " +
+                                    std::to_string(header.number) + ") has " + std::to_string(n_fields) + ": " + quoted(l.text));
+    const std::string& id = fields[model_col];
+    const std::string& name = fields[class_col];
+    if(id.empty()) throw Invalid_input(file, at_line(l.number) + "the model field is empty");
+    if(name.empty()) throw Invalid_input(file, at_line(l.number) + "the class of model " + quoted(id) + " is empty");
+    auto pos = std::lower_bound(seen.begin(), seen.end(), std::make_pair(id, std::size_t(0)));
+    if(pos != seen.end() && pos->first == id)
+      throw Invalid_input(file, at_line(l.number) + "model " + quoted(id) + " is already listed at line " +
+                                    std::to_string(pos->second));
+    seen.insert(pos, std::make_pair(id, l.number));
+    Classification::Class* k = nullptr;
+    for(Classification::Class& c : result.classes)
+      if(c.name == name) k = &c;
+    if(k == nullptr)
+    {
+      Classification::Class c;
+      c.name = name;
+      c.line = l.number;
+      result.classes.push_back(c);
+      k = &result.classes.back();
+    }
+    k->models.push_back(id);
+    k->model_lines.push_back(l.number);
+  }
+  if(result.classes.empty()) throw Invalid_input(file, "the file lists no model (only the header)");
+  return result;
+}
+
+/// \ingroup PkgCGAL_bofDatasets
+/// Reads a classification: `read_classes_csv()` for a `.csv` file, `read_cla()` otherwise.
+inline Classification read_classification(const std::string& file)
+{
+  const std::size_t dot = file.find_last_of('.');
+  const std::size_t slash = file.find_last_of("/\\");
+  const bool csv = dot != std::string::npos && (slash == std::string::npos || dot > slash) &&
+                   internal::lowercase(file.substr(dot + 1)) == "csv";
+  return csv ? read_classes_csv(file) : read_cla(file);
+}
+
+/// \ingroup PkgCGAL_bofDatasets
+/// Writes `c` as a PSB `.cla` file (`PSB 1`, the counts, then each class line followed by its
+/// ids, a blank line between classes), in the order of `c`.
+/// \throws Invalid_input if a name or id is empty or contains white space, a class is empty, a
+///         class or id appears twice, or the file cannot be written
+inline void write_cla(const std::string& file, const Classification& c)
+{
+  internal::check_writable_classification(file, c, "");
+  std::ostringstream out;
+  out << "PSB 1\n" << c.number_of_classes() << ' ' << c.number_of_models() << '\n';
+  for(const Classification::Class& k : c.classes)
+  {
+    out << '\n' << k.name << ' ' << k.parent << ' ' << k.models.size() << '\n';
+    for(const std::string& id : k.models) out << id << '\n';
+  }
+  std::ofstream f(file, std::ios::binary | std::ios::trunc);
+  if(!f) throw Invalid_input(file, "cannot open the file for writing");
+  f << out.str();
+  f.flush();
+  if(!f) throw Invalid_input(file, "writing the classification failed");
+}
+
+/// \ingroup PkgCGAL_bofDatasets
+/// Writes `c` as a `classes.csv` file: the header `model,class`, then one line
+/// `<model_prefix><id>,<class>` per model, class by class. `model_prefix` turns `.cla` ids into
+/// mesh file stems (`"T"` for `T12.off`).
+/// \throws Invalid_input as `write_cla()`, and if a name or id contains a comma or a quote
+inline void write_classes_csv(const std::string& file, const Classification& c, const std::string& model_prefix = std::string())
+{
+  internal::check_writable_classification(file, c, ",\"");
+  if(internal::has_whitespace(model_prefix) || model_prefix.find_first_of(",\"") != std::string::npos)
+    throw Invalid_input(file, "the model prefix " + internal::quoted(model_prefix) + " contains white space, a comma or a quote");
+  std::ostringstream out;
+  out << "model,class\n";
+  for(const Classification::Class& k : c.classes)
+    for(const std::string& id : k.models) out << model_prefix << id << ',' << k.name << '\n';
+  std::ofstream f(file, std::ios::binary | std::ios::trunc);
+  if(!f) throw Invalid_input(file, "cannot open the file for writing");
+  f << out.str();
+  f.flush();
+  if(!f) throw Invalid_input(file, "writing the classification failed");
+}
+
+} // namespace CGAL_bof
+
+#endif // CGAL_BOF_DATASETS_READ_CLASSIFICATION_H
