@@ -42,10 +42,10 @@ struct Named_function_parameters : CGAL::Named_function_parameters<T, Tag, Base>
   /// This type.
   typedef Named_function_parameters<T, Tag, Base> self;
 
-  /// Constructs the node holding `v`, in front of the pack `b`.
-  Named_function_parameters(const T& v, const Base& b) : CGAL_pack(v, b) {}
-  /// Constructs a single-node pack holding `v`.
-  explicit Named_function_parameters(const T& v) : CGAL_pack(v) {}
+  /// Constructs the node holding `value`, in front of the pack `tail`.
+  Named_function_parameters(const T& value, const Base& tail) : CGAL_pack(value, tail) {}
+  /// Constructs a single-node pack holding `value`.
+  explicit Named_function_parameters(const T& value) : CGAL_pack(value) {}
 
   /// \cond SKIP_IN_MANUAL
 #define CGAL_add_named_parameter(X, Y, Z)                                                   \
