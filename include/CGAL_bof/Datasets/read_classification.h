@@ -152,7 +152,7 @@ inline bool parse_count(const std::string& s, std::size_t& value)
 
 inline std::string at_line(std::size_t line) { return "line " + std::to_string(line) + ": "; }
 
-inline std::string quoted(const std::string& s) { return "'" + s + "'"; }
+inline std::string quote_text(const std::string& s) { return "'" + s + "'"; }
 
 // "1 model", "3 models"
 inline std::string count_of(std::size_t n, const std::string& word)
@@ -231,25 +231,25 @@ inline void check_writable_classification(const std::string& file, const Classif
   std::vector<std::string> names, ids;
   auto check_token = [&](const std::string& s, const std::string& what) {
     if(s.empty()) throw Invalid_input(file, what + " is empty");
-    if(has_whitespace(s)) throw Invalid_input(file, what + " " + quoted(s) + " contains white space");
+    if(has_whitespace(s)) throw Invalid_input(file, what + " " + quote_text(s) + " contains white space");
     if(s.find_first_of(forbidden) != std::string::npos)
-      throw Invalid_input(file, what + " " + quoted(s) + " contains one of the characters " + quoted(forbidden));
+      throw Invalid_input(file, what + " " + quote_text(s) + " contains one of the characters " + quote_text(forbidden));
   };
   for(const Classification::Class& k : c.classes)
   {
     check_token(k.name, "a class name");
-    check_token(k.parent, "the parent of class " + quoted(k.name));
+    check_token(k.parent, "the parent of class " + quote_text(k.name));
     for(const std::string& n : names)
-      if(n == k.name) throw Invalid_input(file, "class " + quoted(k.name) + " appears twice");
-    if(k.models.empty()) throw Invalid_input(file, "class " + quoted(k.name) + " has no model (empty classes are not allowed)");
+      if(n == k.name) throw Invalid_input(file, "class " + quote_text(k.name) + " appears twice");
+    if(k.models.empty()) throw Invalid_input(file, "class " + quote_text(k.name) + " has no model (empty classes are not allowed)");
     names.push_back(k.name);
-    for(const std::string& id : k.models) check_token(id, "a model id of class " + quoted(k.name));
+    for(const std::string& id : k.models) check_token(id, "a model id of class " + quote_text(k.name));
     ids.insert(ids.end(), k.models.begin(), k.models.end());
   }
   std::vector<std::string> sorted = ids;
   std::sort(sorted.begin(), sorted.end());
   for(std::size_t i = 1; i < sorted.size(); ++i)
-    if(sorted[i] == sorted[i - 1]) throw Invalid_input(file, "model id " + quoted(sorted[i]) + " appears twice");
+    if(sorted[i] == sorted[i - 1]) throw Invalid_input(file, "model id " + quote_text(sorted[i]) + " appears twice");
 }
 
 } // namespace internal
@@ -261,7 +261,7 @@ inline void check_writable_classification(const std::string& file, const Classif
 inline Classification read_cla(const std::string& file)
 {
   using internal::at_line;
-  using internal::quoted;
+  using internal::quote_text;
   const std::vector<internal::Text_line> lines = internal::read_text_lines(file, "classification file");
   std::size_t li = 0;
   auto next_nonblank = [&]() -> const internal::Text_line* {
@@ -274,13 +274,13 @@ inline Classification read_cla(const std::string& file)
   const internal::Text_line* header = next_nonblank();
   if(header == nullptr) throw Invalid_input(file, "the file is empty (expected the header 'PSB 1')");
   if(header->fields[0] != "PSB")
-    throw Invalid_input(file, at_line(header->number) + "expected the header 'PSB 1', found " + quoted(header->text) +
+    throw Invalid_input(file, at_line(header->number) + "expected the header 'PSB 1', found " + quote_text(header->text) +
                                   " (not a PSB .cla file)");
   if(header->fields.size() != 2)
     throw Invalid_input(file, at_line(header->number) + "expected the header 'PSB 1' alone on its line, found " +
-                                  quoted(header->text));
+                                  quote_text(header->text));
   if(header->fields[1] != "1")
-    throw Invalid_input(file, at_line(header->number) + "unsupported PSB format " + quoted(header->fields[1]) +
+    throw Invalid_input(file, at_line(header->number) + "unsupported PSB format " + quote_text(header->fields[1]) +
                                   " (only 'PSB 1' is read)");
 
   const internal::Text_line* counts = next_nonblank();
@@ -290,7 +290,7 @@ inline Classification read_cla(const std::string& file)
   if(counts->fields.size() != 2 || !internal::parse_count(counts->fields[0], n_classes) ||
      !internal::parse_count(counts->fields[1], n_models))
     throw Invalid_input(file, at_line(counts->number) +
-                                  "expected 'numClasses numModels' (two non-negative integers), found " + quoted(counts->text));
+                                  "expected 'numClasses numModels' (two non-negative integers), found " + quote_text(counts->text));
   if(n_classes == 0) throw Invalid_input(file, at_line(counts->number) + "the header announces 0 classes");
   if(n_models == 0) throw Invalid_input(file, at_line(counts->number) + "the header announces 0 models");
   const std::string header_counts = "the header (line " + std::to_string(counts->number) + ")";
@@ -312,48 +312,48 @@ inline Classification read_cla(const std::string& file)
     const Classification::Class* previous = result.classes.empty() ? nullptr : &result.classes.back();
     const std::string previous_says =
         previous == nullptr ? std::string()
-                            : "class " + quoted(previous->name) + " (line " + std::to_string(previous->line) + ") announces " +
+                            : "class " + quote_text(previous->name) + " (line " + std::to_string(previous->line) + ") announces " +
                                   internal::count_of(previous->models.size(), "model");
     if(result.classes.size() == n_classes)
     {
       if(l->fields.size() == 1)
-        throw Invalid_input(file, at_line(l->number) + "unexpected " + quoted(l->text) + " after the last class: " +
+        throw Invalid_input(file, at_line(l->number) + "unexpected " + quote_text(l->text) + " after the last class: " +
                                       previous_says + " but lists more");
       throw Invalid_input(file, at_line(l->number) + header_counts + " announces " + internal::count_of(n_classes, "class") +
-                                    ", but more follow (" + quoted(l->text) + ")");
+                                    ", but more follow (" + quote_text(l->text) + ")");
     }
     if(l->fields.size() == 1 && previous != nullptr)
-      throw Invalid_input(file, at_line(l->number) + "expected a class line 'name parent count', found " + quoted(l->text) +
+      throw Invalid_input(file, at_line(l->number) + "expected a class line 'name parent count', found " + quote_text(l->text) +
                                     ": " + previous_says + " but lists more");
     if(l->fields.size() != 3)
       throw Invalid_input(file, at_line(l->number) + "a class line has 3 fields 'name parent count', found " +
-                                    std::to_string(l->fields.size()) + ": " + quoted(l->text));
+                                    std::to_string(l->fields.size()) + ": " + quote_text(l->text));
     Classification::Class k;
     k.name = l->fields[0];
     k.parent = l->fields[1];
     k.line = l->number;
     std::size_t count = 0;
     if(!internal::parse_count(l->fields[2], count))
-      throw Invalid_input(file, at_line(l->number) + "the model count " + quoted(l->fields[2]) + " of class " +
-                                    quoted(k.name) + " is not a non-negative integer");
+      throw Invalid_input(file, at_line(l->number) + "the model count " + quote_text(l->fields[2]) + " of class " +
+                                    quote_text(k.name) + " is not a non-negative integer");
     if(count == 0)
-      throw Invalid_input(file, at_line(l->number) + "class " + quoted(k.name) +
+      throw Invalid_input(file, at_line(l->number) + "class " + quote_text(k.name) +
                                     " is empty (0 models); every class needs at least one model");
     if(k.name == "0") throw Invalid_input(file, at_line(l->number) + "'0' is reserved for 'no parent' and cannot name a class");
     for(const Classification::Class& other : result.classes)
       if(other.name == k.name)
-        throw Invalid_input(file, at_line(l->number) + "class " + quoted(k.name) + " is already defined at line " +
+        throw Invalid_input(file, at_line(l->number) + "class " + quote_text(k.name) + " is already defined at line " +
                                       std::to_string(other.line));
     if(k.parent != "0")
     {
       bool defined = false;
       for(const Classification::Class& other : result.classes) defined = defined || other.name == k.parent;
       if(!defined)
-        throw Invalid_input(file, at_line(l->number) + "the parent " + quoted(k.parent) + " of class " + quoted(k.name) +
+        throw Invalid_input(file, at_line(l->number) + "the parent " + quote_text(k.parent) + " of class " + quote_text(k.name) +
                                       " is not a class defined above (0 means no parent)");
     }
     const std::string announces =
-        "class " + quoted(k.name) + " (line " + std::to_string(k.line) + ") announces " + internal::count_of(count, "model");
+        "class " + quote_text(k.name) + " (line " + std::to_string(k.line) + ") announces " + internal::count_of(count, "model");
     for(std::size_t i = 0; i < count; ++i)
     {
       const internal::Text_line* m = next_nonblank();
@@ -361,21 +361,21 @@ inline Classification read_cla(const std::string& file)
         throw Invalid_input(file, at_end + announces + " but lists only " + std::to_string(i));
       if(m->fields.size() == 3)
         throw Invalid_input(file, at_line(m->number) + announces + " but lists only " + std::to_string(i) +
-                                      ": found the class line " + quoted(m->text) + " where model " + std::to_string(i + 1) +
+                                      ": found the class line " + quote_text(m->text) + " where model " + std::to_string(i + 1) +
                                       " was expected");
       if(m->fields.size() != 1)
         throw Invalid_input(file, at_line(m->number) + "expected one model id per line (model " + std::to_string(i + 1) +
-                                      " of " + std::to_string(count) + " of class " + quoted(k.name) + "), found " +
-                                      std::to_string(m->fields.size()) + " fields: " + quoted(m->text));
+                                      " of " + std::to_string(count) + " of class " + quote_text(k.name) + "), found " +
+                                      std::to_string(m->fields.size()) + " fields: " + quote_text(m->text));
       const std::string& id = m->fields[0];
       ++total;
       if(total > n_models)
-        throw Invalid_input(file, at_line(m->number) + "model " + quoted(id) + " is model number " + std::to_string(total) +
+        throw Invalid_input(file, at_line(m->number) + "model " + quote_text(id) + " is model number " + std::to_string(total) +
                                       ", but " + header_counts + " announces " + internal::count_of(n_models, "model"));
       auto pos = std::lower_bound(seen.begin(), seen.end(), id, [](const Seen& s, const std::string& v) { return s.id < v; });
       if(pos != seen.end() && pos->id == id)
-        throw Invalid_input(file, at_line(m->number) + "model id " + quoted(id) + " is already listed at line " +
-                                      std::to_string(pos->line) + " (class " + quoted(result.classes.size() > pos->cls
+        throw Invalid_input(file, at_line(m->number) + "model id " + quote_text(id) + " is already listed at line " +
+                                      std::to_string(pos->line) + " (class " + quote_text(result.classes.size() > pos->cls
                                                                                           ? result.classes[pos->cls].name
                                                                                           : k.name) +
                                       ")");
@@ -400,7 +400,7 @@ inline Classification read_cla(const std::string& file)
 inline Classification read_classes_csv(const std::string& file)
 {
   using internal::at_line;
-  using internal::quoted;
+  using internal::quote_text;
   const std::vector<internal::Text_line> lines = internal::read_text_lines(file, "classification file");
   std::size_t li = 0;
   while(li < lines.size() && lines[li].fields.empty()) ++li;
@@ -408,7 +408,7 @@ inline Classification read_classes_csv(const std::string& file)
   const internal::Text_line& header = lines[li++];
   std::vector<std::string> fields;
   if(!internal::split_csv_line(header.text, fields))
-    throw Invalid_input(file, at_line(header.number) + "malformed quotes in the header " + quoted(header.text));
+    throw Invalid_input(file, at_line(header.number) + "malformed quotes in the header " + quote_text(header.text));
   std::size_t model_col = fields.size(), class_col = fields.size();
   for(std::size_t i = 0; i < fields.size(); ++i)
   {
@@ -418,7 +418,7 @@ inline Classification read_classes_csv(const std::string& file)
   }
   if(model_col == fields.size() || class_col == fields.size())
     throw Invalid_input(file, at_line(header.number) + "the header must name the columns 'model' and 'class', found " +
-                                  quoted(header.text));
+                                  quote_text(header.text));
   const std::size_t n_fields = fields.size();
 
   Classification result;
@@ -429,17 +429,17 @@ inline Classification read_classes_csv(const std::string& file)
     const internal::Text_line& l = lines[li];
     if(l.fields.empty()) continue;
     if(!internal::split_csv_line(l.text, fields))
-      throw Invalid_input(file, at_line(l.number) + "malformed quotes in " + quoted(l.text));
+      throw Invalid_input(file, at_line(l.number) + "malformed quotes in " + quote_text(l.text));
     if(fields.size() != n_fields)
       throw Invalid_input(file, at_line(l.number) + std::to_string(fields.size()) + " fields, but the header (line " +
-                                    std::to_string(header.number) + ") has " + std::to_string(n_fields) + ": " + quoted(l.text));
+                                    std::to_string(header.number) + ") has " + std::to_string(n_fields) + ": " + quote_text(l.text));
     const std::string& id = fields[model_col];
     const std::string& name = fields[class_col];
     if(id.empty()) throw Invalid_input(file, at_line(l.number) + "the model field is empty");
-    if(name.empty()) throw Invalid_input(file, at_line(l.number) + "the class of model " + quoted(id) + " is empty");
+    if(name.empty()) throw Invalid_input(file, at_line(l.number) + "the class of model " + quote_text(id) + " is empty");
     auto pos = std::lower_bound(seen.begin(), seen.end(), std::make_pair(id, std::size_t(0)));
     if(pos != seen.end() && pos->first == id)
-      throw Invalid_input(file, at_line(l.number) + "model " + quoted(id) + " is already listed at line " +
+      throw Invalid_input(file, at_line(l.number) + "model " + quote_text(id) + " is already listed at line " +
                                     std::to_string(pos->second));
     seen.insert(pos, std::make_pair(id, l.number));
     Classification::Class* k = nullptr;
@@ -502,7 +502,7 @@ inline void write_classes_csv(const std::string& file, const Classification& c, 
 {
   internal::check_writable_classification(file, c, ",\"");
   if(internal::has_whitespace(model_prefix) || model_prefix.find_first_of(",\"") != std::string::npos)
-    throw Invalid_input(file, "the model prefix " + internal::quoted(model_prefix) + " contains white space, a comma or a quote");
+    throw Invalid_input(file, "the model prefix " + internal::quote_text(model_prefix) + " contains white space, a comma or a quote");
   std::ostringstream out;
   out << "model,class\n";
   for(const Classification::Class& k : c.classes)

@@ -61,6 +61,7 @@ CGAL_BOF_add_named_parameter(closure_tolerance_t, closure_tolerance, closure_tol
 CGAL_BOF_add_named_parameter(closure_max_iterations_t, closure_max_iterations, closure_max_iterations)
 CGAL_BOF_add_named_parameter(alignment_refinements_t, alignment_refinements, alignment_refinements)
 CGAL_BOF_add_named_parameter(warp_refinement_iterations_t, warp_refinement_iterations, warp_refinement_iterations)
+CGAL_BOF_add_named_parameter(warp_interpolation_t, warp_interpolation, warp_interpolation)
 CGAL_BOF_add_named_parameter(curve_distance_symmetrization_t, curve_distance_symmetrization, curve_distance_symmetrization)
 CGAL_BOF_add_named_parameter(karcher_step_size_t, karcher_step_size, karcher_step_size)
 CGAL_BOF_add_named_parameter(karcher_gradient_tolerance_t, karcher_gradient_tolerance, karcher_gradient_tolerance)
@@ -88,3 +89,13 @@ CGAL_BOF_add_named_parameter(progress_callback_t, progress_callback, progress_ca
 // ---- datasets: the synthetic default (Datasets/make_synthetic_dataset.h)
 CGAL_BOF_add_named_parameter(pose_index_t, pose_index, pose_index)
 CGAL_BOF_add_named_parameter(target_number_of_vertices_t, target_number_of_vertices, target_number_of_vertices)
+
+// ---- baselines: ShapeDNA, HKS bag of features, ICC
+CGAL_BOF_add_named_parameter(number_of_eigenvalues_t, number_of_eigenvalues, number_of_eigenvalues)
+CGAL_BOF_add_named_parameter(eigenvalue_normalization_t, eigenvalue_normalization, eigenvalue_normalization)
+CGAL_BOF_add_named_parameter(eigenvalue_reweighting_t, eigenvalue_reweighting, eigenvalue_reweighting)
+CGAL_BOF_add_named_parameter(number_of_hks_times_t, number_of_hks_times, number_of_hks_times)
+CGAL_BOF_add_named_parameter(number_of_words_t, number_of_words, number_of_words)
+CGAL_BOF_add_named_parameter(samples_per_model_t, samples_per_model, samples_per_model)
+CGAL_BOF_add_named_parameter(empty_level_penalty_t, empty_level_penalty, empty_level_penalty)
+CGAL_BOF_add_named_parameter(curve_matching_t, curve_matching, curve_matching)

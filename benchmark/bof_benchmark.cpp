@@ -1,0 +1,353 @@
+// bof_benchmark: the SHREC-style retrieval benchmark of CGAL_bof (DESIGN.md §5).
+//
+//   bof_benchmark [--dataset DIR] [--cla FILE] [--methods bof,bof-paper,icc,shapedna,hks-bof]
+//                 [--threads N] [--seed S] [--out DIR] [--quiet]
+//
+// Per model (one model per thread): stage 0 (read + prepare), stage 1 (eigenbasis, computed once
+// and shared by every method), stages 2-4 (closed curves, when a curve method is asked for).
+// Per method: descriptors, vocabulary (if any), distance matrix, then the scores under the PSB
+// convention and the paper's convention. Outputs in --out: results.json, table.md,
+// <method>.matrix (PSB binary, rows in .cla order), pr_curves.csv, pr_curves.svg.
+#include "bof_benchmark_methods.h"
+
+#include <CGAL_bof/Datasets/make_synthetic_dataset.h>
+#include <CGAL_bof/IO/write_pr_curves_svg.h>
+#include <CGAL_bof/Retrieval/evaluate_retrieval.h>
+#include <CGAL_bof/Retrieval/psb_matrix.h>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+using namespace bof_benchmark;
+
+namespace {
+
+const char* usage =
+    "usage: bof_benchmark [--dataset DIR] [--cla FILE] [--methods LIST] [--threads N] [--seed S]\n"
+    "                     [--out DIR] [--quiet]\n"
+    "  --dataset DIR   a dataset folder: meshes/ + a .cla or classes.csv (default: generate the\n"
+    "                  synthetic default dataset into OUT/synthetic and run on it)\n"
+    "  --cla FILE      the classification file to use (default: see DESIGN.md / read_dataset.h)\n"
+    "  --methods LIST  comma-separated, among: " BOF_BENCHMARK_METHOD_LIST " (default: bof)\n"
+    "  --threads N     worker threads (default: all cores); results do not depend on it\n"
+    "  --seed S        seed of every random choice (default: 0)\n"
+    "  --out DIR       output folder (default: bof_results)\n"
+    "  --quiet         no progress on stderr\n";
+
+[[noreturn]] void fail_usage(const std::string& message)
+{
+  std::cerr << "bof_benchmark: " << message << "\n" << usage;
+  std::exit(2);
+}
+
+Options parse(int argc, char** argv)
+{
+  Options o;
+  for(int i = 1; i < argc; ++i)
+  {
+    const std::string a = argv[i];
+    auto value = [&](const char* name) -> std::string {
+      if(i + 1 >= argc) fail_usage(std::string(name) + " needs a value");
+      return argv[++i];
+    };
+    auto number = [&](const char* name) -> long long {
+      const std::string v = value(name);
+      try
+      {
+        std::size_t pos = 0;
+        const long long x = std::stoll(v, &pos);
+        if(pos != v.size() || x < 0) throw std::invalid_argument(v);
+        return x;
+      }
+      catch(const std::exception&)
+      {
+        fail_usage(std::string(name) + " expects a non-negative integer, got '" + v + "'");
+      }
+    };
+    if(a == "--dataset") o.dataset = value("--dataset");
+    else if(a == "--cla") o.cla = value("--cla");
+    else if(a == "--methods") o.methods = split_list(value("--methods"));
+    else if(a == "--threads") o.threads = static_cast<std::size_t>(number("--threads"));
+    else if(a == "--seed") o.seed = static_cast<std::uint64_t>(number("--seed"));
+    else if(a == "--out") o.out = value("--out");
+    else if(a == "--quiet") o.quiet = true;
+    else if(a == "--help" || a == "-h") { std::cout << usage; std::exit(0); }
+    else fail_usage("unknown argument '" + a + "'");
+  }
+  if(o.methods.empty()) fail_usage("--methods is empty");
+  for(const std::string& m : o.methods)
+    if(!is_known_method(m)) fail_usage("unknown method '" + m + "' (known: " BOF_BENCHMARK_METHOD_LIST ")");
+  if(o.threads == 0) o.threads = CGAL_bof::internal::resolve_threads(0);
+  return o;
+}
+
+std::string fixed(double x, int digits = 3)
+{
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(digits) << x;
+  return s.str();
+}
+
+std::string json_number(double x)
+{
+  if(!std::isfinite(x)) return "null";
+  std::ostringstream s;
+  s << std::setprecision(10) << x;
+  return s.str();
+}
+
+std::string json_string(const std::string& s)
+{
+  std::string out = "\"";
+  for(char c : s)
+  {
+    if(c == '"' || c == '\\') { out += '\\'; out += c; }
+    else if(c == '\n') out += "\\n";
+    else if(static_cast<unsigned char>(c) < 0x20) out += ' ';
+    else out += c;
+  }
+  return out + "\"";
+}
+
+std::string psb_json(const CGAL_bof::Retrieval_measures& m)
+{
+  return "{\"nn\": " + json_number(m.nn) + ", \"ft\": " + json_number(m.ft) + ", \"st\": " + json_number(m.st) +
+         ", \"e\": " + json_number(m.e) + ", \"dcg\": " + json_number(m.dcg) + "}";
+}
+
+std::string paper_json(const CGAL_bof::Retrieval_measures& m)
+{
+  return "{\"nn\": " + json_number(m.nn) + ", \"ft\": " + json_number(m.ft) + ", \"st\": " + json_number(m.st) +
+         ", \"e\": " + json_number(m.e) + "}";
+}
+
+double peak_rss_mb()
+{
+  std::ifstream in("/proc/self/status");
+  std::string line;
+  while(std::getline(in, line))
+    if(line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
+  return 0;
+}
+
+struct Evaluated_method
+{
+  std::string name;
+  Method_output output;
+  CGAL_bof::Retrieval_scores psb, paper;
+};
+
+// The paper-style table (Table 1): all classes, then per class; NN FT ST E (+ DCG for PSB).
+std::string results_table(const std::vector<Evaluated_method>& methods, const std::vector<std::string>& class_names,
+                          bool paper, bool markdown)
+{
+  std::ostringstream s;
+  const char* sep = markdown ? " | " : "  ";
+  auto row = [&](const std::string& label, const CGAL_bof::Retrieval_measures& m) {
+    if(markdown) s << "| ";
+    s << std::left << std::setw(markdown ? 0 : 34) << label << sep << fixed(m.nn) << sep << fixed(m.ft) << sep << fixed(m.st)
+      << sep << fixed(m.e);
+    if(!paper) s << sep << fixed(m.dcg);
+    s << (markdown ? " |\n" : "\n");
+  };
+  if(markdown)
+    s << (paper ? "| class (method) | NN | FT | ST | E |\n|---|---|---|---|---|\n"
+                : "| class (method) | NN | FT | ST | E | DCG |\n|---|---|---|---|---|---|\n");
+  else
+    s << std::left << std::setw(34) << "class (method)" << "  NN     FT     ST     E" << (paper ? "" : "      DCG") << "\n";
+  for(const auto& m : methods) row("All classes (" + m.name + ")", paper ? m.paper.micro() : m.psb.micro());
+  for(std::size_t c = 0; c < class_names.size(); ++c)
+    for(const auto& m : methods)
+    {
+      const auto& sc = paper ? m.paper : m.psb;
+      for(const auto& pc : sc.per_class)
+        if(pc.name == class_names[c]) row(pc.name + " (" + m.name + ")", pc.scores);
+    }
+  return s.str();
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  const auto t_start = std::chrono::steady_clock::now();
+  Options opt = parse(argc, argv);
+  std::error_code ec;
+  fs::create_directories(opt.out, ec);
+  if(ec || !fs::is_directory(opt.out))
+  {
+    std::cerr << "bof_benchmark: cannot create the output folder '" << opt.out << "'\n";
+    return 1;
+  }
+
+  // ---------------------------------------------------------------- the dataset
+  CGAL_bof::Dataset dataset;
+  try
+  {
+    if(opt.dataset.empty())
+    {
+      const std::string dir = (fs::path(opt.out) / "synthetic").string();
+      CGAL_bof::Synthetic_dataset_options so;
+      so.seed = opt.seed + 1;
+      so.number_of_threads = static_cast<unsigned>(opt.threads);
+      Progress progress("synthetic dataset", 0, opt.quiet);
+      so.progress = [&progress](std::size_t done, std::size_t total, const std::string&) { progress.set(done, total); };
+      const auto syn = CGAL_bof::make_synthetic_dataset(dir, so);
+      progress.finish();
+      opt.dataset = dir;
+      if(opt.cla.empty()) opt.cla = syn.cla_file;
+    }
+    dataset = CGAL_bof::read_dataset(opt.dataset, opt.cla);
+  }
+  catch(const std::exception& e)
+  {
+    std::cerr << "bof_benchmark: " << e.what() << "\n";
+    return 1;
+  }
+  if(!opt.quiet)
+    std::cerr << "dataset " << dataset.name << ": " << dataset.number_of_models() << " models, "
+              << dataset.number_of_classes() << " classes (" << dataset.classification_file << "); methods:";
+  for(const auto& m : opt.methods) if(!opt.quiet) std::cerr << ' ' << m;
+  if(!opt.quiet) std::cerr << "; " << opt.threads << " threads\n";
+
+  // ---------------------------------------------------------------- per-model stages
+  Collection collection;
+  Stage_seconds stage_seconds;
+  try
+  {
+    collection = describe_models(dataset, opt, stage_seconds);
+  }
+  catch(const std::exception& e)
+  {
+    std::cerr << "bof_benchmark: " << e.what() << "\n";
+    return 1;
+  }
+  std::vector<std::size_t> ok = collection.good_models();
+  for(const Model_data& m : collection.models)
+    if(!m.ok) std::cerr << "skipped " << m.name << " (" << m.mesh_file << "): " << m.error << "\n";
+  if(ok.size() < 2)
+  {
+    std::cerr << "bof_benchmark: fewer than two usable models; nothing to evaluate\n";
+    return 1;
+  }
+  std::vector<std::string> labels;
+  for(std::size_t i : ok) labels.push_back(dataset.class_names[collection.models[i].class_index]);
+
+  // ---------------------------------------------------------------- methods
+  std::vector<Evaluated_method> evaluated;
+  for(const std::string& name : opt.methods)
+  {
+    Evaluated_method em;
+    em.name = name;
+    try
+    {
+      em.output = run_method(name, collection, ok, opt);
+      em.psb = CGAL_bof::evaluate_retrieval(em.output.distances, labels);
+      em.paper = CGAL_bof::evaluate_retrieval(em.output.distances, labels, CGAL_bof::parameters::include_query(true));
+      CGAL_bof::write_psb_matrix((fs::path(opt.out) / (name + ".matrix")).string(), em.output.distances);
+    }
+    catch(const std::exception& e)
+    {
+      std::cerr << "bof_benchmark: method " << name << " failed: " << e.what() << "\n";
+      return 1;
+    }
+    evaluated.push_back(std::move(em));
+  }
+  if(ok.size() != collection.models.size())
+  {
+    // The matrices cover the evaluated models only: write their classification for psbTable.
+    CGAL_bof::Classification cls;
+    for(std::size_t c = 0; c < dataset.number_of_classes(); ++c)
+    {
+      std::vector<std::string> ids;
+      for(std::size_t i : ok)
+        if(collection.models[i].class_index == c) ids.push_back(dataset.models[i].id);
+      if(!ids.empty()) cls.add_class(dataset.class_names[c], ids);
+    }
+    CGAL_bof::write_cla((fs::path(opt.out) / "evaluated.cla").string(), cls);
+  }
+
+  // ---------------------------------------------------------------- outputs
+  const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  std::vector<std::string> present_classes;
+  for(std::size_t c = 0; c < dataset.number_of_classes(); ++c)
+    for(std::size_t i : ok)
+      if(collection.models[i].class_index == c) { present_classes.push_back(dataset.class_names[c]); break; }
+  {
+    std::ostringstream js;
+    js << "{\n  \"dataset\": " << json_string(dataset.name) << ", \"models\": " << ok.size()
+       << ", \"classes\": " << present_classes.size() << ", \"threads\": " << opt.threads << ", \"seed\": " << opt.seed
+       << ",\n  \"classification\": " << json_string(dataset.classification_file)
+       << ",\n  \"skipped\": [";
+    bool first = true;
+    for(const Model_data& m : collection.models)
+      if(!m.ok)
+      {
+        js << (first ? "" : ", ") << "{\"model\": " << json_string(m.name) << ", \"file\": " << json_string(m.mesh_file)
+           << ", \"reason\": " << json_string(m.error) << "}";
+        first = false;
+      }
+    js << "],\n  \"methods\": {\n";
+    for(std::size_t k = 0; k < evaluated.size(); ++k)
+    {
+      const auto& em = evaluated[k];
+      js << "    " << json_string(em.name) << ": {\n      \"psb\": " << psb_json(em.psb.micro())
+         << ",\n      \"paper\": " << paper_json(em.paper.micro()) << ",\n      \"per_class\": {";
+      for(std::size_t c = 0; c < em.psb.per_class.size(); ++c)
+      {
+        const auto& pc = em.psb.per_class[c];
+        const CGAL_bof::Class_retrieval_scores* pp = nullptr;
+        for(const auto& q : em.paper.per_class)
+          if(q.name == pc.name) pp = &q;
+        js << (c ? ", " : "") << "\n        " << json_string(pc.name) << ": {\"psb\": " << psb_json(pc.scores)
+           << ", \"paper\": " << paper_json(pp ? pp->scores : CGAL_bof::Retrieval_measures()) << "}";
+      }
+      js << "},\n      \"seconds\": {\"descriptors\": " << json_number(em.output.seconds.descriptors)
+         << ", \"vocabulary\": " << json_number(em.output.seconds.vocabulary)
+         << ", \"matching\": " << json_number(em.output.seconds.matching) << "}";
+      if(!em.output.notes.empty()) js << ",\n      \"configuration\": " << json_string(em.output.notes);
+      js << "\n    }" << (k + 1 < evaluated.size() ? "," : "") << "\n";
+    }
+    js << "  },\n  \"seconds\": {\"preparation\": " << json_number(stage_seconds.preparation)
+       << ", \"eigenbasis\": " << json_number(stage_seconds.eigenbasis) << ", \"curves\": " << json_number(stage_seconds.curves)
+       << ", \"total\": " << json_number(total) << "},\n";
+    js << "  \"curves_per_model\": " << collection.curve_statistics_json() << ",\n";
+    js << "  \"peak_rss_mb\": " << json_number(std::round(peak_rss_mb())) << "\n}\n";
+    std::ofstream f(fs::path(opt.out) / "results.json");
+    f << js.str();
+  }
+  {
+    std::vector<std::pair<std::string, CGAL_bof::Precision_recall_curve>> curves;
+    for(const auto& em : evaluated) curves.emplace_back(em.name, em.psb.pr_curve);
+    CGAL_bof::write_pr_curves_csv((fs::path(opt.out) / "pr_curves.csv").string(), curves);
+    CGAL_bof::write_pr_curves_svg((fs::path(opt.out) / "pr_curves.svg").string(), curves,
+                                  "Precision-recall, " + dataset.name + " (" + std::to_string(ok.size()) + " models)");
+  }
+  const std::string paper_table = results_table(evaluated, present_classes, true, false);
+  const std::string psb_table = results_table(evaluated, present_classes, false, false);
+  {
+    std::ofstream md(fs::path(opt.out) / "table.md");
+    md << "# " << dataset.name << ": " << ok.size() << " models, " << present_classes.size() << " classes\n\n";
+    md << "## Paper convention (query counted at rank 1 for FT/ST/E, E over the first 10)\n\n"
+       << results_table(evaluated, present_classes, true, true);
+    md << "\n## PSB convention (psbTable: query excluded, E over the first 32, DCG)\n\n"
+       << results_table(evaluated, present_classes, false, true);
+    md << "\nTimes (s): preparation " << fixed(stage_seconds.preparation, 2) << ", eigenbasis "
+       << fixed(stage_seconds.eigenbasis, 2) << ", curves " << fixed(stage_seconds.curves, 2) << ", total "
+       << fixed(total, 2) << " (" << opt.threads << " threads); peak memory " << fixed(peak_rss_mb(), 0) << " MB\n";
+  }
+  std::cout << dataset.name << ": " << ok.size() << " models, " << present_classes.size() << " classes"
+            << (ok.size() != collection.models.size() ? " (" + std::to_string(collection.models.size() - ok.size()) + " skipped)" : "")
+            << "\n\nPaper convention (as in the paper's Table 1)\n" << paper_table << "\nPSB convention (psbTable)\n"
+            << psb_table << "\nTotal " << fixed(total, 1) << " s, peak memory " << fixed(peak_rss_mb(), 0)
+            << " MB; results in " << opt.out << "/\n";
+  return 0;
+}

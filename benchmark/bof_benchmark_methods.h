@@ -1,0 +1,318 @@
+// The per-model stages and the retrieval methods of bof_benchmark (one translation unit: this
+// header is included by bof_benchmark.cpp only).
+#ifndef CGAL_BOF_BENCHMARK_METHODS_H
+#define CGAL_BOF_BENCHMARK_METHODS_H
+
+#include <CGAL_bof/Baselines/hks_bag_of_features.h>
+#include <CGAL_bof/Baselines/shapedna.h>
+#include <CGAL_bof/Bag_of_features/histogram_distances.h>
+#include <CGAL_bof/Datasets/read_dataset.h>
+#include <CGAL_bof/Level_curves/extract_shape_curves.h>
+#include <CGAL_bof/Retrieval/distance_matrix.h>
+#include <CGAL_bof/internal/kmeans.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdint>
+#include <iostream>
+#include <mutex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#define BOF_BENCHMARK_METHOD_LIST "bof, bof-paper, icc, shapedna, hks-bof"
+
+namespace bof_benchmark {
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel Kernel;
+typedef CGAL::Surface_mesh<Kernel::Point_3> Mesh;
+
+struct Options
+{
+  std::string dataset, cla, out = "bof_results";
+  std::vector<std::string> methods = {"bof"};
+  std::size_t threads = 0;
+  std::uint64_t seed = 0;
+  bool quiet = false;
+  std::size_t eigenpairs = 100;
+};
+
+inline std::vector<std::string> split_list(const std::string& s)
+{
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  std::string item;
+  while(std::getline(ss, item, ','))
+  {
+    item.erase(0, item.find_first_not_of(" \t"));
+    item.erase(item.find_last_not_of(" \t") + 1);
+    if(!item.empty() && std::find(out.begin(), out.end(), item) == out.end()) out.push_back(item);
+  }
+  return out;
+}
+
+inline bool is_known_method(const std::string& m)
+{
+  return m == "bof" || m == "bof-paper" || m == "icc" || m == "shapedna" || m == "hks-bof";
+}
+
+inline bool method_needs_curves(const std::string& m) { return m == "bof" || m == "bof-paper" || m == "icc"; }
+
+// Progress on stderr: a counter per stage, rewritten in place on a terminal, a few lines otherwise.
+class Progress
+{
+public:
+  Progress(std::string stage, std::size_t total, bool quiet)
+    : m_stage(std::move(stage)), m_total(total), m_quiet(quiet), m_tty(isatty(2) != 0),
+      m_t0(std::chrono::steady_clock::now())
+  {}
+  void set(std::size_t done, std::size_t total)
+  {
+    std::lock_guard<std::mutex> lock(m_mutex);
+    m_total = total;
+    m_done = done;
+    print(false);
+  }
+  void tick()
+  {
+    std::lock_guard<std::mutex> lock(m_mutex);
+    ++m_done;
+    print(false);
+  }
+  void finish()
+  {
+    std::lock_guard<std::mutex> lock(m_mutex);
+    print(true);
+  }
+
+private:
+  void print(bool final_line)
+  {
+    if(m_quiet || m_total == 0) return;
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - m_t0).count();
+    const std::size_t decile = 10 * m_done / m_total;
+    if(!m_tty && !final_line && decile == m_last_decile) return;
+    m_last_decile = decile;
+    if(final_line && m_printed_final) return;
+    std::ostringstream line;
+    line << "[" << m_stage << "] " << m_done << "/" << m_total << "  " << std::fixed << std::setprecision(1) << s << " s";
+    if(m_tty) std::cerr << "\r" << line.str() << (final_line ? "\n" : "") << std::flush;
+    else if(final_line || m_done < m_total) std::cerr << line.str() << "\n";
+    if(final_line) m_printed_final = true;
+  }
+  std::string m_stage;
+  std::size_t m_total, m_done = 0, m_last_decile = 0;
+  bool m_quiet, m_tty, m_printed_final = false;
+  std::chrono::steady_clock::time_point m_t0;
+  std::mutex m_mutex;
+};
+
+struct Model_data
+{
+  std::string name, mesh_file;
+  std::size_t class_index = 0;
+  bool ok = false;
+  std::string error;
+  CGAL_bof::Mesh_preparation_report preparation;
+  CGAL_bof::Laplace_beltrami_eigenbasis basis;
+  std::vector<CGAL_bof::Closed_curve_3> curves;
+  CGAL_bof::Level_curve_statistics curve_statistics;
+  std::size_t feature_points = 0;
+};
+
+struct Collection
+{
+  std::vector<Model_data> models;
+  bool with_curves = false;
+
+  std::vector<std::size_t> good_models() const
+  {
+    std::vector<std::size_t> ok;
+    for(std::size_t i = 0; i < models.size(); ++i)
+      if(models[i].ok) ok.push_back(i);
+    return ok;
+  }
+
+  std::string curve_statistics_json() const
+  {
+    std::vector<std::size_t> n, fp;
+    std::size_t open = 0, tiny = 0, empty = 0;
+    for(const Model_data& m : models)
+      if(m.ok && with_curves)
+      {
+        n.push_back(m.curves.size());
+        fp.push_back(m.feature_points);
+        open += m.curve_statistics.open_loops_dropped;
+        tiny += m.curve_statistics.tiny_loops_dropped;
+        empty += m.curve_statistics.empty_levels;
+      }
+    if(n.empty()) return "null";
+    std::sort(n.begin(), n.end());
+    std::sort(fp.begin(), fp.end());
+    std::ostringstream s;
+    s << "{\"min\": " << n.front() << ", \"median\": " << n[n.size() / 2] << ", \"max\": " << n.back()
+      << ", \"feature_points_min\": " << fp.front() << ", \"feature_points_median\": " << fp[fp.size() / 2]
+      << ", \"feature_points_max\": " << fp.back() << ", \"open_loops_dropped\": " << open
+      << ", \"tiny_loops_dropped\": " << tiny << ", \"empty_levels\": " << empty << "}";
+    return s.str();
+  }
+};
+
+struct Stage_seconds
+{
+  double preparation = 0, eigenbasis = 0, curves = 0;
+};
+
+inline double seconds_between(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b)
+{
+  return std::chrono::duration<double>(b - a).count();
+}
+
+// Stages 0-4 for every model, one model per thread; a model that fails is kept with its error.
+inline Collection describe_models(const CGAL_bof::Dataset& dataset, const Options& opt, Stage_seconds& seconds)
+{
+  namespace bp = CGAL_bof::parameters;
+  Collection col;
+  col.models.resize(dataset.number_of_models());
+  for(const std::string& m : opt.methods) col.with_curves = col.with_curves || method_needs_curves(m);
+  std::vector<Mesh> meshes(dataset.number_of_models());
+  std::vector<double> prep_seconds(meshes.size(), 0), eigen_seconds(meshes.size(), 0);
+  {
+    Progress progress("eigenbasis", meshes.size(), opt.quiet);
+    const auto t0 = std::chrono::steady_clock::now();
+    CGAL_bof::internal::parallel_for(meshes.size(), opt.threads, [&](std::size_t i) {
+      Model_data& m = col.models[i];
+      m.name = dataset.models[i].name;
+      m.mesh_file = dataset.models[i].mesh_file;
+      m.class_index = dataset.models[i].class_index;
+      try
+      {
+        const auto a = std::chrono::steady_clock::now();
+        m.preparation = CGAL_bof::read_triangle_mesh(m.mesh_file, meshes[i]);
+        const auto b = std::chrono::steady_clock::now();
+        m.basis = CGAL_bof::compute_laplace_beltrami_eigenbasis(meshes[i], bp::number_of_eigenpairs(opt.eigenpairs));
+        const auto c = std::chrono::steady_clock::now();
+        prep_seconds[i] = seconds_between(a, b);
+        eigen_seconds[i] = seconds_between(b, c);
+        m.ok = true;
+      }
+      catch(const CGAL_bof::Invalid_input& e)
+      {
+        m.error = e.reason();
+      }
+      catch(const std::exception& e)
+      {
+        m.error = e.what();
+      }
+      progress.tick();
+    });
+    progress.finish();
+    const double wall = seconds_between(t0, std::chrono::steady_clock::now());
+    // Split the wall time of the pass between the two stages in proportion of their thread time.
+    double p = 0, e = 0;
+    for(std::size_t i = 0; i < meshes.size(); ++i) { p += prep_seconds[i]; e += eigen_seconds[i]; }
+    seconds.preparation = p + e > 0 ? wall * p / (p + e) : 0;
+    seconds.eigenbasis = wall - seconds.preparation;
+  }
+  if(col.with_curves)
+  {
+    Progress progress("curves", meshes.size(), opt.quiet);
+    const auto t0 = std::chrono::steady_clock::now();
+    CGAL_bof::internal::parallel_for(meshes.size(), opt.threads, [&](std::size_t i) {
+      Model_data& m = col.models[i];
+      if(!m.ok) { progress.tick(); return; }
+      try
+      {
+        std::vector<Mesh::Vertex_index> fp;
+        CGAL_bof::extract_shape_curves(meshes[i], m.basis, std::back_inserter(m.curves),
+                                       bp::feature_points_output(std::back_inserter(fp)).curve_statistics(&m.curve_statistics));
+        m.feature_points = fp.size();
+        if(m.curves.empty())
+        {
+          m.ok = false;
+          m.error = "no closed curve could be extracted (" + std::to_string(m.curve_statistics.open_loops_dropped) +
+                    " open and " + std::to_string(m.curve_statistics.tiny_loops_dropped) + " tiny loops dropped)";
+        }
+      }
+      catch(const CGAL_bof::Invalid_input& e)
+      {
+        m.ok = false;
+        m.error = e.reason();
+      }
+      catch(const std::exception& e)
+      {
+        m.ok = false;
+        m.error = e.what();
+      }
+      progress.tick();
+    });
+    progress.finish();
+    seconds.curves = seconds_between(t0, std::chrono::steady_clock::now());
+  }
+  return col;
+}
+
+struct Method_seconds
+{
+  double descriptors = 0, vocabulary = 0, matching = 0;
+};
+
+struct Method_output
+{
+  Eigen::MatrixXd distances;
+  Method_seconds seconds;
+  std::string notes;
+};
+
+inline Method_output run_shapedna(const Collection& col, const std::vector<std::size_t>& ok, const Options& opt)
+{
+  Method_output out;
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<Eigen::VectorXd> d;
+  for(std::size_t i : ok) d.push_back(CGAL_bof::compute_shapedna(col.models[i].basis));
+  const auto t1 = std::chrono::steady_clock::now();
+  out.distances = CGAL_bof::compute_distance_matrix(
+      d, CGAL_bof::parameters::histogram_distance(CGAL_bof::Shapedna_distance()).number_of_threads(opt.threads));
+  out.seconds.descriptors = seconds_between(t0, t1);
+  out.seconds.matching = seconds_between(t1, std::chrono::steady_clock::now());
+  out.notes = "first 50 non-zero eigenvalues of the unit-area mesh, divided by their index; Euclidean distance";
+  return out;
+}
+
+inline Method_output run_hks_bof(const Collection& col, const std::vector<std::size_t>& ok, const Options& opt)
+{
+  namespace bp = CGAL_bof::parameters;
+  Method_output out;
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<const CGAL_bof::Laplace_beltrami_eigenbasis*> bases;
+  for(std::size_t i : ok) bases.push_back(&col.models[i].basis);
+  const CGAL_bof::Hks_vocabulary voc = CGAL_bof::build_hks_vocabulary(
+      bases, bp::random_seed(static_cast<unsigned>(opt.seed)).number_of_threads(opt.threads));
+  const auto t1 = std::chrono::steady_clock::now();
+  std::vector<Eigen::VectorXd> h(bases.size());
+  CGAL_bof::internal::parallel_for(bases.size(), opt.threads, [&](std::size_t i) { h[i] = voc.histogram(*bases[i]); });
+  const auto t2 = std::chrono::steady_clock::now();
+  out.distances = CGAL_bof::compute_distance_matrix(h, bp::histogram_distance(CGAL_bof::L1_histogram_distance()).number_of_threads(opt.threads));
+  out.seconds.vocabulary = seconds_between(t0, t1);
+  out.seconds.descriptors = seconds_between(t1, t2);
+  out.seconds.matching = seconds_between(t2, std::chrono::steady_clock::now());
+  out.notes = "HKS at 16 log-spaced times, 64 words, soft assignment, L1";
+  return out;
+}
+
+inline Method_output run_method(const std::string& name, const Collection& col, const std::vector<std::size_t>& ok,
+                                const Options& opt)
+{
+  if(name == "shapedna") return run_shapedna(col, ok, opt);
+  if(name == "hks-bof") return run_hks_bof(col, ok, opt);
+  throw std::runtime_error("method '" + name + "' is not available in this build yet");
+}
+
+} // namespace bof_benchmark
+
+#endif // CGAL_BOF_BENCHMARK_METHODS_H

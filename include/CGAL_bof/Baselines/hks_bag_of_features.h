@@ -1,0 +1,190 @@
+// Copyright (c) 2026 CGAL_bof contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+#ifndef CGAL_BOF_BASELINES_HKS_BAG_OF_FEATURES_H
+#define CGAL_BOF_BASELINES_HKS_BAG_OF_FEATURES_H
+
+/// \file hks_bag_of_features.h
+/// A ShapeGoogle-style bag of heat kernel signatures (Bronstein, Bronstein, Guibas, Ovsjanikov,
+/// TOG 2011; HKS of Sun, Ovsjanikov, Guibas 2009), the strongest simple baseline of the field.
+///
+/// - Signature of a vertex x: `s_j(x) = log( K(t_j, x, x) / Σ_i e^{−λ_i t_j} )` at `m` times
+///   (`number_of_hks_times`, default 16) spaced logarithmically over `[4 ln 10 / λ_max, 4 ln 10 / λ_2]`,
+///   where λ_2 and λ_max (the largest computed eigenvalue) are the **medians over the database**,
+///   so that all models share one time grid (unit-area eigenbases: times in units of area).
+///   Dividing by the heat trace removes the remaining scale dependence (Sun et al.).
+/// - Vocabulary: k-means (`number_of_words`, default 64; k-means++ seeding, `number_of_restarts`
+///   restarts, lowest within-cluster dispersion kept) on up to `samples_per_model` (2000)
+///   vertices drawn at random (seeded, `random_seed`) from every database model.
+/// - Histogram of a model: `h_k = Σ_x A(x) θ_k(x) / Σ_x A(x)`, A(x) the lumped vertex area,
+///   with the soft assignment `θ_k(x) ∝ exp(−‖s(x) − w_k‖² / (2σ²))` (normalised over k), σ the
+///   median distance of the training samples to their nearest word (label free), or the hard
+///   assignment to the nearest word (`soft_assignment(false)`). Histograms sum to 1.
+/// - Distance: a `HistogramDistance` (L1 by default, see histogram_distances.h).
+
+#include <CGAL_bof/exceptions.h>
+#include <CGAL_bof/internal/kmeans.h>
+#include <CGAL_bof/internal/random.h>
+#include <CGAL_bof/parameters.h>
+#include <CGAL_bof/Spectral/Laplace_beltrami_eigenbasis.h>
+#include <CGAL_bof/Spectral/spectral_distances.h>
+
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace CGAL_bof {
+
+/// \ingroup PkgCGAL_bofBaselines
+/// The vocabulary of a bag of heat kernel signatures, and the histogram of a model.
+class Hks_vocabulary
+{
+public:
+  /// The common times t_1..t_m.
+  std::vector<double> times;
+  /// The words (K × m), one per row.
+  internal::Row_matrix words;
+  /// The bandwidth σ of the soft assignment.
+  double sigma = 1;
+  /// Soft (`true`) or hard assignment.
+  bool soft = true;
+
+  /// Number of words K.
+  std::size_t size() const { return static_cast<std::size_t>(words.rows()); }
+
+  /// The signatures of every vertex of a basis (n × m), see the file documentation.
+  Eigen::MatrixXd signatures(const Laplace_beltrami_eigenbasis& basis) const
+  {
+    Eigen::MatrixXd s = heat_kernel_signatures(basis, times, true);
+    return s.array().max(1e-300).log().matrix();
+  }
+
+  /// The histogram of a model (size K, sums to 1).
+  Eigen::VectorXd histogram(const Laplace_beltrami_eigenbasis& basis) const
+  {
+    const Eigen::MatrixXd s = signatures(basis);
+    const Eigen::Index K = words.rows(), m = words.cols();
+    Eigen::VectorXd h = Eigen::VectorXd::Zero(K);
+    Eigen::VectorXd w(K);
+    double total = 0;
+    for(Eigen::Index v = 0; v < s.rows(); ++v)
+    {
+      const double a = basis.mass()[v];
+      total += a;
+      if(!soft)
+      {
+        const Eigen::RowVectorXd x = s.row(v);
+        h[internal::nearest_center(words, x.data(), m)] += a;
+        continue;
+      }
+      double best = std::numeric_limits<double>::infinity();
+      for(Eigen::Index k = 0; k < K; ++k)
+      {
+        w[k] = (words.row(k) - s.row(v)).squaredNorm();
+        best = std::min(best, w[k]);
+      }
+      // subtract the smallest exponent for stability
+      double sum = 0;
+      for(Eigen::Index k = 0; k < K; ++k)
+      {
+        w[k] = std::exp(-(w[k] - best) / (2 * sigma * sigma));
+        sum += w[k];
+      }
+      h += (a / sum) * w;
+    }
+    return total > 0 ? Eigen::VectorXd(h / total) : h;
+  }
+};
+
+/// \ingroup PkgCGAL_bofBaselines
+/// Builds the HKS vocabulary of a database from the eigenbases of its models (a range of
+/// `Laplace_beltrami_eigenbasis`, or of pointers to them).
+///
+/// \param np optional named parameters:
+/// | name | description | type | default |
+/// |---|---|---|---|
+/// | `number_of_hks_times` | m | `std::size_t` | `16` |
+/// | `number_of_words` | K | `int` | `64` |
+/// | `samples_per_model` | training vertices drawn per model | `std::size_t` | `2000` |
+/// | `soft_assignment` | soft (Gaussian) or hard histograms | `bool` | `true` |
+/// | `number_of_restarts` | k-means restarts | `int` | `3` |
+/// | `number_of_iterations` | Lloyd iterations per restart (CGAL's tag) | `int` | `100` |
+/// | `random_seed` | seed of the sampling and of k-means (CGAL's tag) | `unsigned int` | `0` |
+/// | `number_of_threads` | threads for the restarts (0: all cores); the result does not depend on it | `std::size_t` | `0` |
+template <class BasisPointerRange, class NamedParameters = CGAL::parameters::Default_named_parameters>
+Hks_vocabulary build_hks_vocabulary(const BasisPointerRange& bases, const NamedParameters& np = CGAL::parameters::default_values())
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  const std::size_t m = choose_parameter(get_parameter(np, internal_np::number_of_hks_times), std::size_t(16));
+  const int K = choose_parameter(get_parameter(np, internal_np::number_of_words), 64);
+  const std::size_t per_model = choose_parameter(get_parameter(np, internal_np::samples_per_model), std::size_t(2000));
+  const bool soft = choose_parameter(get_parameter(np, internal_np::soft_assignment), true);
+  const int restarts = choose_parameter(get_parameter(np, internal_np::number_of_restarts), 3);
+  const int iterations = choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations), 100);
+  const std::uint64_t seed = choose_parameter(get_parameter(np, CGAL::internal_np::random_seed), 0u);
+  const std::size_t threads = choose_parameter(get_parameter(np, internal_np::number_of_threads), std::size_t(0));
+
+  auto deref = [](const auto& b) -> const Laplace_beltrami_eigenbasis& {
+    if constexpr(std::is_pointer<std::decay_t<decltype(b)>>::value) return *b;
+    else return b;
+  };
+  std::vector<double> l2, lmax;
+  for(const auto& b : bases)
+  {
+    const Laplace_beltrami_eigenbasis& basis = deref(b);
+    if(basis.size() < 3) throw Invalid_input("HKS bag of features", "an eigenbasis has fewer than 3 eigenpairs");
+    l2.push_back(basis.eigenvalue(1));
+    lmax.push_back(basis.eigenvalue(basis.size() - 1));
+  }
+  if(l2.empty()) throw Invalid_input("HKS bag of features", "the database is empty");
+  auto median = [](std::vector<double> v) {
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+    return v[v.size() / 2];
+  };
+  Hks_vocabulary voc;
+  voc.soft = soft;
+  voc.times = logarithmic_times(4 * std::log(10.0) / median(lmax), 4 * std::log(10.0) / median(l2), m);
+
+  // Training samples.
+  std::vector<Eigen::MatrixXd> per;
+  std::size_t total = 0, model = 0;
+  for(const auto& b : bases)
+  {
+    const Laplace_beltrami_eigenbasis& basis = deref(b);
+    const Eigen::MatrixXd s = voc.signatures(basis);
+    const std::size_t n = static_cast<std::size_t>(s.rows());
+    std::vector<std::size_t> idx(n);
+    for(std::size_t i = 0; i < n; ++i) idx[i] = i;
+    internal::Random rng(internal::Random::derive(seed, model++));
+    const std::size_t take = std::min(n, per_model);
+    for(std::size_t i = 0; i < take; ++i) std::swap(idx[i], idx[i + static_cast<std::size_t>(rng.below(n - i))]);
+    Eigen::MatrixXd t(static_cast<Eigen::Index>(take), s.cols());
+    for(std::size_t i = 0; i < take; ++i) t.row(static_cast<Eigen::Index>(i)) = s.row(static_cast<Eigen::Index>(idx[i]));
+    total += take;
+    per.push_back(std::move(t));
+  }
+  internal::Row_matrix X(static_cast<Eigen::Index>(total), static_cast<Eigen::Index>(m));
+  Eigen::Index row = 0;
+  for(const auto& t : per)
+  {
+    X.block(row, 0, t.rows(), t.cols()) = t;
+    row += t.rows();
+  }
+  internal::Kmeans_result km = internal::kmeans(X, K, restarts, iterations, internal::Random::derive(seed, 1u << 30), threads);
+  voc.words = std::move(km.centers);
+  std::vector<double> nearest(static_cast<std::size_t>(X.rows()));
+  for(Eigen::Index i = 0; i < X.rows(); ++i)
+  {
+    double sq;
+    internal::nearest_center(voc.words, X.data() + i * X.cols(), X.cols(), &sq);
+    nearest[static_cast<std::size_t>(i)] = std::sqrt(sq);
+  }
+  voc.sigma = std::max(1e-12, median(nearest));
+  return voc;
+}
+
+} // namespace CGAL_bof
+
+#endif // CGAL_BOF_BASELINES_HKS_BAG_OF_FEATURES_H

@@ -1,0 +1,187 @@
+// Copyright (c) 2026 CGAL_bof contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+#ifndef CGAL_BOF_INTERNAL_KMEANS_H
+#define CGAL_BOF_INTERNAL_KMEANS_H
+
+// Euclidean k-means (k-means++ seeding, Lloyd iterations, restarts), deterministic for a seed and
+// independent of the number of threads: each restart is a sequential computation with its own
+// random stream; restarts run in parallel; the restart with the lowest within-cluster sum of
+// squares wins (ties: the lower restart index). No label is ever used.
+
+#include <CGAL_bof/internal/random.h>
+
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <limits>
+#include <thread>
+#include <vector>
+
+namespace CGAL_bof {
+namespace internal {
+
+typedef Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> Row_matrix;
+
+struct Kmeans_result
+{
+  Row_matrix centers;       // k x d
+  std::vector<int> labels;  // n
+  double inertia = 0;       // within-cluster sum of squared distances
+  int restart = 0;          // which restart won
+  int iterations = 0;       // Lloyd iterations of the winning restart
+};
+
+inline std::size_t resolve_threads(std::size_t requested)
+{
+  if(requested != 0) return requested;
+  const unsigned h = std::thread::hardware_concurrency();
+  return h == 0 ? 1 : h;
+}
+
+// Runs f(i) for i in [0, n) on `threads` threads (dynamic scheduling). f must write only to
+// data owned by index i for the result to be independent of the thread count.
+template <class F>
+void parallel_for(std::size_t n, std::size_t threads, const F& f)
+{
+  threads = std::min(resolve_threads(threads), std::max<std::size_t>(1, n));
+  if(threads <= 1)
+  {
+    for(std::size_t i = 0; i < n; ++i) f(i);
+    return;
+  }
+  std::atomic<std::size_t> next(0);
+  std::vector<std::thread> pool;
+  for(std::size_t t = 0; t < threads; ++t)
+    pool.emplace_back([&]() {
+      for(std::size_t i = next++; i < n; i = next++) f(i);
+    });
+  for(auto& th : pool) th.join();
+}
+
+inline int nearest_center(const Row_matrix& centers, const double* x, Eigen::Index d, double* best_sq = nullptr)
+{
+  int best = 0;
+  double bd = std::numeric_limits<double>::infinity();
+  for(Eigen::Index c = 0; c < centers.rows(); ++c)
+  {
+    const double* p = centers.data() + c * d;
+    double s = 0;
+    for(Eigen::Index j = 0; j < d; ++j)
+    {
+      const double t = x[j] - p[j];
+      s += t * t;
+    }
+    if(s < bd) { bd = s; best = static_cast<int>(c); }
+  }
+  if(best_sq) *best_sq = bd;
+  return best;
+}
+
+inline Kmeans_result kmeans_single(const Row_matrix& X, int k, int max_iterations, std::uint64_t seed)
+{
+  const Eigen::Index n = X.rows(), d = X.cols();
+  Kmeans_result r;
+  Random rng(seed);
+  r.centers.resize(k, d);
+  // k-means++ seeding
+  std::vector<double> dist(static_cast<std::size_t>(n), std::numeric_limits<double>::infinity());
+  Eigen::Index first = static_cast<Eigen::Index>(rng.below(static_cast<std::uint64_t>(n)));
+  r.centers.row(0) = X.row(first);
+  for(int c = 1; c < k; ++c)
+  {
+    double total = 0;
+    const double* pc = r.centers.data() + (c - 1) * d;
+    for(Eigen::Index i = 0; i < n; ++i)
+    {
+      double s = 0;
+      for(Eigen::Index j = 0; j < d; ++j)
+      {
+        const double t = X(i, j) - pc[j];
+        s += t * t;
+      }
+      dist[static_cast<std::size_t>(i)] = std::min(dist[static_cast<std::size_t>(i)], s);
+      total += dist[static_cast<std::size_t>(i)];
+    }
+    Eigen::Index pick = n - 1;
+    if(total > 0)
+    {
+      double target = rng.uniform() * total, acc = 0;
+      for(Eigen::Index i = 0; i < n; ++i)
+      {
+        acc += dist[static_cast<std::size_t>(i)];
+        if(acc >= target && dist[static_cast<std::size_t>(i)] > 0) { pick = i; break; }
+      }
+    }
+    else
+      pick = static_cast<Eigen::Index>(rng.below(static_cast<std::uint64_t>(n)));
+    r.centers.row(c) = X.row(pick);
+  }
+  // Lloyd
+  r.labels.assign(static_cast<std::size_t>(n), -1);
+  std::vector<double> sq(static_cast<std::size_t>(n), 0);
+  Row_matrix sums(k, d);
+  std::vector<int> counts(static_cast<std::size_t>(k));
+  for(int it = 0; it < max_iterations; ++it)
+  {
+    bool changed = false;
+    for(Eigen::Index i = 0; i < n; ++i)
+    {
+      const int c = nearest_center(r.centers, X.data() + i * d, d, &sq[static_cast<std::size_t>(i)]);
+      if(c != r.labels[static_cast<std::size_t>(i)]) { changed = true; r.labels[static_cast<std::size_t>(i)] = c; }
+    }
+    r.iterations = it + 1;
+    if(!changed && it > 0) break;
+    sums.setZero();
+    std::fill(counts.begin(), counts.end(), 0);
+    for(Eigen::Index i = 0; i < n; ++i)
+    {
+      const int c = r.labels[static_cast<std::size_t>(i)];
+      sums.row(c) += X.row(i);
+      ++counts[static_cast<std::size_t>(c)];
+    }
+    for(int c = 0; c < k; ++c)
+    {
+      if(counts[static_cast<std::size_t>(c)] > 0)
+        r.centers.row(c) = sums.row(c) / double(counts[static_cast<std::size_t>(c)]);
+      else
+      {
+        // empty cluster: move it to the point farthest from its centre
+        const auto worst = std::max_element(sq.begin(), sq.end()) - sq.begin();
+        r.centers.row(c) = X.row(static_cast<Eigen::Index>(worst));
+        sq[static_cast<std::size_t>(worst)] = 0;
+      }
+    }
+  }
+  r.inertia = 0;
+  for(Eigen::Index i = 0; i < n; ++i)
+  {
+    double s;
+    r.labels[static_cast<std::size_t>(i)] = nearest_center(r.centers, X.data() + i * d, d, &s);
+    r.inertia += s;
+  }
+  return r;
+}
+
+// k clusters of the rows of X; `restarts` independent k-means++ runs.
+inline Kmeans_result kmeans(const Row_matrix& X, int k, int restarts, int max_iterations, std::uint64_t seed,
+                            std::size_t threads = 0)
+{
+  k = std::max(1, std::min<int>(k, static_cast<int>(X.rows())));
+  restarts = std::max(1, restarts);
+  std::vector<Kmeans_result> runs(static_cast<std::size_t>(restarts));
+  parallel_for(static_cast<std::size_t>(restarts), threads, [&](std::size_t r) {
+    runs[r] = kmeans_single(X, k, max_iterations, Random::derive(seed, r));
+    runs[r].restart = static_cast<int>(r);
+  });
+  std::size_t best = 0;
+  for(std::size_t r = 1; r < runs.size(); ++r)
+    if(runs[r].inertia < runs[best].inertia) best = r;
+  return std::move(runs[best]);
+}
+
+} // namespace internal
+} // namespace CGAL_bof
+
+#endif // CGAL_BOF_INTERNAL_KMEANS_H
