@@ -79,7 +79,7 @@ int main(int argc, char** argv)
       else if(curves.empty()) { r.outcome = "no closed curve"; r.detail = std::to_string(st.open_loops_dropped) + " open loops"; }
       else
       {
-        const bool repaired = rep.non_manifold_points_duplicated + rep.invalid_polygons_removed + rep.duplicate_points_merged +
+        const bool repaired = rep.non_manifold_points_duplicated + rep.invalid_polygons_removed + rep.duplicate_points_merged + rep.polygons_reoriented +
                                   rep.components_dropped + rep.isolated_vertices_removed + rep.polygons_triangulated > 0 ||
                               rep.orientation_reversed;
         r.outcome = rep.boundary_edges > 0 ? (repaired ? "curves (repaired, with boundary)" : "curves (with boundary)")

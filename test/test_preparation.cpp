@@ -224,7 +224,8 @@ TEST(ReadTriangleMesh, InconsistentOrientationIsRepaired)
   for(std::size_t f = 0; f < s.triangles.size(); f += 3) std::swap(s.triangles[f][0], s.triangles[f][1]);
   bof_test::write_off(s, scratch("flipped.off"));
   Mesh tm;
-  CGAL_bof::read_triangle_mesh(scratch("flipped.off"), tm);
+  const auto r = CGAL_bof::read_triangle_mesh(scratch("flipped.off"), tm);
+  EXPECT_EQ(r.polygons_reoriented, (s.triangles.size() + 2) / 3);
   EXPECT_TRUE(CGAL::is_closed(tm));
   EXPECT_TRUE(CGAL::Polygon_mesh_processing::is_outward_oriented(tm));
   EXPECT_EQ(num_vertices(tm), 162u);
@@ -343,7 +344,8 @@ TEST(ReadTriangleMesh, RealMeshesWithKnownDefectsAreRepaired)
   {
     // T37: closed and manifold but with inconsistently oriented faces.
     Mesh tm;
-    CGAL_bof::read_triangle_mesh(dir + "/T37.off", tm);
+    const auto r = CGAL_bof::read_triangle_mesh(dir + "/T37.off", tm);
+    EXPECT_GT(r.polygons_reoriented, 0u);
     EXPECT_TRUE(CGAL::is_closed(tm));
     EXPECT_TRUE(CGAL::Polygon_mesh_processing::is_outward_oriented(tm));
   }

@@ -57,9 +57,10 @@
 /// checked: closed, every edge shared by exactly two consistently oriented triangles, every vertex a
 /// single fan (2-manifold), one connected component, Euler characteristic 2 (genus 0), every limb
 /// tip within two radius bounds of a vertex. A restricted-Delaunay surface mesh (a subcomplex of a
-/// 3D Delaunay triangulation) has no self-intersection. A mesh failing a check is regenerated with a
-/// radius bound 0.8 times smaller, then with another pose drawn from the same stream. With the
-/// default classes every model of seeds 1 and 2 passed at the first meshing.
+/// 3D Delaunay triangulation) has no self-intersection. A mesh failing a check is regenerated once
+/// with a radius bound 0.8 times smaller, then with another pose drawn from the same stream (at most
+/// 4 poses). With the default classes every model of seeds 1, 2 and 3 (and the 140 models of seed 1
+/// with 20 models per class) passed at the first meshing; `stats.tsv` records the counts.
 ///
 /// **Size and time.** About 2500 vertices per model by default (`target_number_of_vertices`):
 /// after each meshing the radius bound is rescaled by √(n / target) until the vertex count is within
@@ -1462,6 +1463,7 @@ inline Synthetic_model_info make_model_soup(Synthetic_class c, std::size_t model
     Soup best;
     Mesh_check best_check;
     double best_rb = 0, best_err = 0;
+    int invalid = 0;
     for(int pass = 0; pass < 5; ++pass)
     {
       ++info.meshing_attempts;
@@ -1487,7 +1489,8 @@ inline Synthetic_model_info make_model_soup(Synthetic_class c, std::size_t model
       if(!check.valid)
       {
         last_reason = check.reason;
-        rb *= 0.8; // another (finer) mesh criterion
+        if(++invalid == 2) break; // twice with this pose: another pose
+        rb *= 0.8;                // another (finer) mesh criterion
         continue;
       }
       const double err = std::abs(std::log(n / double(target)));
@@ -1803,9 +1806,15 @@ inline Synthetic_dataset make_synthetic_dataset(const std::string& out_dir,
                      "include/CGAL_bof/Datasets/make_synthetic_dataset.h): implicit smooth unions of capsules and "
                      "ellipsoids on posed skeletons, meshed with CGAL's Surface_mesher. Regenerate with\n\n"
                      "    bof_make_dataset OUT_DIR --seed " + std::to_string(options.seed) +
-                     " --models-per-class " + std::to_string(options.models_per_class) + "\n\n"
-                     "- seed: " + std::to_string(options.seed) + "\n- classes: " + std::to_string(ds.class_names.size()) +
-                     " (";
+                     " --models-per-class " + std::to_string(options.models_per_class);
+    if(options.classes != all_synthetic_classes())
+    {
+      md += " --classes ";
+      for(std::size_t c = 0; c < ds.class_names.size(); ++c) md += (c ? "," : "") + ds.class_names[c];
+    }
+    if(options.target_number_of_vertices != 2500)
+      md += " --target-vertices " + std::to_string(options.target_number_of_vertices);
+    md += "\n\n- seed: " + std::to_string(options.seed) + "\n- classes: " + std::to_string(ds.class_names.size()) + " (";
     for(std::size_t c = 0; c < ds.class_names.size(); ++c) md += (c ? ", " : "") + ds.class_names[c];
     md += ")\n- models per class: " + std::to_string(options.models_per_class) +
           "\n- target vertices per model: " + std::to_string(options.target_number_of_vertices) +

@@ -61,6 +61,8 @@ struct Mesh_preparation_report
   std::size_t polygons_triangulated = 0;
   /// Polygons removed because they had fewer than 3 distinct vertices or were duplicates (files only).
   std::size_t invalid_polygons_removed = 0;
+  /// Polygons whose orientation disagreed with their neighbours and was reversed (files only).
+  std::size_t polygons_reoriented = 0;
   /// Points merged because they had the same coordinates as another point (files only).
   std::size_t duplicate_points_merged = 0;
   /// Points duplicated to resolve non-manifold edges / vertices or incompatible orientations of
@@ -94,6 +96,7 @@ struct Mesh_preparation_report
     item(polygons_triangulated, "polygons triangulated");
     item(invalid_polygons_removed, "invalid or duplicate polygons removed");
     item(duplicate_points_merged, "duplicate points merged");
+    item(polygons_reoriented, "polygons reoriented consistently");
     item(non_manifold_points_duplicated, "points duplicated to make the mesh manifold");
     item(isolated_vertices_removed, "isolated vertices removed");
     if(components_dropped != 0)

@@ -18,7 +18,7 @@
 /// | polygons with fewer than 3 distinct vertices, duplicated polygons | removed, counted |
 /// | points with identical coordinates | merged (this closes cracks of "duplicated vertices"), counted |
 /// | polygons with more than 3 vertices | triangulated by ear clipping in the plane of their Newell normal, counted |
-/// | non-manifold edges or vertices, inconsistent orientations | `CGAL::Polygon_mesh_processing::orient_polygon_soup()` orients the soup consistently and duplicates the points where no manifold orientation exists; counted |
+/// | non-manifold edges or vertices, inconsistent orientations | `CGAL::Polygon_mesh_processing::orient_polygon_soup()` orients the soup consistently (the polygons whose orientation disagreed are counted) and duplicates the points where no manifold orientation exists (counted) |
 /// Then the rules of `prepare_triangle_mesh()` apply.
 
 #include <CGAL_bof/Preparation/prepare_triangle_mesh.h>
@@ -164,6 +164,14 @@ void triangulate_polygon(const std::vector<std::size_t>& poly, const std::vector
     out.push_back({poly[ring[0]], poly[ring[i]], poly[ring[i + 1]]});
 }
 
+// Counts the polygons whose orientation orient_polygon_soup() reverses.
+struct Orientation_counter : CGAL::Polygon_mesh_processing::Default_orientation_visitor
+{
+  std::size_t* reversed;
+  explicit Orientation_counter(std::size_t* r) : reversed(r) {}
+  void polygon_orientation_reversed(std::size_t) { ++*reversed; }
+};
+
 } // namespace internal
 
 /// \ingroup PkgCGAL_bofPreparation
@@ -270,8 +278,11 @@ Mesh_preparation_report read_triangle_mesh(const std::string& file, TriangleMesh
   }
 
   const std::size_t before_orient = points.size();
-  PMP::orient_polygon_soup(points, polygons);
+  std::size_t reversed = 0;
+  PMP::orient_polygon_soup(points, polygons, CGAL::parameters::visitor(internal::Orientation_counter{&reversed}));
   report.non_manifold_points_duplicated = points.size() - before_orient;
+  // The orienter may flip a whole component; what disagreed with the neighbours is the minority.
+  report.polygons_reoriented = std::min(reversed, polygons.size() - reversed);
 
   clear(tm);
   PMP::polygon_soup_to_polygon_mesh(points, polygons, tm);
