@@ -66,8 +66,9 @@
 /// after each meshing the radius bound is rescaled by √(n / target) until the vertex count is within
 /// [0.75, 1.35] × target (at most 5 meshings; the closest valid mesh is kept). The default set
 /// (7 classes × 6 models, seed 1, release preset) has 2233 / 2493 / 2983 vertices (min / median /
-/// max) and takes 10.6 s of CPU on a 2-core x86-64 machine (about 0.25 s per model; 6 s wall
-/// with 2 threads on an idle machine), with a peak memory of 14 MB.
+/// max) and takes 10.6 s of CPU on a 2-core x86-64 machine (about 0.25 s per model; 8 to 12 s
+/// wall with 2 threads on that machine while it was busy with other builds), with a peak memory
+/// of 14 MB.
 ///
 /// **Determinism.** All random choices come from a xoshiro256** generator seeded through
 /// splitmix64 from (seed, class, model) for the proportions and from (seed, class, pose) for the
