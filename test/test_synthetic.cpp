@@ -1,5 +1,6 @@
 // The synthetic default dataset: deterministic, valid meshes, complete listings, near-isometric poses.
 #include <CGAL_bof/Datasets/make_synthetic_dataset.h>
+#include <CGAL_bof/Level_curves/extract_shape_curves.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
@@ -328,4 +329,49 @@ TEST(SyntheticDataset, WholeDefaultSetIsValid)
     EXPECT_NEAR(PMP::area(tm), e.info.area, 1e-6 * e.info.area) << e.file;
   }
   std::cout << "[ info     ] default set: " << ds.models.size() << " models in " << ds.seconds << " s\n";
+}
+
+// Issue 3: the number of curves per level is pose invariant (within one curve on most levels),
+// and the feature points land near the limb tips.
+TEST(SyntheticDataset, CurvesPerLevelAndFeaturePointsArePoseInvariant)
+{
+  std::size_t levels_total = 0, levels_within_one = 0;
+  for(Synthetic_class c : CGAL_bof::all_synthetic_classes())
+  {
+    std::vector<std::size_t> counts[2];
+    for(std::size_t pose = 0; pose < 2; ++pose)
+    {
+      Mesh tm;
+      const auto info = CGAL_bof::make_synthetic_model(c, 0, 1, tm, bp::pose_index(pose));
+      const auto rep = CGAL_bof::prepare_triangle_mesh(tm);
+      std::vector<CGAL_bof::Closed_curve_3> curves;
+      std::vector<Mesh::Vertex_index> fp;
+      CGAL_bof::Level_curve_statistics st;
+      CGAL_bof::extract_shape_curves(tm, std::back_inserter(curves),
+                                     bp::curve_statistics(&st).feature_points_output(std::back_inserter(fp)));
+      counts[pose] = st.curves_per_level;
+      EXPECT_GE(fp.size(), 2u);
+      // every limb tip but at most one has a feature point within 0.1 (the mesh has unit area)
+      std::size_t missed = 0;
+      for(const auto& e : info.extremities)
+      {
+        const K::Point_3 t(rep.scale_factor * (e[0] - rep.translation[0]), rep.scale_factor * (e[1] - rep.translation[1]),
+                           rep.scale_factor * (e[2] - rep.translation[2]));
+        double best = 1e9;
+        for(auto v : fp) best = std::min(best, std::sqrt(CGAL::squared_distance(t, tm.point(v))));
+        if(best > 0.1) ++missed;
+      }
+      EXPECT_LE(missed, 1u) << CGAL_bof::synthetic_class_name(c) << " pose " << pose << ": " << fp.size()
+                            << " feature points for " << info.extremities.size() << " tips";
+    }
+    for(std::size_t l = 0; l < counts[0].size(); ++l)
+    {
+      ++levels_total;
+      const long d = long(counts[0][l]) - long(counts[1][l]);
+      if(d >= -1 && d <= 1) ++levels_within_one;
+    }
+  }
+  const double fraction = double(levels_within_one) / double(levels_total);
+  std::cout << "levels with the same number of curves (+-1) in two poses: " << fraction << std::endl;
+  EXPECT_GE(fraction, 0.8);
 }
