@@ -1,0 +1,129 @@
+// Copyright (c) 2026 CGAL_bof contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+#ifndef CGAL_BOF_CURVE_DISTANCE_L2_CURVE_DISTANCE_H
+#define CGAL_BOF_CURVE_DISTANCE_L2_CURVE_DISTANCE_H
+
+/// \file L2_curve_distance.h
+/// A rigid-aligned L² distance between closed curves (baseline model of `CurveDistance`).
+///
+/// Both curves are translated to zero mean and scaled to unit length (polygon length), then
+/// `d(x1, x2) = min_{R, k} ( (1/T) Σ_j |x1_j − R x2_{(j+k) mod T}|² )^{1/2}` over rotations R
+/// (orthogonal matrices with `allow_reflection`) and the T circular shifts k of the start point:
+/// an exact minimisation (all T shifts scored in O(T²) by their best rotation, Kabsch for the
+/// winner). No reparametrisation: the distance depends on how the curves are sampled (use
+/// curves resampled uniformly in arc length, the Closed_curve_3 convention). Units: lengths
+/// relative to the curve length. Symmetric: d(a, b) = d(b, a), since shifting and rotating the
+/// second curve is the same as shifting and rotating the first back (computed in a canonical
+/// order so that the equality is exact in floating point). The elastic analogue without
+/// reparametrisation (rotation and seed on the SRVs) is `Elastic_closed_curve_distance` with
+/// `use_reparametrization(false)`.
+
+#include <CGAL_bof/Closed_curve_3.h>
+#include <CGAL_bof/Curve_distance/Square_root_velocity.h>
+#include <CGAL_bof/Curve_distance/internal/kabsch.h>
+#include <CGAL_bof/exceptions.h>
+#include <CGAL_bof/parameters.h>
+
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace CGAL_bof {
+
+/// \ingroup PkgCGAL_bofCurveDistance
+/// The rigid alignment found by `L2_curve_distance::align()`: the aligned moving curve is
+/// `R · shift(x2, shift)` (both curves centred and of unit length).
+struct Rigid_curve_alignment
+{
+  /// The L² distance (relative to the curve length).
+  double distance = 0;
+  /// The rotation applied to the moving curve.
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+  /// The circular shift: sample `shift` of the moving curve becomes sample 0.
+  int shift = 0;
+};
+
+/// \ingroup PkgCGAL_bofCurveDistance
+/// \cgalModels `CurveDistance`
+/// Rigid-aligned L² distance (see the file documentation).
+///
+/// Named parameters of the constructor:
+/// | name | description | type | default |
+/// |---|---|---|---|
+/// | `allow_reflection` | allow improper rotations | `bool` | `false` |
+class L2_curve_distance
+{
+public:
+  /// The type of the distance.
+  typedef double FT;
+
+  /// The distance, with or without reflections.
+  explicit L2_curve_distance(bool allow_reflection = false) : m_allow_reflection(allow_reflection) {}
+
+  /// The distance with options from a named-parameter pack.
+  template <class T, class Tag, class Base>
+  explicit L2_curve_distance(const CGAL::Named_function_parameters<T, Tag, Base>& np)
+    : m_allow_reflection(CGAL::parameters::choose_parameter(
+          CGAL::parameters::get_parameter(np, internal_np::allow_reflection), false))
+  {}
+
+  /// Whether reflections are allowed.
+  bool allow_reflection() const { return m_allow_reflection; }
+
+  /// The distance between two closed curves.
+  /// \throws Invalid_input for bad samples (fewer than 4, non-finite, zero length, repeated
+  ///         consecutive samples) or different numbers of samples
+  double operator()(const Closed_curve_3& a, const Closed_curve_3& b) const
+  {
+    Srv_matrix xa = normalized(a.samples(), "first curve"), xb = normalized(b.samples(), "second curve");
+    if(std::lexicographical_compare(xb.data(), xb.data() + xb.size(), xa.data(), xa.data() + xa.size()))
+      std::swap(xa, xb);
+    return align_normalized(xa, xb).distance;
+  }
+
+  /// The rigid alignment of `moving` onto `target` (directed).
+  /// \throws Invalid_input as `operator()`
+  Rigid_curve_alignment align(const Closed_curve_3& target, const Closed_curve_3& moving) const
+  {
+    return align_normalized(normalized(target.samples(), "target curve"), normalized(moving.samples(), "moving curve"));
+  }
+
+private:
+  static Srv_matrix normalized(const Srv_matrix& x, const std::string& source)
+  {
+    validate_closed_curve_samples(x, source);
+    Srv_matrix y = x;
+    const Eigen::Vector3d mean = y.rowwise().mean();
+    y.colwise() -= mean;
+    double length = 0;
+    for(Eigen::Index j = 0; j < y.cols(); ++j) length += (y.col((j + 1) % y.cols()) - y.col(j)).norm();
+    return y / length;
+  }
+
+  Rigid_curve_alignment align_normalized(const Srv_matrix& x1, const Srv_matrix& x2) const
+  {
+    if(x1.cols() != x2.cols())
+      throw Invalid_input("curves", "the two curves have different numbers of samples (" + std::to_string(x1.cols()) +
+                                        " and " + std::to_string(x2.cols()) + "); resample them to the same T");
+    const Eigen::Index T = x1.cols();
+    internal::Shift_scan_buffers buf;
+    std::vector<double> scores;
+    internal::scan_circular_shifts(x1, x2, m_allow_reflection, buf, scores);
+    const int k = int(std::max_element(scores.begin(), scores.end()) - scores.begin());
+    Rigid_curve_alignment a;
+    a.shift = k;
+    a.rotation = internal::best_rotation(internal::shifted_correlation(buf, T, k), m_allow_reflection);
+    const Srv_matrix aligned = a.rotation * circular_shift(x2, k);
+    a.distance = std::sqrt((x1 - aligned).squaredNorm() / double(T));
+    return a;
+  }
+
+  bool m_allow_reflection;
+};
+
+} // namespace CGAL_bof
+
+#endif // CGAL_BOF_CURVE_DISTANCE_L2_CURVE_DISTANCE_H

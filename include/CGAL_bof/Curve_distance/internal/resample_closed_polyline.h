@@ -1,0 +1,68 @@
+// Copyright (c) 2026 CGAL_bof contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+#ifndef CGAL_BOF_CURVE_DISTANCE_INTERNAL_RESAMPLE_CLOSED_POLYLINE_H
+#define CGAL_BOF_CURVE_DISTANCE_INTERNAL_RESAMPLE_CLOSED_POLYLINE_H
+
+// Resampling of a closed polyline to T points uniformly spaced in arc length, centred and scaled
+// to unit length (the Closed_curve_3 convention). Used by the curve-distance example and tests;
+// the level-curve stage has its own resampler.
+
+#include <CGAL_bof/Closed_curve_3.h>
+#include <CGAL_bof/exceptions.h>
+
+#include <Eigen/Core>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace CGAL_bof {
+namespace internal {
+
+// `points` is a closed polyline (the closing edge back to the first point is implicit; a last
+// point equal to the first is dropped, as are zero-length edges). The samples are at arc-length
+// positions j·L/T, j = 0..T−1, from the first point, in the order of the polyline, then
+// translated to zero mean and scaled so that the resampled polygon has unit length.
+inline Closed_curve_3 resample_closed_polyline(const std::vector<Eigen::Vector3d>& points, std::size_t T,
+                                               const std::string& source = "polyline")
+{
+  if(T < 4) throw Invalid_input(source, "cannot resample to fewer than 4 samples");
+  std::vector<Eigen::Vector3d> p;
+  for(const Eigen::Vector3d& x : points)
+  {
+    if(!x.allFinite()) throw Invalid_input(source, "the polyline has a non-finite (NaN or infinite) coordinate");
+    if(p.empty() || (x - p.back()).norm() > 0) p.push_back(x);
+  }
+  while(p.size() > 1 && (p.back() - p.front()).norm() == 0) p.pop_back();
+  if(p.size() < 3) throw Invalid_input(source, "a closed polyline needs at least 3 distinct points");
+  const std::size_t n = p.size();
+  std::vector<double> cum(n + 1, 0.0);
+  for(std::size_t i = 0; i < n; ++i) cum[i + 1] = cum[i] + (p[(i + 1) % n] - p[i]).norm();
+  const double L = cum[n];
+  if(!(L > 0)) throw Invalid_input(source, "the polyline has zero length");
+  Closed_curve_3::Samples x(3, Eigen::Index(T));
+  std::size_t e = 0;
+  for(std::size_t j = 0; j < T; ++j)
+  {
+    const double s = L * double(j) / double(T);
+    while(e + 1 < n && cum[e + 1] <= s) ++e;
+    const double len = cum[e + 1] - cum[e];
+    const double f = len > 0 ? (s - cum[e]) / len : 0.0;
+    x.col(Eigen::Index(j)) = (1 - f) * p[e] + f * p[(e + 1) % n];
+  }
+  const Eigen::Vector3d centroid = x.rowwise().mean();
+  x.colwise() -= centroid;
+  double length = 0;
+  for(Eigen::Index j = 0; j < x.cols(); ++j) length += (x.col((j + 1) % x.cols()) - x.col(j)).norm();
+  x /= length;
+  Closed_curve_3 c(x);
+  c.length = L;
+  c.centroid = {{centroid[0], centroid[1], centroid[2]}};
+  c.original_size = n;
+  return c;
+}
+
+} // namespace internal
+} // namespace CGAL_bof
+
+#endif // CGAL_BOF_CURVE_DISTANCE_INTERNAL_RESAMPLE_CLOSED_POLYLINE_H
