@@ -243,13 +243,14 @@ int main(int argc, char** argv)
 
   // ---------------------------------------------------------------- methods
   std::vector<Evaluated_method> evaluated;
+  Shared_results shared;
   for(const std::string& name : opt.methods)
   {
     Evaluated_method em;
     em.name = name;
     try
     {
-      em.output = run_method(name, collection, ok, opt);
+      em.output = run_method(name, collection, ok, opt, shared);
       em.psb = CGAL_bof::evaluate_retrieval(em.output.distances, labels);
       em.paper = CGAL_bof::evaluate_retrieval(em.output.distances, labels, CGAL_bof::parameters::include_query(true));
       CGAL_bof::write_psb_matrix((fs::path(opt.out) / (name + ".matrix")).string(), em.output.distances);

@@ -65,6 +65,8 @@ public:
   double level_value = 0;
   /// Length of the curve before normalisation (units of the mesh).
   double length = 0;
+  /// `length / √(area of the mesh)`: the size of the curve relative to its shape, scale free.
+  double relative_length = 0;
   /// Centroid of the curve before normalisation (units of the mesh).
   std::array<double, 3> centroid = {{0, 0, 0}};
   /// Number of crossing points of the original polyline (before resampling).

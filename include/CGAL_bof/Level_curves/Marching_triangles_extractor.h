@@ -224,6 +224,7 @@ public:
         curve.loop = loop_index++;
         curve.level_value = c;
         curve.length = length;
+        curve.relative_length = length / std::sqrt(area);
         const Eigen::Vector3d centroid = polyline_centroid(P);
         curve.centroid = {centroid[0], centroid[1], centroid[2]};
         curve.original_size = q.size();

@@ -1,0 +1,235 @@
+// Copyright (c) 2026 CGAL_bof contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+#ifndef CGAL_BOF_VOCABULARY_KEYSHAPE_VOCABULARY_H
+#define CGAL_BOF_VOCABULARY_KEYSHAPE_VOCABULARY_H
+
+/// \file Keyshape_vocabulary.h
+/// Stage 6 of the pipeline: the vocabulary of "keyshapes" (the seed paper's cluster centres of the
+/// closed curves of the database) and the quantisation of a curve into its words. The default
+/// model of the concept `Quantizer`; built by `build_keyshape_vocabulary()`.
+///
+/// **Word space.** Every clustering method maps a curve c to word-space coordinates `y(c)`:
+/// - `TANGENT_KMEANS` (default): `y = Pᵀ (v − m)`, v the tangent vector of c at the global mean
+///   shape μ (`Curve_tangent_embedding`), P the first `pca_dimension` principal axes (default 30)
+///   of the tangent vectors of the database and m their mean;
+/// - `LITERAL_KMEANS` (the paper as written: "k-means implemented in MATLAB" on fixed-length
+///   vectors): v the flattened normalised samples of c as extracted (no rotation, start-point or
+///   reparametrisation alignment), then the same PCA (`pca_dimension(0)`: none);
+/// - `ELASTIC_KMEDOIDS`: no coordinates; words are real curves (medoids) and the distance of a
+///   curve to a word is the elastic distance itself.
+/// Optional scale-and-position coordinates can be appended to y (`size_weight`, `level_weight`,
+/// default 0: off): `w_s σ (log ℓ_rel − mean)/std` with ℓ_rel the curve length relative to the
+/// square root of the mesh area (`Closed_curve_3::relative_length`), and `w_l σ (level − mean)/std`,
+/// where σ is the root-mean-square spread of the shape coordinates per dimension, so that a weight
+/// of 1 gives the extra coordinate the spread of one shape coordinate.
+///
+/// **Words.** k-means (k-means++ seeding, `number_of_restarts` restarts, the restart with the
+/// lowest within-cluster sum of squares kept — never a label) in word space, or PAM-style
+/// k-medoids on elastic distances. A keyshape is the centre mapped back to a curve:
+/// `exp_μ(P c_k + m)` projected onto C and integrated (`srv_to_curve()`) for `TANGENT_KMEANS`, the
+/// reshaped centre for `LITERAL_KMEANS`, the medoid for `ELASTIC_KMEDOIDS`.
+///
+/// **Assignment.** Hard: the nearest word. Soft: `w_k ∝ exp(−d_k² / (2 s²))` (normalised over the
+/// words), s the median distance of the training curves to their nearest word.
+
+#include <CGAL_bof/Closed_curve_3.h>
+#include <CGAL_bof/Curve_distance/Square_root_velocity.h>
+#include <CGAL_bof/Vocabulary/Curve_tangent_embedding.h>
+#include <CGAL_bof/exceptions.h>
+#include <CGAL_bof/internal/kmeans.h>
+
+#include <Eigen/Core>
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+namespace CGAL_bof {
+
+/// \ingroup PkgCGAL_bofVocabulary
+/// How the keyshapes are found (see the file documentation).
+enum class Clustering_method
+{
+  TANGENT_KMEANS,   ///< k-means of the tangent vectors at the global mean shape, after PCA (default)
+  ELASTIC_KMEDOIDS, ///< k-medoids on exact elastic distances (a sample of the curves; slow)
+  LITERAL_KMEANS    ///< k-means of the flattened normalised curves (the paper as written)
+};
+
+/// \ingroup PkgCGAL_bofVocabulary
+/// \cgalModels `Quantizer`
+///
+/// A vocabulary of keyshapes (see the file documentation). Built by
+/// `build_keyshape_vocabulary()`; its members are public so that it can be stored and inspected.
+class Keyshape_vocabulary
+{
+public:
+  /// The clustering method.
+  Clustering_method method = Clustering_method::TANGENT_KMEANS;
+  /// Mean shape and aligner (`TANGENT_KMEANS`; the aligner is also used by `ELASTIC_KMEDOIDS`).
+  Curve_tangent_embedding embedding;
+  /// PCA: mean m (D) and axes P (D × d); empty P means no PCA (identity).
+  Eigen::VectorXd pca_mean;
+  /// See `pca_mean`.
+  Eigen::MatrixXd pca_axes;
+  /// Extra coordinates: weights, and the mean / standard deviation used to standardise them.
+  double size_weight = 0, level_weight = 0;
+  /// See `size_weight`.
+  double size_mean = 0, size_std = 1, level_mean = 0, level_std = 1, shape_spread = 1;
+  /// The word centres in word space (K × dim), for the k-means methods.
+  internal::Row_matrix centers;
+  /// The medoids (SRVs), for `ELASTIC_KMEDOIDS`.
+  std::vector<Srv_matrix> medoids;
+  /// The bandwidth of the soft assignment.
+  double soft_bandwidth = 1;
+  /// The keyshapes as curves (one per word).
+  std::vector<Closed_curve_3> keyshapes;
+  /// Within-cluster sum of squared distances of the training curves (the criterion of the restarts).
+  double dispersion = 0;
+  /// The word-space coordinates of the training curves (N × dim, k-means methods), in input order,
+  /// so that the database need not be embedded twice.
+  internal::Row_matrix training_features;
+  /// The nearest word of each training curve.
+  std::vector<int> training_words;
+
+  /// Number of words K.
+  std::size_t size() const
+  {
+    return method == Clustering_method::ELASTIC_KMEDOIDS ? medoids.size() : static_cast<std::size_t>(centers.rows());
+  }
+
+  /// Dimension of the word space (0 for `ELASTIC_KMEDOIDS`).
+  Eigen::Index dimension() const { return centers.cols(); }
+
+  /// The word-space coordinates of a curve (k-means methods), with the caller's workspace.
+  Eigen::RowVectorXd features(const Closed_curve_3& c, Elastic_alignment_workspace& ws) const
+  {
+    if(method == Clustering_method::ELASTIC_KMEDOIDS)
+      throw Invalid_input("vocabulary", "an elastic k-medoids vocabulary has no word-space coordinates");
+    Eigen::VectorXd v;
+    raw_vector(c, v, ws);
+    return project(v, c);
+  }
+
+  /// Word-space coordinates of many curves, one row each (k-means methods).
+  template <class CurveRange>
+  internal::Row_matrix features(const CurveRange& curves, std::size_t threads = 0,
+                                const internal::Progress_function& progress = internal::Progress_function()) const
+  {
+    const std::vector<const Closed_curve_3*> cs = internal::curve_pointers(curves);
+    internal::Row_matrix raw;
+    if(method == Clustering_method::TANGENT_KMEANS)
+      raw = embedding.embed_all(cs, threads, progress);
+    else
+    {
+      raw.resize(static_cast<Eigen::Index>(cs.size()), 3 * static_cast<Eigen::Index>(cs.empty() ? 0 : cs[0]->size()));
+      for(std::size_t i = 0; i < cs.size(); ++i) raw.row(static_cast<Eigen::Index>(i)) = literal_vector(*cs[i]).transpose();
+    }
+    return project_rows(raw, cs);
+  }
+
+  /// Squared distances of a curve to every word: Euclidean in word space, or squared elastic
+  /// distances for `ELASTIC_KMEDOIDS`.
+  Eigen::VectorXd squared_word_distances(const Closed_curve_3& c, Elastic_alignment_workspace& ws) const
+  {
+    if(method == Clustering_method::ELASTIC_KMEDOIDS)
+    {
+      const Srv_matrix q = srv_of_closed_curve(c);
+      Eigen::VectorXd d(static_cast<Eigen::Index>(medoids.size()));
+      for(std::size_t k = 0; k < medoids.size(); ++k)
+      {
+        const double x = embedding.distance.distance(medoids[k], q, ws);
+        d[static_cast<Eigen::Index>(k)] = x * x;
+      }
+      return d;
+    }
+    return squared_word_distances(features(c, ws));
+  }
+
+  /// Squared distances of word-space coordinates `y` to every word.
+  Eigen::VectorXd squared_word_distances(const Eigen::RowVectorXd& y) const
+  {
+    return (centers.rowwise() - y).rowwise().squaredNorm();
+  }
+
+  /// The nearest word of a curve.
+  std::size_t nearest(const Closed_curve_3& c) const
+  {
+    Elastic_alignment_workspace ws;
+    Eigen::Index k = 0;
+    squared_word_distances(c, ws).minCoeff(&k);
+    return static_cast<std::size_t>(k);
+  }
+
+  /// The soft-assignment weights (sum 1) from the squared distances to the words.
+  Eigen::VectorXd soft_weights(const Eigen::VectorXd& squared_distances) const
+  {
+    const double m = squared_distances.minCoeff();
+    Eigen::VectorXd w = (-(squared_distances.array() - m) / (2 * soft_bandwidth * soft_bandwidth)).exp().matrix();
+    return w / w.sum();
+  }
+
+  /// The soft-assignment weights of a curve (sum 1).
+  void weights(const Closed_curve_3& c, Eigen::VectorXd& out) const
+  {
+    Elastic_alignment_workspace ws;
+    out = soft_weights(squared_word_distances(c, ws));
+  }
+
+  /// \cond SKIP_IN_MANUAL
+  // The vector before PCA: tangent vector (TANGENT_KMEANS) or flattened samples (LITERAL_KMEANS).
+  void raw_vector(const Closed_curve_3& c, Eigen::VectorXd& v, Elastic_alignment_workspace& ws) const
+  {
+    if(method == Clustering_method::TANGENT_KMEANS)
+    {
+      v.resize(3 * embedding.number_of_samples());
+      embedding.embed(c, v.data(), ws);
+    }
+    else
+      v = literal_vector(c);
+  }
+
+  static Eigen::VectorXd literal_vector(const Closed_curve_3& c)
+  {
+    Eigen::VectorXd v(3 * static_cast<Eigen::Index>(c.size()));
+    for(std::size_t j = 0; j < c.size(); ++j)
+      for(int k = 0; k < 3; ++k) v[3 * static_cast<Eigen::Index>(j) + k] = c.samples()(k, static_cast<Eigen::Index>(j));
+    return v;
+  }
+
+  double log_size(const Closed_curve_3& c) const { return std::log(std::max(1e-12, c.relative_length)); }
+
+  Eigen::RowVectorXd project(const Eigen::VectorXd& v, const Closed_curve_3& c) const
+  {
+    const Eigen::Index d = pca_axes.cols() > 0 ? pca_axes.cols() : v.size();
+    const Eigen::Index extra = (size_weight != 0 ? 1 : 0) + (level_weight != 0 ? 1 : 0);
+    Eigen::RowVectorXd y(d + extra);
+    if(pca_axes.cols() > 0) y.head(d) = (pca_axes.transpose() * (v - pca_mean)).transpose();
+    else y.head(d) = v.transpose();
+    Eigen::Index e = d;
+    if(size_weight != 0) y[e++] = size_weight * shape_spread * (log_size(c) - size_mean) / size_std;
+    if(level_weight != 0) y[e++] = level_weight * shape_spread * (double(c.level) - level_mean) / level_std;
+    return y;
+  }
+
+  internal::Row_matrix project_rows(const internal::Row_matrix& raw, const std::vector<const Closed_curve_3*>& cs) const
+  {
+    const Eigen::Index d = pca_axes.cols() > 0 ? pca_axes.cols() : raw.cols();
+    const Eigen::Index extra = (size_weight != 0 ? 1 : 0) + (level_weight != 0 ? 1 : 0);
+    internal::Row_matrix Y(raw.rows(), d + extra);
+    if(pca_axes.cols() > 0) Y.leftCols(d) = (raw.rowwise() - pca_mean.transpose()) * pca_axes;
+    else Y.leftCols(d) = raw;
+    for(Eigen::Index i = 0; i < raw.rows(); ++i)
+    {
+      Eigen::Index e = d;
+      const Closed_curve_3& c = *cs[static_cast<std::size_t>(i)];
+      if(size_weight != 0) Y(i, e++) = size_weight * shape_spread * (log_size(c) - size_mean) / size_std;
+      if(level_weight != 0) Y(i, e++) = level_weight * shape_spread * (double(c.level) - level_mean) / level_std;
+    }
+    return Y;
+  }
+  /// \endcond
+};
+
+} // namespace CGAL_bof
+
+#endif // CGAL_BOF_VOCABULARY_KEYSHAPE_VOCABULARY_H
