@@ -243,7 +243,7 @@ int main(int argc, char** argv)
 
   // ---------------------------------------------------------------- methods
   std::vector<Evaluated_method> evaluated;
-  Shared_results shared;
+  CGAL_bof::Bof_shared_work shared;
   for(const std::string& name : opt.methods)
   {
     Evaluated_method em;

@@ -5,9 +5,8 @@
 
 #include <CGAL_bof/Baselines/hks_bag_of_features.h>
 #include <CGAL_bof/Baselines/shapedna.h>
-#include <CGAL_bof/Bag_of_features/compute_bag_of_features.h>
 #include <CGAL_bof/Bag_of_features/histogram_distances.h>
-#include <CGAL_bof/Vocabulary/build_keyshape_vocabulary.h>
+#include <CGAL_bof/Retrieval/bag_of_closed_curves.h>
 #include <CGAL_bof/Datasets/read_dataset.h>
 #include <CGAL_bof/Level_curves/extract_shape_curves.h>
 #include <CGAL_bof/Retrieval/distance_matrix.h>
@@ -60,85 +59,26 @@ inline std::vector<std::string> split_list(const std::string& s)
   return out;
 }
 
-// A bag-of-closed-curves configuration: the presets "bof" and "bof-paper", optionally followed by
+// A bag-of-closed-curves method: the presets "bof" and "bof-paper", optionally followed by
 // ":key=value" overrides (used by the ablation study), e.g. "bof-paper:bands=5:norm=none".
-struct Bof_configuration
+inline bool parse_bof_configuration(const std::string& spec, CGAL_bof::Bof_configuration& c, std::string* error = nullptr)
 {
-  CGAL_bof::Clustering_method clustering = CGAL_bof::Clustering_method::TANGENT_KMEANS;
-  int keyshapes = 32, pca = 30, restarts = 10;
-  bool reparametrization = true;
-  CGAL_bof::Bag_of_features_options histogram;
-  bool tf_idf = false;
-  double size_weight = 0, level_weight = 0;
-  double hks_fusion = 0; // weight of the HKS bag of features in a late fusion (0: none)
-  bool chi2 = false;     // histogram distance: L1 (false) or chi-squared
-
-  std::string describe() const
-  {
-    std::ostringstream s;
-    s << (clustering == CGAL_bof::Clustering_method::LITERAL_KMEANS ? "literal k-means" : "tangent k-means") << ", K=" << keyshapes
-      << ", PCA " << pca << ", " << restarts << " restarts, DP " << (reparametrization ? "on" : "off") << "; "
-      << (histogram.soft_assignment ? "soft" : "hard") << ", " << histogram.number_of_level_bands << " level band(s), "
-      << (histogram.normalization == CGAL_bof::Histogram_normalization::L1 ? "L1-normalised" : "raw counts")
-      << (tf_idf ? ", tf-idf" : "") << ", size weight " << size_weight << ", level weight " << level_weight << "; "
-      << (chi2 ? "chi2" : "L1") << " distance" << (hks_fusion > 0 ? ", late fusion with HKS-BoF (weight " + std::to_string(hks_fusion) + ")" : "");
-    return s.str();
-  }
-};
-
-inline bool parse_bof_configuration(const std::string& spec, Bof_configuration& c, std::string* error = nullptr)
-{
-  std::vector<std::string> parts;
-  std::stringstream ss(spec);
-  std::string item;
-  while(std::getline(ss, item, ':')) parts.push_back(item);
-  if(parts.empty()) return false;
-  c = Bof_configuration();
-  if(parts[0] == "bof-paper") {} // the paper as read: hard, L1-normalised keyshape histogram, L1 distance
-  else if(parts[0] == "bof")
-  {
-    // The library's default (issue 10: chosen on shrec10_nonrigid, see the README's ablation).
-    c.histogram.number_of_level_bands = 5;
-    c.histogram.soft_assignment = true;
-    c.histogram.normalization = CGAL_bof::Histogram_normalization::NONE;
-  }
+  const std::size_t colon = spec.find(':');
+  const std::string preset = spec.substr(0, colon);
+  if(preset == "bof-paper") c = CGAL_bof::Bof_configuration::paper();
+  else if(preset == "bof") c = CGAL_bof::Bof_configuration::library_default();
   else return false;
-  for(std::size_t i = 1; i < parts.size(); ++i)
-  {
-    const std::size_t eq = parts[i].find('=');
-    if(eq == std::string::npos) { if(error) *error = "expected key=value, got '" + parts[i] + "'"; return false; }
-    const std::string k = parts[i].substr(0, eq), v = parts[i].substr(eq + 1);
-    try
-    {
-      if(k == "k") c.keyshapes = std::stoi(v);
-      else if(k == "pca") c.pca = std::stoi(v);
-      else if(k == "restarts") c.restarts = std::stoi(v);
-      else if(k == "dp") c.reparametrization = v == "1" || v == "on";
-      else if(k == "bands") c.histogram.number_of_level_bands = std::stoul(v);
-      else if(k == "soft") c.histogram.soft_assignment = v == "1" || v == "on";
-      else if(k == "norm") c.histogram.normalization = v == "none" ? CGAL_bof::Histogram_normalization::NONE : CGAL_bof::Histogram_normalization::L1;
-      else if(k == "tfidf") c.tf_idf = v == "1" || v == "on";
-      else if(k == "size") c.size_weight = std::stod(v);
-      else if(k == "level") c.level_weight = std::stod(v);
-      else if(k == "hks") c.hks_fusion = std::stod(v);
-      else if(k == "dist") c.chi2 = v == "chi2";
-      else if(k == "clustering") c.clustering = v == "literal" ? CGAL_bof::Clustering_method::LITERAL_KMEANS : CGAL_bof::Clustering_method::TANGENT_KMEANS;
-      else { if(error) *error = "unknown key '" + k + "'"; return false; }
-    }
-    catch(const std::exception&)
-    {
-      if(error) *error = "bad value '" + v + "' for '" + k + "'";
-      return false;
-    }
-  }
-  return true;
+  if(colon == std::string::npos) return true;
+  const std::string problem = c.apply_overrides(spec.substr(colon + 1));
+  if(error) *error = problem;
+  return problem.empty();
 }
 
 inline bool is_bof_spec(const std::string& m) { return m == "bof" || m == "bof-paper" || m.rfind("bof:", 0) == 0 || m.rfind("bof-paper:", 0) == 0; }
 
 inline bool is_known_method(const std::string& m)
 {
-  Bof_configuration c;
+  CGAL_bof::Bof_configuration c;
   return (is_bof_spec(m) && parse_bof_configuration(m, c)) || m == "icc" || m == "shapedna" || m == "hks-bof";
 }
 
@@ -386,110 +326,44 @@ inline Method_output run_hks_bof(const Collection& col, const std::vector<std::s
   return out;
 }
 
-// What several methods of one run share: the tangent embeddings of the curves (one per alignment
-// setting) and the HKS bag-of-features distances (for the late fusion).
-struct Shared_results
-{
-  std::map<bool, CGAL_bof::Curve_tangent_embedding> embeddings; // key: DP reparametrisation on/off
-  std::map<bool, double> embedding_seconds;
-  Eigen::MatrixXd hks_distances;
-  double hks_seconds = 0;
-};
-
-inline double median_off_diagonal(const Eigen::MatrixXd& D)
-{
-  std::vector<double> v;
-  for(Eigen::Index i = 0; i < D.rows(); ++i)
-    for(Eigen::Index j = i + 1; j < D.cols(); ++j) v.push_back(D(i, j));
-  if(v.empty()) return 1;
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
-  return v[v.size() / 2] > 0 ? v[v.size() / 2] : 1;
-}
-
 inline Method_output run_bof(const std::string& spec, const Collection& col, const std::vector<std::size_t>& ok,
-                             const Options& opt, Shared_results& shared)
+                             const Options& opt, CGAL_bof::Bof_shared_work& shared)
 {
   namespace bp = CGAL_bof::parameters;
-  Bof_configuration cfg;
+  CGAL_bof::Bof_configuration cfg;
   std::string error;
   if(!parse_bof_configuration(spec, cfg, &error)) throw std::runtime_error("bad method '" + spec + "': " + error);
   Method_output out;
   out.notes = cfg.describe();
-  std::vector<const CGAL_bof::Closed_curve_3*> curves;
-  std::vector<std::size_t> first(ok.size() + 1, 0);
-  for(std::size_t m = 0; m < ok.size(); ++m)
+  if(cfg.clustering == CGAL_bof::Clustering_method::TANGENT_KMEANS && shared.embeddings.count(cfg.reparametrization))
+    out.notes += " (tangent embedding shared with an earlier method of this run)";
+  if(cfg.hks_fusion > 0 && shared.hks_distances.size() != 0)
+    out.notes += " (HKS distances shared with an earlier method of this run)";
+  std::vector<std::vector<CGAL_bof::Closed_curve_3>> curves;
+  std::vector<const CGAL_bof::Laplace_beltrami_eigenbasis*> bases;
+  std::size_t total = 0;
+  for(std::size_t i : ok)
   {
-    first[m] = curves.size();
-    for(const auto& c : col.models[ok[m]].curves) curves.push_back(&c);
+    curves.push_back(col.models[i].curves);
+    bases.push_back(&col.models[i].basis);
+    total += col.models[i].curves.size();
   }
-  first[ok.size()] = curves.size();
-
-  const auto t0 = std::chrono::steady_clock::now();
-  CGAL_bof::Keyshape_vocabulary voc;
-  const auto voc_np = bp::number_of_keyshapes(cfg.keyshapes).pca_dimension(cfg.pca).number_of_restarts(cfg.restarts)
-                          .clustering_method(cfg.clustering).size_weight(cfg.size_weight).level_weight(cfg.level_weight)
-                          .random_seed(static_cast<unsigned>(opt.seed)).number_of_threads(opt.threads);
-  double embedding_seconds = 0;
-  if(cfg.clustering == CGAL_bof::Clustering_method::TANGENT_KMEANS)
-  {
-    auto it = shared.embeddings.find(cfg.reparametrization);
-    if(it == shared.embeddings.end())
-    {
-      Progress progress(std::string("alignment to the mean shape") + (cfg.reparametrization ? "" : " (no DP)"), curves.size(), opt.quiet);
-      const auto a = std::chrono::steady_clock::now();
-      CGAL_bof::Elastic_closed_curve_distance distance(bp::use_reparametrization(cfg.reparametrization));
-      auto e = CGAL_bof::compute_curve_tangent_embedding(
-          curves, bp::curve_distance(distance).random_seed(static_cast<unsigned>(opt.seed)).number_of_threads(opt.threads)
-                      .progress_callback(std::function<void(std::size_t, std::size_t)>(
-                          [&progress](std::size_t d, std::size_t t) { progress.set(d, t); })));
-      progress.finish();
-      embedding_seconds = seconds_between(a, std::chrono::steady_clock::now());
-      shared.embedding_seconds[cfg.reparametrization] = embedding_seconds;
-      it = shared.embeddings.emplace(cfg.reparametrization, std::move(e)).first;
-    }
-    else
-      out.notes += " (tangent embedding shared with an earlier method of this run)";
-    voc = CGAL_bof::build_keyshape_vocabulary(curves, it->second, voc_np);
-  }
-  else
-    voc = CGAL_bof::build_keyshape_vocabulary(curves, voc_np);
-  const auto t1 = std::chrono::steady_clock::now();
-
-  std::vector<Eigen::VectorXd> h(ok.size());
-  for(std::size_t m = 0; m < ok.size(); ++m)
-  {
-    const Eigen::Index n = static_cast<Eigen::Index>(first[m + 1] - first[m]);
-    std::vector<int> levels;
-    for(std::size_t i = first[m]; i < first[m + 1]; ++i) levels.push_back(curves[i]->level);
-    h[m] = CGAL_bof::bag_of_features_from_features(voc.training_features.middleRows(static_cast<Eigen::Index>(first[m]), n),
-                                                   levels, voc, cfg.histogram);
-  }
-  if(cfg.tf_idf) CGAL_bof::apply_tf_idf(h);
-  const auto t2 = std::chrono::steady_clock::now();
-  if(cfg.chi2)
-    out.distances = CGAL_bof::compute_distance_matrix(h, bp::histogram_distance(CGAL_bof::Chi_squared_histogram_distance()).number_of_threads(opt.threads));
-  else
-    out.distances = CGAL_bof::compute_distance_matrix(h, bp::histogram_distance(CGAL_bof::L1_histogram_distance()).number_of_threads(opt.threads));
-  if(cfg.hks_fusion > 0)
-  {
-    if(shared.hks_distances.size() == 0)
-    {
-      const Method_output hks = run_hks_bof(col, ok, opt);
-      shared.hks_distances = hks.distances;
-      shared.hks_seconds = hks.seconds.vocabulary + hks.seconds.descriptors + hks.seconds.matching;
-      out.seconds.descriptors += shared.hks_seconds;
-    }
-    out.distances = out.distances / median_off_diagonal(out.distances) +
-                    cfg.hks_fusion * shared.hks_distances / median_off_diagonal(shared.hks_distances);
-  }
-  out.seconds.vocabulary = seconds_between(t0, t1);
-  out.seconds.descriptors += seconds_between(t1, t2);
-  out.seconds.matching = seconds_between(t2, std::chrono::steady_clock::now());
+  Progress progress("alignment to the mean shape", total, opt.quiet);
+  CGAL_bof::Bof_timings t;
+  out.distances = CGAL_bof::compute_bof_distance_matrix(
+      curves, bases, cfg,
+      bp::random_seed(static_cast<unsigned>(opt.seed)).number_of_threads(opt.threads)
+          .progress_callback(std::function<void(std::size_t, std::size_t)>([&progress](std::size_t d, std::size_t n) { progress.set(d, n); })),
+      &shared, &t);
+  progress.finish();
+  out.seconds.vocabulary = t.vocabulary;
+  out.seconds.descriptors = t.descriptors;
+  out.seconds.matching = t.matching;
   return out;
 }
 
 inline Method_output run_method(const std::string& name, const Collection& col, const std::vector<std::size_t>& ok,
-                                const Options& opt, Shared_results& shared)
+                                const Options& opt, CGAL_bof::Bof_shared_work& shared)
 {
   if(name == "shapedna") return run_shapedna(col, ok, opt);
   if(name == "hks-bof")

@@ -20,8 +20,9 @@
 /// Optional scale-and-position coordinates can be appended to y (`size_weight`, `level_weight`,
 /// default 0: off): `w_s σ (log ℓ_rel − mean)/std` with ℓ_rel the curve length relative to the
 /// square root of the mesh area (`Closed_curve_3::relative_length`), and `w_l σ (level − mean)/std`,
-/// where σ is the root-mean-square spread of the shape coordinates per dimension, so that a weight
-/// of 1 gives the extra coordinate the spread of one shape coordinate.
+/// where σ² is the total variance of the shape coordinates (the mean squared distance of the
+/// curves to their mean in word space), so that with a weight w the extra coordinate has w² times
+/// the variance of the shape: w = 1 balances size (or level) and shape.
 ///
 /// **Words.** k-means (k-means++ seeding, `number_of_restarts` restarts, the restart with the
 /// lowest within-cluster sum of squares kept — never a label) in word space, or PAM-style

@@ -222,7 +222,7 @@ Keyshape_vocabulary build_keyshape_vocabulary(const CurveRange& curves, const Cu
   {
     internal::Row_matrix shape = voc.pca_axes.cols() > 0 ? internal::Row_matrix((raw.rowwise() - voc.pca_mean.transpose()) * voc.pca_axes)
                                                          : internal::Row_matrix(raw.rowwise() - raw.colwise().mean());
-    voc.shape_spread = std::sqrt(shape.squaredNorm() / double(shape.rows() * std::max<Eigen::Index>(1, shape.cols())));
+    voc.shape_spread = std::sqrt(shape.squaredNorm() / double(std::max<Eigen::Index>(1, shape.rows())));
     if(!(voc.shape_spread > 0)) voc.shape_spread = 1;
   }
   {

@@ -1,0 +1,243 @@
+// Stages 6-8: keyshape vocabulary, bags of features, the collection-level distances.
+#include <CGAL_bof/Bag_of_features/compute_bag_of_features.h>
+#include <CGAL_bof/Curve_distance/internal/synthetic_closed_curves.h>
+#include <CGAL_bof/Datasets/read_dataset.h>
+#include <CGAL_bof/Level_curves/extract_shape_curves.h>
+#include <CGAL_bof/Retrieval/bag_of_closed_curves.h>
+#include <CGAL_bof/Retrieval/evaluate_retrieval.h>
+#include <CGAL_bof/Vocabulary/build_keyshape_vocabulary.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <gtest/gtest.h>
+
+#include "test_meshes.h"
+
+#include <cmath>
+
+namespace bp = CGAL_bof::parameters;
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef CGAL::Surface_mesh<K::Point_3> Mesh;
+
+namespace {
+
+const double pi = 3.14159265358979323846;
+
+// A closed curve from a parametric function, resampled to T points by arc length, normalised.
+template <class F>
+CGAL_bof::Closed_curve_3 make_curve(const F& f, int level = 1, double length = 1, std::size_t T = 100)
+{
+  const std::size_t M = 2000;
+  Eigen::Matrix<double, 3, Eigen::Dynamic> P(3, M);
+  for(std::size_t i = 0; i < M; ++i) P.col(Eigen::Index(i)) = f(2 * pi * double(i) / double(M));
+  Eigen::Matrix<double, 3, Eigen::Dynamic> S = CGAL_bof::internal::resample_closed_polyline(P, T);
+  const Eigen::Vector3d mean = S.rowwise().mean();
+  S.colwise() -= mean;
+  S /= CGAL_bof::internal::closed_polyline_length(S);
+  CGAL_bof::Closed_curve_3 c(S);
+  c.level = level;
+  c.relative_length = length;
+  return c;
+}
+
+// Two families: ellipses of aspect ~1.2 and "peanuts" (two lobes), with random rotations.
+std::vector<CGAL_bof::Closed_curve_3> two_families(std::size_t n, unsigned seed)
+{
+  std::mt19937 gen(seed);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::vector<CGAL_bof::Closed_curve_3> out;
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    const double a = 1.2 + 0.05 * u(gen), w = 0.3 + 0.05 * u(gen);
+    const Eigen::Matrix3d R = Eigen::AngleAxisd(pi * u(gen), Eigen::Vector3d(u(gen), u(gen), u(gen)).normalized()).toRotationMatrix();
+    if(i % 2 == 0)
+      out.push_back(make_curve([&](double t) { return Eigen::Vector3d(R * Eigen::Vector3d(a * std::cos(t), std::sin(t), 0.05 * std::sin(2 * t))); }, 1 + int(i % 5)));
+    else
+      out.push_back(make_curve([&](double t) {
+        const double r = 1 + w * std::cos(2 * t);
+        return Eigen::Vector3d(R * Eigen::Vector3d(1.6 * r * std::cos(t), (1 - 0.9 * std::pow(std::sin(t), 2)) * r * std::sin(t), 0));
+      }, 1 + int(i % 5)));
+  }
+  return out;
+}
+
+} // namespace
+
+TEST(Vocabulary, TangentKmeansSeparatesTwoShapeFamiliesWhateverTheirRotation)
+{
+  const auto curves = two_families(60, 3);
+  const auto voc = CGAL_bof::build_keyshape_vocabulary(curves, bp::number_of_keyshapes(2).karcher_sample_size(std::size_t(30)).number_of_threads(std::size_t(2)));
+  ASSERT_EQ(voc.size(), 2u);
+  ASSERT_EQ(voc.training_words.size(), curves.size());
+  for(std::size_t i = 2; i < curves.size(); ++i)
+    EXPECT_EQ(voc.training_words[i], voc.training_words[i % 2]) << "curve " << i;
+  EXPECT_NE(voc.training_words[0], voc.training_words[1]);
+  // A new rotated, re-started copy of a family member lands in its family's word.
+  CGAL_bof::Closed_curve_3 copy = curves[3];
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(1.0, Eigen::Vector3d(0.3, 0.9, 0.1).normalized()).toRotationMatrix();
+  Eigen::Matrix<double, 3, Eigen::Dynamic> S(3, copy.size());
+  for(std::size_t j = 0; j < copy.size(); ++j) S.col(Eigen::Index(j)) = R * copy.sample((j + 37) % copy.size());
+  copy.samples() = S;
+  EXPECT_EQ(int(voc.nearest(copy)), voc.training_words[1]);
+}
+
+TEST(Vocabulary, LiteralKmeansIsNotRotationInvariant)
+{
+  // The paper's literal k-means compares coordinates: a rotated copy is far from its original.
+  const auto curves = two_families(40, 5);
+  const auto lit = CGAL_bof::build_keyshape_vocabulary(
+      curves, bp::number_of_keyshapes(2).clustering_method(CGAL_bof::Clustering_method::LITERAL_KMEANS).pca_dimension(0));
+  std::size_t agree = 0;
+  for(std::size_t i = 2; i < curves.size(); ++i) agree += lit.training_words[i] == lit.training_words[i % 2];
+  EXPECT_LT(agree, curves.size() - 2); // the families are not recovered
+  EXPECT_EQ(lit.keyshapes.size(), 2u);
+}
+
+TEST(Vocabulary, KeyshapesAreNormalisedClosedCurves)
+{
+  const auto curves = two_families(40, 7);
+  const auto voc = CGAL_bof::build_keyshape_vocabulary(curves, bp::number_of_keyshapes(4).karcher_sample_size(std::size_t(20)));
+  ASSERT_EQ(voc.keyshapes.size(), 4u);
+  for(const auto& k : voc.keyshapes)
+  {
+    EXPECT_EQ(k.size(), 100u);
+    EXPECT_LT(k.samples().rowwise().mean().norm(), 1e-12);
+    EXPECT_NEAR(CGAL_bof::internal::closed_polyline_length(k.samples()), 1.0, 1e-9);
+  }
+  // Each keyshape is closer (elastic distance) to the curves of its cluster than to the others on average.
+  const CGAL_bof::Elastic_closed_curve_distance d;
+  for(std::size_t w = 0; w < 4; ++w)
+  {
+    double in = 0, out = 0;
+    std::size_t nin = 0, nout = 0;
+    for(std::size_t i = 0; i < curves.size(); ++i)
+    {
+      const double x = d(voc.keyshapes[w], curves[i]);
+      if(voc.training_words[i] == int(w)) { in += x; ++nin; }
+      else { out += x; ++nout; }
+    }
+    if(nin > 0 && nout > 0) EXPECT_LT(in / double(nin), out / double(nout)) << "keyshape " << w;
+  }
+}
+
+TEST(Vocabulary, IsIdenticalForOneAndTwoThreadsAndDependsOnTheSeed)
+{
+  const auto curves = two_families(50, 9);
+  const auto a = CGAL_bof::build_keyshape_vocabulary(curves, bp::number_of_keyshapes(5).random_seed(3u).karcher_sample_size(std::size_t(25)).number_of_threads(std::size_t(1)));
+  const auto b = CGAL_bof::build_keyshape_vocabulary(curves, bp::number_of_keyshapes(5).random_seed(3u).karcher_sample_size(std::size_t(25)).number_of_threads(std::size_t(2)));
+  const auto c = CGAL_bof::build_keyshape_vocabulary(curves, bp::number_of_keyshapes(5).random_seed(4u).karcher_sample_size(std::size_t(25)).number_of_threads(std::size_t(2)));
+  EXPECT_EQ(a.centers, b.centers);
+  EXPECT_EQ(a.training_features, b.training_features);
+  EXPECT_EQ(a.embedding.mean, b.embedding.mean);
+  EXPECT_NE(a.embedding.mean, c.embedding.mean);
+}
+
+TEST(Vocabulary, SizeCoordinateSeparatesCurvesOfTheSameShapeAndDifferentSizes)
+{
+  // Circles of two sizes: without the size coordinate one shape; with it, two words.
+  std::vector<CGAL_bof::Closed_curve_3> curves;
+  for(int i = 0; i < 20; ++i)
+    curves.push_back(make_curve([i](double t) { return Eigen::Vector3d(std::cos(t), (1 + 0.002 * i) * std::sin(t), 0.002 * i * std::sin(2 * t)); }, 1,
+                                i % 2 == 0 ? 0.1 : 0.4));
+  const auto with = CGAL_bof::build_keyshape_vocabulary(curves, bp::number_of_keyshapes(2).size_weight(3.0).karcher_sample_size(std::size_t(10)));
+  for(std::size_t i = 2; i < curves.size(); ++i) EXPECT_EQ(with.training_words[i], with.training_words[i % 2]);
+  EXPECT_NE(with.training_words[0], with.training_words[1]);
+}
+
+TEST(BagOfFeatures, HistogramsSumToOneOrToTheNumberOfCurves)
+{
+  const auto curves = two_families(30, 11);
+  const auto voc = CGAL_bof::build_keyshape_vocabulary(curves, bp::number_of_keyshapes(6).karcher_sample_size(std::size_t(15)));
+  for(bool soft : {false, true})
+    for(std::size_t bands : {std::size_t(1), std::size_t(5)})
+    {
+      const Eigen::VectorXd h = CGAL_bof::compute_bag_of_features(curves, voc, bp::soft_assignment(soft).number_of_level_bands(bands));
+      EXPECT_EQ(h.size(), Eigen::Index(6 * bands));
+      EXPECT_NEAR(h.sum(), 1.0, 1e-12);
+      EXPECT_GE(h.minCoeff(), 0.0);
+      const Eigen::VectorXd raw = CGAL_bof::compute_bag_of_features(
+          curves, voc, bp::soft_assignment(soft).number_of_level_bands(bands).histogram_normalization(CGAL_bof::Histogram_normalization::NONE));
+      EXPECT_NEAR(raw.sum(), double(curves.size()), 1e-9);
+    }
+  // Hard votes from precomputed features equal the votes of the curves.
+  const Eigen::VectorXd h1 = CGAL_bof::compute_bag_of_features(curves, voc);
+  std::vector<int> levels;
+  for(const auto& c : curves) levels.push_back(c.level);
+  const Eigen::VectorXd h2 = CGAL_bof::bag_of_features_from_features(voc.training_features, levels, voc, CGAL_bof::Bag_of_features_options());
+  EXPECT_LT((h1 - h2).cwiseAbs().maxCoeff(), 1e-12);
+}
+
+TEST(BagOfFeatures, LevelBandsSplitTheLevelsEvenly)
+{
+  CGAL_bof::Bag_of_features_options o;
+  o.number_of_level_bands = 5;
+  o.number_of_levels = 25;
+  EXPECT_EQ(o.band(1), 0u);
+  EXPECT_EQ(o.band(5), 0u);
+  EXPECT_EQ(o.band(6), 1u);
+  EXPECT_EQ(o.band(25), 4u);
+  EXPECT_EQ(o.band(99), 4u);
+  o.number_of_level_bands = 25;
+  for(int l = 1; l <= 25; ++l) EXPECT_EQ(o.band(l), std::size_t(l - 1));
+}
+
+TEST(BagOfFeatures, TfIdfZeroesBinsPresentInEveryHistogram)
+{
+  std::vector<Eigen::VectorXd> h = {Eigen::Vector3d(1, 1, 0), Eigen::Vector3d(1, 0, 2), Eigen::Vector3d(2, 0, 0)};
+  const Eigen::VectorXd w = CGAL_bof::apply_tf_idf(h);
+  EXPECT_DOUBLE_EQ(w[0], 0.0);
+  EXPECT_NEAR(w[1], std::log(3.0), 1e-15);
+  EXPECT_NEAR(w[2], std::log(3.0), 1e-15);
+  EXPECT_NEAR(h[1][2], 2 * std::log(3.0), 1e-15);
+}
+
+TEST(BagOfClosedCurves, ConfigurationsParseAndDescribeThemselves)
+{
+  CGAL_bof::Bof_configuration c = CGAL_bof::Bof_configuration::paper();
+  EXPECT_EQ(c.apply_overrides("bands=5:norm=none:soft=1:hks=0.5:dist=chi2"), "");
+  EXPECT_EQ(c.histogram.number_of_level_bands, 5u);
+  EXPECT_TRUE(c.histogram.soft_assignment);
+  EXPECT_TRUE(c.chi_squared);
+  EXPECT_DOUBLE_EQ(c.hks_fusion, 0.5);
+  EXPECT_NE(c.apply_overrides("colour=blue"), "");
+  EXPECT_NE(c.apply_overrides("bands=0"), "");
+  EXPECT_NE(CGAL_bof::Bof_configuration::library_default().describe(), CGAL_bof::Bof_configuration::paper().describe());
+}
+
+TEST(BagOfClosedCurves, RegressionFloorsOnTheSubsetOfTwentyFiveModels)
+{
+  const std::string dir = bof_test::data_dir() + "/shrec10_subset25";
+  if(!bof_test::file_exists(dir + "/shrec10_subset25.cla")) GTEST_SKIP() << "data not found: " << dir;
+  const CGAL_bof::Dataset ds = CGAL_bof::read_dataset(dir);
+  std::vector<std::vector<CGAL_bof::Closed_curve_3>> curves(ds.number_of_models());
+  std::vector<CGAL_bof::Laplace_beltrami_eigenbasis> bases(ds.number_of_models());
+  CGAL_bof::internal::parallel_for(ds.number_of_models(), 2, [&](std::size_t i) {
+    Mesh tm;
+    CGAL_bof::extract_shape_curves_from_file(ds.models[i].mesh_file, tm, std::back_inserter(curves[i]), bp::eigenbasis_output(&bases[i]));
+  });
+  std::vector<const CGAL_bof::Laplace_beltrami_eigenbasis*> bp_;
+  for(const auto& b : bases) bp_.push_back(&b);
+  const std::vector<std::string> labels = [&] {
+    std::vector<std::string> l;
+    for(const auto& m : ds.models) l.push_back(ds.class_names[m.class_index]);
+    return l;
+  }();
+  CGAL_bof::Bof_shared_work shared;
+  const Eigen::MatrixXd Db = CGAL_bof::compute_bof_distance_matrix(curves, bp_, CGAL_bof::Bof_configuration::library_default(),
+                                                                   bp::number_of_threads(std::size_t(2)), &shared);
+  const auto sb = CGAL_bof::evaluate_retrieval(Db, labels, bp::include_query(true));
+  std::cout << "bof (paper convention): NN " << sb.nn << " FT " << sb.ft << " ST " << sb.st << std::endl;
+  // Issue 5 floors (the paper's BOF row) and issue 10 (perfect), for the library's default.
+  EXPECT_GE(sb.nn, 0.88);
+  EXPECT_GE(sb.ft, 0.824);
+  EXPECT_GE(sb.st, 0.968);
+  EXPECT_GE(sb.ft, 0.96);
+  const Eigen::MatrixXd Dp = CGAL_bof::compute_bof_distance_matrix(curves, bp_, CGAL_bof::Bof_configuration::paper(),
+                                                                   bp::number_of_threads(std::size_t(2)), &shared);
+  const auto sp = CGAL_bof::evaluate_retrieval(Dp, labels, bp::include_query(true));
+  std::cout << "bof-paper (paper convention): NN " << sp.nn << " FT " << sp.ft << " ST " << sp.st << std::endl;
+  // A regression floor for the reproduction (measured 0.84 / 0.68 / 0.864 with seed 0).
+  EXPECT_GE(sp.nn, 0.75);
+  EXPECT_GE(sp.ft, 0.6);
+}
