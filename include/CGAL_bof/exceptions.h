@@ -13,6 +13,7 @@
 
 namespace CGAL_bof {
 
+/// \ingroup PkgCGAL_bofSupport
 /// Bad input: unreadable or malformed file, empty mesh, non-finite coordinates, a mesh that is too
 /// small or degenerate for the stage, an inconsistent parameter. `what()` is
 /// `"<source>: <reason>"`; `source()` is the file name (or a description such as `"mesh"`) and
@@ -34,6 +35,7 @@ private:
   std::string m_reason;
 };
 
+/// \ingroup PkgCGAL_bofSupport
 /// A numerical method did not succeed (an eigensolver that did not converge after its retries,
 /// a factorisation that failed, a non-finite value produced inside a stage).
 class Numerical_error : public std::runtime_error

@@ -26,12 +26,15 @@
 
 namespace CGAL_bof {
 
+/// \cond SKIP_IN_MANUAL
 namespace internal_np {
 #define CGAL_BOF_add_named_parameter(X, Y, Z) enum X { Y };
 #include <CGAL_bof/internal/parameters_interface.h>
 #undef CGAL_BOF_add_named_parameter
 } // namespace internal_np
+/// \endcond
 
+/// \ingroup PkgCGAL_bofSupport
 /// A named-parameter pack: a `CGAL::Named_function_parameters` whose member functions create
 /// both CGAL's and CGAL_bof's named parameters, so that any chain of them compiles.
 template <typename T, typename Tag, typename Base = CGAL::internal_np::No_property>
@@ -68,6 +71,7 @@ struct Named_function_parameters : CGAL::Named_function_parameters<T, Tag, Base>
   /// \endcond
 };
 
+/// \ingroup PkgCGAL_bofSupport
 /// Creators of named parameters (CGAL's and CGAL_bof's), the pack of defaults, `combine()`, and
 /// the reading helpers re-exported from CGAL.
 namespace parameters {

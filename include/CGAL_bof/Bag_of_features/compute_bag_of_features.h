@@ -106,7 +106,7 @@ inline Eigen::VectorXd bag_of_features_from_word_distances(const std::vector<Eig
 
 /// \ingroup PkgCGAL_bofBagOfFeatures
 /// The histogram of a shape from the word-space coordinates of its curves (one row each, k-means
-/// vocabularies; e.g. rows of `Keyshape_vocabulary::training_features`) and their levels.
+/// vocabularies; for example the rows of `Keyshape_vocabulary::training_features`) and their levels.
 inline Eigen::VectorXd bag_of_features_from_features(const internal::Row_matrix& features, const std::vector<int>& levels,
                                                      const Keyshape_vocabulary& vocabulary, const Bag_of_features_options& o)
 {
@@ -118,6 +118,8 @@ inline Eigen::VectorXd bag_of_features_from_features(const internal::Row_matrix&
 /// \ingroup PkgCGAL_bofBagOfFeatures
 /// The bag of features of a shape given by its curves (a range of `Closed_curve_3` or of pointers).
 ///
+/// \param curves the closed curves of the shape (`extract_shape_curves()`)
+/// \param vocabulary the keyshapes (`build_keyshape_vocabulary()`)
 /// \param np optional named parameters:
 /// | name | description | type | default |
 /// |---|---|---|---|
@@ -144,7 +146,7 @@ Eigen::VectorXd compute_bag_of_features(const CurveRange& curves, const Keyshape
 
 /// \ingroup PkgCGAL_bofBagOfFeatures
 /// Reweights a set of histograms (the database) by the inverse document frequency of their bins:
-/// `h_k ← h_k · log(N / df_k)`, df_k the number of histograms in which bin k is *present*, i.e.
+/// `h_k ← h_k · log(N / df_k)`, df_k the number of histograms in which bin k is *present*, that is
 /// holds more than 5% of the mean bin value of that histogram (with hard counts and fewer votes
 /// than 20 per bin on average: any vote; with soft votes, the tails of the Gaussian weights do not
 /// count), N the number of histograms; a bin present everywhere gets weight 0.

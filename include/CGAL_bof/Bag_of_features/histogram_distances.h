@@ -64,8 +64,9 @@ double histogram_bin(const Histogram& h, std::size_t i)
 /// \endcond
 
 /// \ingroup PkgCGAL_bofBagOfFeatures
-/// \cgalModels `HistogramDistance`
 /// L1 (Manhattan) distance Σ_i |a_i − b_i|: the default histogram distance.
+///
+/// \cgalModels `HistogramDistance`
 struct L1_histogram_distance
 {
   /// The distance between `a` and `b`.
@@ -80,8 +81,9 @@ struct L1_histogram_distance
 };
 
 /// \ingroup PkgCGAL_bofBagOfFeatures
-/// \cgalModels `HistogramDistance`
 /// Euclidean distance √(Σ_i (a_i − b_i)²).
+///
+/// \cgalModels `HistogramDistance`
 struct L2_histogram_distance
 {
   /// The distance between `a` and `b`.
@@ -100,10 +102,11 @@ struct L2_histogram_distance
 };
 
 /// \ingroup PkgCGAL_bofBagOfFeatures
-/// \cgalModels `HistogramDistance`
 /// χ² distance ½ Σ_i (a_i − b_i)² / (a_i + b_i), where a bin that is empty in both histograms
 /// (a_i + b_i = 0, the 0/0 case) contributes 0. Entries must be non-negative. On L1-normalised
 /// histograms the value lies in [0, 1] (1 for disjoint supports).
+///
+/// \cgalModels `HistogramDistance`
 struct Chi_squared_histogram_distance
 {
   /// The distance between `a` and `b`.
@@ -123,10 +126,11 @@ struct Chi_squared_histogram_distance
 };
 
 /// \ingroup PkgCGAL_bofBagOfFeatures
-/// \cgalModels `HistogramDistance`
 /// One minus the histogram intersection: 1 − Σ_i min(a_i, b_i) / max(Σ_i a_i, Σ_i b_i), and 0
 /// when both histograms are empty. Entries must be non-negative. On L1-normalised histograms it
 /// is 1 − Σ_i min(a_i, b_i), which equals half the L1 distance.
+///
+/// \cgalModels `HistogramDistance`
 struct Histogram_intersection_distance
 {
   /// The distance between `a` and `b`.

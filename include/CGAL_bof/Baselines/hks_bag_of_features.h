@@ -101,6 +101,8 @@ public:
 /// Builds the HKS vocabulary of a database from the eigenbases of its models (a range of
 /// `Laplace_beltrami_eigenbasis`, or of pointers to them).
 ///
+/// \param bases the eigenbases of the database models (unit-area bases, the default of
+///        `compute_laplace_beltrami_eigenbasis()`, so that the times are comparable)
 /// \param np optional named parameters:
 /// | name | description | type | default |
 /// |---|---|---|---|

@@ -38,6 +38,7 @@ enum class Eigenvalue_normalization
 /// \ingroup PkgCGAL_bofBaselines
 /// The ShapeDNA descriptor of a mesh from its eigenbasis (see the file documentation).
 ///
+/// \param basis the eigenbasis of the mesh (at least m + 1 eigenpairs)
 /// \param np optional named parameters:
 /// | name | description | type | default |
 /// |---|---|---|---|

@@ -248,9 +248,10 @@ public:
 };
 
 /// \ingroup PkgCGAL_bofCurveDistance
-/// \cgalModels `CurveDistance`
 /// The elastic shape distance between closed curves (see the file documentation for the method,
 /// the conventions and what symmetric means here).
+///
+/// \cgalModels `CurveDistance`
 ///
 /// Construction from named parameters (`CGAL_bof::parameters::xxx(v)`, chained):
 /// | name | description | type | default |

@@ -47,8 +47,9 @@ struct Rigid_curve_alignment
 };
 
 /// \ingroup PkgCGAL_bofCurveDistance
-/// \cgalModels `CurveDistance`
 /// Rigid-aligned L² distance (see the file documentation).
+///
+/// \cgalModels `CurveDistance`
 ///
 /// Named parameters of the constructor:
 /// | name | description | type | default |

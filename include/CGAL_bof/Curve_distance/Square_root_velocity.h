@@ -244,6 +244,7 @@ inline void closure_normal_fields(const Srv_matrix& q, std::array<Srv_matrix, 3>
 /// and q renormalised after each step (G is homogeneous of degree 2, so this keeps the residual
 /// comparable). The result is the point of C reached from q along the normal space, a
 /// first-order approximation of the nearest point.
+/// \param q the SRV (3 × T), replaced by its projection
 /// \param tolerance stop when `srv_closure_residual(q) <= tolerance`
 /// \param max_iterations Newton iteration cap; if it is reached the report says `converged = false`
 ///        and q is the last iterate (never worse than the input)
@@ -374,6 +375,8 @@ inline Srv_matrix srv_log_map(const Srv_matrix& mu, const Srv_matrix& q)
 /// for a tangent vector v (its component along mu is removed first), then, if
 /// `use_closure_projection`, projected onto C (`project_to_closed_srv()`): the sphere geodesic
 /// leaves C, so on C this is a first-order approximation (a retraction) of the exponential map.
+/// \param mu the base point (3 × T, unit norm)
+/// \param v the tangent vector at `mu` (3 × T)
 /// \param np optional named parameters:
 /// | name | description | type | default |
 /// |---|---|---|---|

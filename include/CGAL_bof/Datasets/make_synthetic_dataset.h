@@ -195,10 +195,12 @@ struct Synthetic_model_info
   std::size_t pose_index = 0;                              ///< selects the joint angles and rotation
   std::uint64_t seed = 0;                                  ///< the seed of the dataset
   std::size_t vertices = 0, faces = 0;                     ///< size of the mesh
+  /** \var vertices
+      Number of vertices of the mesh. */
   double area = 0;                                         ///< total area of the mesh
   double volume = 0;                                       ///< enclosed volume (positive: outward normals)
   /// The limb tips of the posed shape, points of the implicit surface at the end of every leaf
-  /// limb (in the order of the class skeleton; e.g. the two tips of the snake are its head and
+  /// limb (in the order of the class skeleton; for example the two tips of the snake are its head and
   /// tail; the hand's are the wrist, the four fingers and the thumb). Each is within two radius
   /// bounds of a vertex of the mesh.
   std::vector<std::array<double, 3>> extremities;

@@ -7,7 +7,7 @@
 /// Class files of a retrieval benchmark: the Princeton Shape Benchmark `.cla` format and a
 /// `classes.csv` table; readers with precise errors, and writers.
 ///
-/// **`.cla` (PSB format 1)**, whitespace-separated fields, one record per line, blank lines
+/// <b>`.cla` (PSB format 1)</b>, whitespace-separated fields, one record per line, blank lines
 /// allowed anywhere, `\n` or `\r\n` line ends:
 /// \code
 /// PSB 1
@@ -24,7 +24,7 @@
 /// tokens (numeric in PSB files). The order of classes and of ids within a class is kept: it is
 /// the order psbTable numbers the models in.
 ///
-/// **`classes.csv`**: a header line naming (at least) the columns `model` and `class`, in any
+/// <b>`classes.csv`</b>: a header line naming (at least) the columns `model` and `class`, in any
 /// order, other columns ignored (e.g. `model,class,group`), then one line per model. Fields are
 /// separated by commas, surrounding spaces are trimmed, double-quoted fields are allowed. Classes
 /// are numbered in order of first appearance, and the models are grouped class by class (in file

@@ -55,9 +55,9 @@ enum class Extremum_rule
 };
 
 /// \ingroup PkgCGAL_bofFeaturePoints
-/// \cgalModels `FeatureDetector`
-///
 /// The default feature-point detector (see the file documentation).
+///
+/// \cgalModels `FeatureDetector`
 class Diffusion_extremity_detector
 {
 public:
@@ -228,7 +228,9 @@ private:
 /// to `out`.
 ///
 /// \tparam TriangleMesh a model of `FaceListGraph` whose faces are triangles
+/// \param tm the mesh (not modified)
 /// \param basis the eigenbasis of `tm`, computed with the same vertex index map
+/// \param out an output iterator receiving the feature points (`vertex_descriptor`), v1 and v2 first
 /// \param np optional named parameters: those of `Diffusion_extremity_detector`, plus
 /// | name | description | type | default |
 /// |---|---|---|---|

@@ -6,7 +6,7 @@
 /// \file write_mesh_svg.h
 /// A small offline renderer for figures: a triangle mesh, optionally coloured by a vertex
 /// function, with closed curves and points drawn on it, projected orthographically and written as
-/// SVG (no dependency; convert to PNG with any SVG tool, e.g. `rsvg-convert`).
+/// SVG (no dependency; convert to PNG with any SVG tool, for example `rsvg-convert`).
 ///
 /// Rendering: flat Lambert shading of the triangles (light from the viewer) drawn back to front
 /// (painter's algorithm); curves and points are drawn on top where they are visible, which is
@@ -38,6 +38,8 @@ struct Svg_rendering_options
 {
   /// Image width and height in pixels.
   int width = 640, height = 640;
+  /** \var height
+      Image height in pixels. */
   /// View direction (from the eye towards the shape); zero means the axis of least variance.
   Eigen::Vector3d view_direction = Eigen::Vector3d::Zero();
   /// Up direction; zero means the second principal axis.
@@ -53,7 +55,7 @@ struct Svg_rendering_options
 };
 
 /// \ingroup PkgCGAL_bofIO
-/// Renders a mesh (given as `points` and `triangles`, e.g. from a FaceGraph with
+/// Renders a mesh (given as `points` and `triangles`, for example from a FaceGraph with
 /// `write_mesh_svg(file, tm, ...)` below) with optional per-vertex `values` (empty: plain
 /// colour), `curves` (drawn in mesh coordinates with `Closed_curve_3::position()`, coloured by
 /// level) and `marks` (points drawn as dots) to an SVG file.

@@ -67,9 +67,9 @@ struct Level_curve_statistics
 };
 
 /// \ingroup PkgCGAL_bofLevelCurves
-/// \cgalModels `CurveExtractor`
-///
 /// Non-mutating marching-triangles extraction of closed level curves (see the file documentation).
+///
+/// \cgalModels `CurveExtractor`
 class Marching_triangles_extractor
 {
 public:

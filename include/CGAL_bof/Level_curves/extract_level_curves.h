@@ -31,6 +31,10 @@ inline std::vector<double> uniform_levels(std::size_t L)
 /// Extracts the closed level curves of the normalised function `value_map` of `tm` at the
 /// levels `uniform_levels(number_of_levels)` and writes them (`Closed_curve_3`) to `out`.
 ///
+/// \param tm the mesh (not modified)
+/// \param value_map a `ReadablePropertyMap` from vertices to a number type: the mapping function,
+///        normalised to [0, 1] (`compute_mapping_function()`)
+/// \param out an output iterator receiving the `Closed_curve_3` objects, level by level
 /// \param np optional named parameters: those of `Marching_triangles_extractor`, plus
 /// | name | description | type | default |
 /// |---|---|---|---|

@@ -29,7 +29,9 @@ namespace CGAL_bof {
 /// Stages 2–4 on a mesh whose eigenbasis is known: writes the closed curves (`Closed_curve_3`) of
 /// `tm` to `out`.
 ///
+/// \param tm the mesh (not modified)
 /// \param basis the eigenbasis of `tm` (same vertex index map)
+/// \param out an output iterator receiving the `Closed_curve_3` objects, level by level
 /// \param np optional named parameters: those of `detect_feature_points()`,
 /// `compute_mapping_function()` and `extract_level_curves()`, plus the optional outputs
 /// | name | description | type | default |

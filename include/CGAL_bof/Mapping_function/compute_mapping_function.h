@@ -39,10 +39,10 @@ enum class Mapping_aggregation
 };
 
 /// \ingroup PkgCGAL_bofMappingFunction
-/// \cgalModels `MappingFunction`
-///
 /// `F(v) = min_i d(v, V_i)` (or max), normalised by its value at the source (see the file
 /// documentation), for a model `SpectralDistance_` of `SpectralDistance`.
+///
+/// \cgalModels `MappingFunction`
 template <class SpectralDistance_ = Commute_time_distance>
 class Closest_feature_point_mapping
 {
@@ -116,6 +116,7 @@ private:
 /// Computes the mapping function of `tm` (see the file documentation), writes it to
 /// `value_map` and returns the source vertex.
 ///
+/// \param tm the mesh (not modified)
 /// \param basis the eigenbasis of `tm`, computed with the same vertex index map
 /// \param features a range of vertex descriptors (the feature points)
 /// \param value_map a `WritablePropertyMap` from vertices to `double`

@@ -49,6 +49,7 @@ class Surface_mesh;
 
 namespace CGAL_bof {
 
+/// \ingroup PkgCGAL_bofPreparation
 /// What stage 0 found and changed in a mesh. Filled by `prepare_triangle_mesh()` and
 /// `read_triangle_mesh()`.
 struct Mesh_preparation_report
@@ -57,6 +58,8 @@ struct Mesh_preparation_report
   std::string source = "mesh";
   /// Vertices and faces as read (before any repair).
   std::size_t input_vertices = 0, input_faces = 0;
+  /** \var input_faces
+      Faces as read (before any repair). */
   /// Polygons with more than 3 vertices that were triangulated (files only).
   std::size_t polygons_triangulated = 0;
   /// Polygons removed because they had fewer than 3 distinct vertices or were duplicates (files only).
@@ -72,6 +75,10 @@ struct Mesh_preparation_report
   std::size_t isolated_vertices_removed = 0;
   /// Connected components found, and the number dropped with their faces.
   std::size_t components = 0, components_dropped = 0, faces_dropped = 0;
+  /** \var components_dropped
+      Connected components dropped (all but the largest one). */
+  /** \var faces_dropped
+      Faces of the dropped components. */
   /// `true` if the face orientations were reversed so that a closed mesh is outward oriented.
   bool orientation_reversed = false;
   /// Faces of (numerically) zero area kept in the mesh.
@@ -80,9 +87,13 @@ struct Mesh_preparation_report
   std::size_t boundary_edges = 0;
   /// Vertices and faces of the prepared mesh.
   std::size_t vertices = 0, faces = 0;
+  /** \var faces
+      Faces of the prepared mesh. */
   /// Total area before rescaling, and the uniform scale factor applied (1 if not rescaled), so
   /// that `prepared = scale_factor * (original - translation)`.
   double original_area = 0, scale_factor = 1;
+  /** \var scale_factor
+      The uniform scale factor applied (1 if not rescaled): `prepared = scale_factor * (original - translation)`. */
   /// The translation applied before scaling (the area-weighted centroid, or 0).
   double translation[3] = {0, 0, 0};
 

@@ -17,7 +17,7 @@
 ///   votes, a spatially sensitive histogram over 25 level bands (one per level: the position of a
 ///   curve between the centre and the extremities counts), raw counts (the number of curves, the
 ///   strongest cue, is kept), the curve size relative to √area as a coordinate of the curve's word
-///   (`size_weight` 2), L1 distance; then a late fusion with the bag of heat kernel signatures:
+///   (`size_weight` 0.5), L1 distance; then a late fusion with the bag of heat kernel signatures:
 ///   `D = D_curves / median(D_curves) + D_hks / median(D_hks)` (each distance normalised by the
 ///   median of its off-diagonal entries; no label is used).
 /// Every field of the configuration is also a switch of the ablation study.
@@ -47,6 +47,10 @@ struct Bof_configuration
   Clustering_method clustering = Clustering_method::TANGENT_KMEANS;
   /// Vocabulary size K, PCA dimension, k-means restarts.
   int keyshapes = 32, pca_dimension = 30, restarts = 10;
+  /** \var pca_dimension
+      Principal components kept before k-means (0: no PCA). */
+  /** \var restarts
+      k-means restarts (the one of lowest within-cluster dispersion is kept). */
   /// DP reparametrisation in the alignment of the curves to the mean shape.
   bool reparametrization = true;
   /// Histogram options (assignment, level bands, normalisation).
@@ -55,6 +59,8 @@ struct Bof_configuration
   bool tf_idf = false;
   /// Weights of the size (relative length) and level coordinates of the curves' words.
   double size_weight = 0, level_weight = 0;
+  /** \var level_weight
+      Weight of the level coordinate of the curves' words (0: off). */
   /// Weight of the HKS bag of features in the late fusion (0: no fusion).
   double hks_fusion = 0;
   /// Histogram distance: chi-squared instead of L1.
@@ -70,7 +76,7 @@ struct Bof_configuration
     c.histogram.soft_assignment = true;
     c.histogram.number_of_level_bands = 25;
     c.histogram.normalization = Histogram_normalization::NONE;
-    c.size_weight = 2;
+    c.size_weight = 0.5;
     c.hks_fusion = 1;
     return c;
   }
@@ -183,6 +189,8 @@ inline double seconds_since(std::chrono::steady_clock::time_point t)
 /// \param curves `curves[i]` holds the closed curves of shape i (`extract_shape_curves()`)
 /// \param bases `bases[i]` points to the eigenbasis of shape i (needed only when
 ///        `configuration.hks_fusion > 0`; may be empty otherwise)
+/// \param configuration the method: `Bof_configuration::paper()` (bof-paper),
+///        `Bof_configuration::library_default()` (bof), or any variant of them
 /// \param np optional named parameters:
 /// | name | description | type | default |
 /// |---|---|---|---|

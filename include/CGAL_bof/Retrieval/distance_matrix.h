@@ -133,6 +133,7 @@ double checked_distance(const Distance& distance, const A& a, const B& b, std::s
 ///
 /// \tparam DescriptorRange a range of descriptors (e.g. `std::vector<std::vector<double>>` of
 ///         histograms) whose iterators are at least forward iterators
+/// \param descriptors the N descriptors
 /// \param np optional named parameters:
 /// | name | description | type | default |
 /// |---|---|---|---|
@@ -171,6 +172,8 @@ Eigen::MatrixXd compute_distance_matrix(const DescriptorRange& descriptors,
 /// (columns): D(q, j) = d(query_q, database_j). Identical for any number of threads. Use it with
 /// `evaluate_query_retrieval()` for queries that are not in the database (partial retrieval).
 ///
+/// \param queries the Q query descriptors (rows)
+/// \param database the N database descriptors (columns)
 /// \param np the named parameters of `compute_distance_matrix()`
 /// \throws Numerical_error when the distance of a pair is NaN; any exception of the distance
 template <class QueryRange, class DatabaseRange, class NamedParameters = CGAL::parameters::Default_named_parameters>

@@ -586,6 +586,8 @@ void check_no_nan(const Reader& D)
 ///         of N numbers (`std::vector<std::vector<double>>`); row = query
 /// \tparam LabelRange a range of N labels (`std::string`, integers, ...) comparable with `==`,
 ///         e.g. `Dataset::class_labels()`
+/// \param distance_matrix the N × N dissimilarities, row = query
+/// \param class_labels the class label of each model, in the order of the rows
 /// \param np optional named parameters:
 /// | name | description | type | default |
 /// |---|---|---|---|
@@ -642,7 +644,7 @@ Retrieval_scores evaluate_retrieval(const DistanceMatrix& distance_matrix, const
 }
 
 /// \ingroup PkgCGAL_bofRetrieval
-/// Scores the retrieval of Q queries that are not in the database (e.g. partial models) against a
+/// Scores the retrieval of Q queries that are not in the database (for example partial models) against a
 /// database of N models (conventions in the file documentation, last paragraph).
 ///
 /// \param query_to_database the Q × N matrix of distances (row = query), as

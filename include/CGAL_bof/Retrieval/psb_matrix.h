@@ -103,6 +103,7 @@ void write_psb_matrix(const std::string& file, const Matrix& distance_matrix)
 /// Reads an N × N PSB binary distance matrix (float32, row-major, little-endian; rows and columns
 /// in `.cla` order). Every entry of the result is exactly the float32 value of the file.
 ///
+/// \param file the matrix file
 /// \param number_of_models N, the number of models of the `.cla` file that goes with the matrix
 /// \throws Invalid_input if the file cannot be read or its size is not exactly 4·N² bytes (the
 ///         message gives both sizes)

@@ -19,9 +19,9 @@
 namespace CGAL_bof {
 
 /// \ingroup PkgCGAL_bofSpectral
-/// \cgalModels `SpectralTraits`
-///
 /// Dense generalised symmetric eigensolver (all eigenpairs, truncated to the `k` smallest).
+///
+/// \cgalModels `SpectralTraits`
 class Dense_eigen_traits
 {
 public:

@@ -19,13 +19,18 @@ struct Eigensolver_report
   bool converged = false;
   /// Eigenpairs requested by the caller, and computed internally (requested + margin).
   std::size_t requested = 0, computed = 0;
+  /** \var computed
+      Eigenpairs computed internally (requested + margin). */
   /// Attempts made (1 when the first attempt converged; retries enlarge the Krylov space, then
   /// change the shift).
   std::size_t attempts = 0;
   /// Restarts and operator applications (linear solves) of the successful attempt.
   std::size_t iterations = 0, operations = 0;
+  /** \var operations
+      Operator applications (linear solves) of the successful attempt. */
   /// Krylov subspace dimension and shift of the successful (or last) attempt.
   std::size_t subspace_dimension = 0;
+  /** The shift σ of the successful (or last) attempt. */
   double shift = 0;
   /// Empty on success, else why the solve failed.
   std::string message;

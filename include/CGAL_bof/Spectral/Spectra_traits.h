@@ -116,9 +116,9 @@ inline bool is_diagonal(const Eigen::SparseMatrix<double>& M)
 } // namespace internal
 
 /// \ingroup PkgCGAL_bofSpectral
-/// \cgalModels `SpectralTraits`
-///
 /// Shift-invert Lanczos with a sparse Cholesky factorisation (see the file documentation).
+///
+/// \cgalModels `SpectralTraits`
 class Spectra_traits
 {
 public:

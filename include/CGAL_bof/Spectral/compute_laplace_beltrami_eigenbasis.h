@@ -63,6 +63,7 @@ Laplace_beltrami_eigenbasis solve_eigenbasis(const Eigen::SparseMatrix<double>& 
 ///
 /// \tparam TriangleMesh a model of `FaceListGraph` whose faces are triangles; it should be
 ///         connected (see `prepare_triangle_mesh()`)
+/// \param tm the mesh (not modified)
 /// \param np optional named parameters:
 /// | name | description | type | default |
 /// |---|---|---|---|

@@ -36,6 +36,7 @@
 
 namespace CGAL_bof {
 
+/// \ingroup PkgCGAL_bofSpectral
 /// The discretisation of the mass matrix (see the file documentation).
 enum class Mass_matrix_type
 {

@@ -32,8 +32,9 @@
 namespace CGAL_bof {
 
 /// \ingroup PkgCGAL_bofSpectral
-/// \cgalModels `SpectralDistance`
 /// Commute-time distance: w(λ) = 1/√λ.
+///
+/// \cgalModels `SpectralDistance`
 struct Commute_time_distance
 {
   /// The weight of an eigenpair of eigenvalue `lambda`.
@@ -41,8 +42,9 @@ struct Commute_time_distance
 };
 
 /// \ingroup PkgCGAL_bofSpectral
-/// \cgalModels `SpectralDistance`
 /// Diffusion distance at time t: w(λ) = e^{−λt}.
+///
+/// \cgalModels `SpectralDistance`
 struct Diffusion_distance
 {
   /// The diffusion time (in units of area for a unit-area basis).
@@ -54,8 +56,9 @@ struct Diffusion_distance
 };
 
 /// \ingroup PkgCGAL_bofSpectral
-/// \cgalModels `SpectralDistance`
 /// Biharmonic distance: w(λ) = 1/λ.
+///
+/// \cgalModels `SpectralDistance`
 struct Biharmonic_distance
 {
   /// The weight of an eigenpair of eigenvalue `lambda`.

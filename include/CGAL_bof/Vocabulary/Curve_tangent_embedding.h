@@ -149,6 +149,7 @@ public:
 /// Computes the tangent-space embedding of `curves` (a range of `Closed_curve_3` or of pointers
 /// to them; see the file documentation).
 ///
+/// \param curves the curves to embed (all with the same number of samples)
 /// \param np optional named parameters:
 /// | name | description | type | default |
 /// |---|---|---|---|

@@ -57,10 +57,10 @@ enum class Clustering_method
 };
 
 /// \ingroup PkgCGAL_bofVocabulary
-/// \cgalModels `Quantizer`
-///
 /// A vocabulary of keyshapes (see the file documentation). Built by
 /// `build_keyshape_vocabulary()`; its members are public so that it can be stored and inspected.
+///
+/// \cgalModels `Quantizer`
 class Keyshape_vocabulary
 {
 public:
@@ -74,8 +74,18 @@ public:
   Eigen::MatrixXd pca_axes;
   /// Extra coordinates: weights, and the mean / standard deviation used to standardise them.
   double size_weight = 0, level_weight = 0;
+  /** \var level_weight
+      Weight of the level coordinate (0: off). */
   /// See `size_weight`.
   double size_mean = 0, size_std = 1, level_mean = 0, level_std = 1, shape_spread = 1;
+  /** \var size_std
+      Standard deviation of the log relative lengths of the training curves. */
+  /** \var level_mean
+      Mean level of the training curves. */
+  /** \var level_std
+      Standard deviation of the levels of the training curves. */
+  /** \var shape_spread
+      σ: the square root of the total variance of the shape coordinates, the scale of the extra coordinates. */
   /// The word centres in word space (K × dim), for the k-means methods.
   internal::Row_matrix centers;
   /// The medoids (SRVs), for `ELASTIC_KMEDOIDS`.

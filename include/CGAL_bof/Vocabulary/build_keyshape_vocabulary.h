@@ -270,6 +270,7 @@ Keyshape_vocabulary build_keyshape_vocabulary(const CurveRange& curves, const Cu
 /// Builds the vocabulary of keyshapes of `curves` (a range of `Closed_curve_3` or of pointers to
 /// them: all the curves of the database). See `Keyshape_vocabulary.h` for the method.
 ///
+/// \param curves the curves of the database
 /// \param np optional named parameters:
 /// | name | description | type | default |
 /// |---|---|---|---|

@@ -118,3 +118,7 @@ CGAL_BOF_add_named_parameter(combination_axis_t, combination_axis, combination_a
 CGAL_BOF_add_named_parameter(bridge_length_t, bridge_length, bridge_length)
 CGAL_BOF_add_named_parameter(bridge_hole_area_t, bridge_hole_area, bridge_hole_area)
 CGAL_BOF_add_named_parameter(bridge_neck_t, bridge_neck, bridge_neck)
+
+// ---- ICC baseline: the all-pairs mode and a precomputed tangent embedding (Baselines/icc_distance.h)
+CGAL_BOF_add_named_parameter(icc_distance_mode_t, icc_distance_mode, icc_distance_mode)
+CGAL_BOF_add_named_parameter(tangent_embedding_t, tangent_embedding, tangent_embedding)
