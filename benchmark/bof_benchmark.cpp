@@ -8,7 +8,7 @@
 // Per method: descriptors, vocabulary (if any), distance matrix, then the scores under the PSB
 // convention and the paper's convention. Outputs in --out: results.json, table.md,
 // <method>.matrix (PSB binary, rows in .cla order), pr_curves.csv, pr_curves.svg.
-#include "bof_benchmark_methods.h"
+#include "bof_benchmark_partial.h"
 
 #include <CGAL_bof/Datasets/make_synthetic_dataset.h>
 #include <CGAL_bof/IO/write_pr_curves_svg.h>
@@ -32,7 +32,7 @@ namespace {
 
 const char* usage =
     "usage: bof_benchmark [--dataset DIR] [--cla FILE] [--methods LIST] [--threads N] [--seed S]\n"
-    "                     [--out DIR] [--quiet]\n"
+    "                     [--out DIR] [--quiet] [--partial F,...] [--partial-mode M] [--combined]\n"
     "  --dataset DIR   a dataset folder: meshes/ + a .cla or classes.csv (default: generate the\n"
     "                  synthetic default dataset into OUT/synthetic and run on it)\n"
     "  --cla FILE      the classification file to use (default: see DESIGN.md / read_dataset.h)\n"
@@ -40,7 +40,12 @@ const char* usage =
     "  --threads N     worker threads (default: all cores); results do not depend on it\n"
     "  --seed S        seed of every random choice (default: 0)\n"
     "  --out DIR       output folder (default: bof_results)\n"
-    "  --quiet         no progress on stderr\n";
+    "  --quiet         no progress on stderr\n"
+    "  --partial F[,F...]  also score partial queries: every model with the fraction F of its area\n"
+    "                  removed, against the complete models (its own original excluded)\n"
+    "  --partial-mode M  how the part is removed: ball (around a feature point, default), plane, grow\n"
+    "  --combined      also score combined queries (two models of different classes joined): the rank\n"
+    "                  of the first model of each class\n";
 
 [[noreturn]] void fail_usage(const std::string& message)
 {
@@ -79,6 +84,30 @@ Options parse(int argc, char** argv)
     else if(a == "--seed") o.seed = static_cast<std::uint64_t>(number("--seed"));
     else if(a == "--out") o.out = value("--out");
     else if(a == "--quiet") o.quiet = true;
+    else if(a == "--combined") o.combined = true;
+    else if(a == "--partial-mode")
+    {
+      o.partial_mode = value("--partial-mode");
+      if(o.partial_mode != "ball" && o.partial_mode != "plane" && o.partial_mode != "grow")
+        fail_usage("--partial-mode expects ball, plane or grow, got '" + o.partial_mode + "'");
+    }
+    else if(a == "--partial")
+    {
+      for(const std::string& f : split_list(value("--partial")))
+      {
+        try
+        {
+          std::size_t pos = 0;
+          const double x = std::stod(f, &pos);
+          if(pos != f.size() || !(x > 0 && x <= 0.9)) throw std::invalid_argument(f);
+          o.partial_fractions.push_back(x);
+        }
+        catch(const std::exception&)
+        {
+          fail_usage("--partial expects fractions in (0, 0.9], got '" + f + "'");
+        }
+      }
+    }
     else if(a == "--help" || a == "-h") { std::cout << usage; std::exit(0); }
     else fail_usage("unknown argument '" + a + "'");
   }
@@ -276,6 +305,97 @@ int main(int argc, char** argv)
     CGAL_bof::write_cla((fs::path(opt.out) / "evaluated.cla").string(), cls);
   }
 
+  // ---------------------------------------------------------------- partial and combined queries
+  struct Query_run
+  {
+    std::string mode;
+    double fraction = 0;
+    Query_set set;
+    std::vector<Query_method_result> results;
+  };
+  std::vector<Query_run> query_runs;
+  try
+  {
+    for(double f : opt.partial_fractions)
+    {
+      Query_run run;
+      run.mode = opt.partial_mode;
+      run.fraction = f;
+      run.set = make_partial_queries(collection, ok, CGAL_bof::partial_mode_from_name(opt.partial_mode), f, opt);
+      run.results = evaluate_queries(collection, ok, run.set, dataset.class_names, opt);
+      query_runs.push_back(std::move(run));
+    }
+    if(opt.combined)
+    {
+      Query_run run;
+      run.mode = "combined";
+      run.set = make_combined_queries(collection, ok, dataset.number_of_classes(), opt);
+      run.results = evaluate_queries(collection, ok, run.set, dataset.class_names, opt);
+      query_runs.push_back(std::move(run));
+    }
+  }
+  catch(const std::exception& e)
+  {
+    std::cerr << "bof_benchmark: partial or combined queries failed: " << e.what() << "\n";
+    return 1;
+  }
+  for(const Query_run& run : query_runs)
+    for(const Model_data& m : run.set.queries.models)
+      if(!m.ok) std::cerr << "skipped query " << m.name << " (" << run.set.label << "): " << m.error << "\n";
+  auto usable_queries = [](const Query_run& run) {
+    std::size_t n = 0;
+    for(const Model_data& m : run.set.queries.models) n += m.ok ? 1 : 0;
+    return n;
+  };
+  std::string query_table;
+  {
+    std::ostringstream t;
+    for(const Query_run& run : query_runs)
+    {
+      if(run.mode == "combined")
+      {
+        t << "\n## Combined queries: rank of the first model of each class (1 = first result)\n\n| query | classes |";
+        for(const auto& r : run.results) t << ' ' << r.method << " |";
+        t << "\n|---|---|";
+        for(std::size_t k = 0; k < run.results.size(); ++k) t << "---|";
+        t << "\n";
+        std::size_t j = 0;
+        for(std::size_t k = 0; k < run.set.queries.models.size(); ++k)
+        {
+          const Model_data& m = run.set.queries.models[k];
+          if(!m.ok) continue;
+          t << "| " << m.name << " | " << dataset.class_names[collection.models[ok[run.set.original[k]]].class_index] << " + "
+            << dataset.class_names[collection.models[ok[run.set.second[k]]].class_index] << " |";
+          for(const auto& r : run.results) t << ' ' << r.combined_ranks[j].first << ", " << r.combined_ranks[j].second << " |";
+          t << "\n";
+          ++j;
+        }
+        continue;
+      }
+      t << "\n## Partial queries: " << run.set.label << " (removed " << fixed(run.set.mean_removed_fraction) << " of the area on average; "
+        << usable_queries(run) << " of " << run.set.queries.models.size() << " queries usable)\n\n"
+        << "| method | NN | FT | ST | E | DCG | NN (paper) | FT (paper) |\n|---|---|---|---|---|---|---|---|\n";
+      for(const auto& r : run.results)
+        t << "| " << r.method << " | " << fixed(r.psb.nn) << " | " << fixed(r.psb.ft) << " | " << fixed(r.psb.st) << " | "
+          << fixed(r.psb.e) << " | " << fixed(r.psb.dcg) << " | " << fixed(r.paper.nn) << " | " << fixed(r.paper.ft) << " |\n";
+    }
+    query_table = t.str();
+  }
+  if(!opt.partial_fractions.empty())
+  {
+    std::map<std::string, std::vector<std::pair<double, double>>> curves;
+    std::vector<double> fractions = {0.0};
+    for(const auto& em : evaluated) curves[em.name].emplace_back(em.psb.nn, em.psb.ft);
+    for(const Query_run& run : query_runs)
+      if(run.mode != "combined")
+      {
+        fractions.push_back(run.fraction);
+        for(const auto& r : run.results) curves[r.method].emplace_back(r.psb.nn, r.psb.ft);
+      }
+    write_partial_svg((fs::path(opt.out) / "partial.svg").string(),
+                      "Partial queries (" + opt.partial_mode + "), " + dataset.name, fractions, opt.methods, curves);
+  }
+
   // ---------------------------------------------------------------- outputs
   const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   std::vector<std::string> present_classes;
@@ -317,7 +437,60 @@ int main(int argc, char** argv)
       if(!em.output.notes.empty()) js << ",\n      \"configuration\": " << json_string(em.output.notes);
       js << "\n    }" << (k + 1 < evaluated.size() ? "," : "") << "\n";
     }
-    js << "  },\n  \"seconds\": {\"preparation\": " << json_number(stage_seconds.preparation)
+    js << "  },\n";
+    bool any_partial = false, first_mode = true;
+    for(const Query_run& run : query_runs) any_partial = any_partial || run.mode != "combined";
+    if(any_partial)
+    {
+      js << "  \"partial\": {";
+      std::vector<std::string> modes;
+      for(const Query_run& run : query_runs)
+        if(run.mode != "combined" && std::find(modes.begin(), modes.end(), run.mode) == modes.end()) modes.push_back(run.mode);
+      for(const std::string& mode : modes)
+      {
+        js << (first_mode ? "" : ",") << "\n    " << json_string(mode) << ": {";
+        first_mode = false;
+        bool first_f = true;
+        for(const Query_run& run : query_runs)
+        {
+          if(run.mode != mode) continue;
+          js << (first_f ? "" : ",") << "\n      " << json_string(fixed(run.fraction, 2)) << ": {\"queries\": "
+             << usable_queries(run) << ", \"skipped\": " << run.set.queries.models.size() - usable_queries(run)
+             << ", \"removed_fraction\": " << json_number(run.set.mean_removed_fraction) << ", \"methods\": {";
+          first_f = false;
+          for(std::size_t k = 0; k < run.results.size(); ++k)
+            js << (k ? ", " : "") << "\n        " << json_string(run.results[k].method) << ": {\"psb\": "
+               << psb_json(run.results[k].psb.micro()) << ", \"paper\": " << paper_json(run.results[k].paper.micro())
+               << ", \"seconds\": " << json_number(run.results[k].seconds) << "}";
+          js << "}}";
+        }
+        js << "}";
+      }
+      js << "},\n";
+    }
+    for(const Query_run& run : query_runs)
+    {
+      if(run.mode != "combined") continue;
+      js << "  \"combined\": [";
+      std::size_t j = 0;
+      bool first_q = true;
+      for(std::size_t k = 0; k < run.set.queries.models.size(); ++k)
+      {
+        const Model_data& m = run.set.queries.models[k];
+        if(!m.ok) continue;
+        js << (first_q ? "" : ",") << "\n    {\"query\": " << json_string(m.name) << ", \"classes\": ["
+           << json_string(dataset.class_names[collection.models[ok[run.set.original[k]]].class_index]) << ", "
+           << json_string(dataset.class_names[collection.models[ok[run.set.second[k]]].class_index]) << "], \"first_rank\": {";
+        first_q = false;
+        for(std::size_t r = 0; r < run.results.size(); ++r)
+          js << (r ? ", " : "") << json_string(run.results[r].method) << ": [" << run.results[r].combined_ranks[j].first << ", "
+             << run.results[r].combined_ranks[j].second << "]";
+        js << "}}";
+        ++j;
+      }
+      js << "],\n";
+    }
+    js << "  \"seconds\": {\"preparation\": " << json_number(stage_seconds.preparation)
        << ", \"eigenbasis\": " << json_number(stage_seconds.eigenbasis) << ", \"curves\": " << json_number(stage_seconds.curves)
        << ", \"total\": " << json_number(total) << "},\n";
     js << "  \"curves_per_model\": " << collection.curve_statistics_json() << ",\n";
@@ -344,11 +517,12 @@ int main(int argc, char** argv)
     md << "\nTimes (s): preparation " << fixed(stage_seconds.preparation, 2) << ", eigenbasis "
        << fixed(stage_seconds.eigenbasis, 2) << ", curves " << fixed(stage_seconds.curves, 2) << ", total "
        << fixed(total, 2) << " (" << opt.threads << " threads); peak memory " << fixed(peak_rss_mb(), 0) << " MB\n";
+    md << query_table;
   }
   std::cout << dataset.name << ": " << ok.size() << " models, " << present_classes.size() << " classes"
             << (ok.size() != collection.models.size() ? " (" + std::to_string(collection.models.size() - ok.size()) + " skipped)" : "")
             << "\n\nPaper convention (as in the paper's Table 1)\n" << paper_table << "\nPSB convention (psbTable)\n"
-            << psb_table << "\nTotal " << fixed(total, 1) << " s, peak memory " << fixed(peak_rss_mb(), 0)
+            << psb_table << query_table << "\nTotal " << fixed(total, 1) << " s, peak memory " << fixed(peak_rss_mb(), 0)
             << " MB; results in " << opt.out << "/\n";
   return 0;
 }

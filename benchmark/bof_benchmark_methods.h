@@ -4,6 +4,7 @@
 #define CGAL_BOF_BENCHMARK_METHODS_H
 
 #include <CGAL_bof/Baselines/hks_bag_of_features.h>
+#include <CGAL_bof/Baselines/icc_distance.h>
 #include <CGAL_bof/Baselines/shapedna.h>
 #include <CGAL_bof/Bag_of_features/histogram_distances.h>
 #include <CGAL_bof/Retrieval/bag_of_closed_curves.h>
@@ -19,6 +20,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <iostream>
@@ -43,6 +45,9 @@ struct Options
   std::uint64_t seed = 0;
   bool quiet = false;
   std::size_t eigenpairs = 100;
+  std::vector<double> partial_fractions; // --partial
+  std::string partial_mode = "ball";    // --partial-mode
+  bool combined = false;                 // --combined
 };
 
 inline std::vector<std::string> split_list(const std::string& s)
@@ -76,13 +81,77 @@ inline bool parse_bof_configuration(const std::string& spec, CGAL_bof::Bof_confi
 
 inline bool is_bof_spec(const std::string& m) { return m == "bof" || m == "bof-paper" || m.rfind("bof:", 0) == 0 || m.rfind("bof-paper:", 0) == 0; }
 
+// The ICC baseline: "icc" (nearest-curve matching, penalty pi/2, tangent approximation of the
+// curve distances), optionally followed by ":key=value" overrides: matching=nearest|optimal,
+// penalty=<radians>, mode=tangent|exact (exact: the elastic distance for every curve pair; about
+// 6 min on 25 models, hours on 200), e.g. "icc:matching=optimal:penalty=1".
+struct Icc_options
+{
+  CGAL_bof::Icc_curve_matching matching = CGAL_bof::Icc_curve_matching::NEAREST;
+  double penalty = CGAL_bof::Icc_distance<>::default_empty_level_penalty();
+  CGAL_bof::Icc_distance_mode mode = CGAL_bof::Icc_distance_mode::TANGENT_APPROXIMATION;
+
+  std::string describe() const
+  {
+    std::ostringstream s;
+    s << "per-level " << (matching == CGAL_bof::Icc_curve_matching::NEAREST ? "symmetric nearest-curve matching" : "optimal assignment")
+      << " of the curves, penalty " << penalty << " for a level that only one model has, mean over levels; "
+      << (mode == CGAL_bof::Icc_distance_mode::EXACT ? "exact elastic curve distances"
+                                                     : "curve distances approximated in the tangent space at the global mean shape");
+    return s.str();
+  }
+};
+
+inline bool is_icc_spec(const std::string& m) { return m == "icc" || m.rfind("icc:", 0) == 0; }
+
+inline bool parse_icc_options(const std::string& spec, Icc_options& o, std::string* error = nullptr)
+{
+  auto fail = [&](const std::string& why) {
+    if(error) *error = why;
+    return false;
+  };
+  if(!is_icc_spec(spec)) return fail("not an icc method");
+  o = Icc_options();
+  std::stringstream ss(spec.size() > 3 ? spec.substr(4) : std::string());
+  std::string item;
+  while(std::getline(ss, item, ':'))
+  {
+    if(item.empty()) continue;
+    const std::size_t eq = item.find('=');
+    if(eq == std::string::npos) return fail("expected key=value, got '" + item + "'");
+    const std::string k = item.substr(0, eq), v = item.substr(eq + 1);
+    if(k == "matching" && (v == "nearest" || v == "optimal"))
+      o.matching = v == "optimal" ? CGAL_bof::Icc_curve_matching::OPTIMAL_ASSIGNMENT : CGAL_bof::Icc_curve_matching::NEAREST;
+    else if(k == "mode" && (v == "tangent" || v == "exact"))
+      o.mode = v == "exact" ? CGAL_bof::Icc_distance_mode::EXACT : CGAL_bof::Icc_distance_mode::TANGENT_APPROXIMATION;
+    else if(k == "penalty")
+    {
+      try
+      {
+        std::size_t used = 0;
+        o.penalty = std::stod(v, &used);
+        if(used != v.size() || !std::isfinite(o.penalty) || o.penalty < 0) return fail("bad penalty '" + v + "'");
+      }
+      catch(const std::exception&)
+      {
+        return fail("bad penalty '" + v + "'");
+      }
+    }
+    else
+      return fail("unknown key or value '" + item + "'");
+  }
+  return true;
+}
+
 inline bool is_known_method(const std::string& m)
 {
   CGAL_bof::Bof_configuration c;
-  return (is_bof_spec(m) && parse_bof_configuration(m, c)) || m == "icc" || m == "shapedna" || m == "hks-bof";
+  Icc_options o;
+  return (is_bof_spec(m) && parse_bof_configuration(m, c)) || (is_icc_spec(m) && parse_icc_options(m, o)) || m == "shapedna" ||
+         m == "hks-bof";
 }
 
-inline bool method_needs_curves(const std::string& m) { return is_bof_spec(m) || m == "icc"; }
+inline bool method_needs_curves(const std::string& m) { return is_bof_spec(m) || is_icc_spec(m); }
 
 // Progress on stderr: a counter per stage, rewritten in place on a terminal, a few lines otherwise.
 class Progress
@@ -362,6 +431,72 @@ inline Method_output run_bof(const std::string& spec, const Collection& col, con
   return out;
 }
 
+// ICC: the tangent embedding of the curves is the one of the bag of closed curves (same curves in
+// the same order, same aligner, same seed): taken from `shared` when an earlier method of the run
+// computed it, else computed here and left in `shared` for the later ones. Its time is reported
+// as "descriptors" (the tangent vectors are ICC's per-curve descriptors), the all-pairs matching
+// as "matching".
+inline Method_output run_icc(const std::string& spec, const Collection& col, const std::vector<std::size_t>& ok,
+                             const Options& opt, CGAL_bof::Bof_shared_work& shared)
+{
+  namespace bp = CGAL_bof::parameters;
+  Icc_options icc;
+  std::string error;
+  if(!parse_icc_options(spec, icc, &error)) throw std::runtime_error("bad method '" + spec + "': " + error);
+  Method_output out;
+  out.notes = icc.describe();
+  std::vector<std::vector<const CGAL_bof::Closed_curve_3*>> curves;
+  std::vector<const CGAL_bof::Closed_curve_3*> all;
+  for(std::size_t i : ok)
+  {
+    curves.emplace_back();
+    for(const auto& c : col.models[i].curves)
+    {
+      curves.back().push_back(&c);
+      all.push_back(&c);
+    }
+  }
+  const unsigned seed = static_cast<unsigned>(opt.seed);
+  const CGAL_bof::Curve_tangent_embedding* embedding = nullptr;
+  if(icc.mode == CGAL_bof::Icc_distance_mode::TANGENT_APPROXIMATION)
+  {
+    const bool reparametrization = true; // the key of the default alignment in Bof_shared_work
+    auto it = shared.embeddings.find(reparametrization);
+    if(it == shared.embeddings.end())
+    {
+      Progress progress("alignment to the mean shape", all.size(), opt.quiet);
+      const auto t0 = std::chrono::steady_clock::now();
+      const CGAL_bof::Elastic_closed_curve_distance distance(bp::use_reparametrization(reparametrization));
+      it = shared.embeddings
+               .emplace(reparametrization,
+                        CGAL_bof::compute_curve_tangent_embedding(
+                            all, bp::curve_distance(distance).random_seed(seed).number_of_threads(opt.threads).progress_callback(
+                                     std::function<void(std::size_t, std::size_t)>(
+                                         [&progress](std::size_t d, std::size_t n) { progress.set(d, n); }))))
+               .first;
+      progress.finish();
+      out.seconds.descriptors = seconds_between(t0, std::chrono::steady_clock::now());
+    }
+    else
+      out.notes += " (tangent embedding shared with an earlier method of this run)";
+    embedding = &it->second;
+  }
+  Progress progress("icc matching", curves.size(), opt.quiet);
+  const auto t0 = std::chrono::steady_clock::now();
+  out.distances = CGAL_bof::compute_icc_distance_matrix(
+      curves, bp::curve_matching(icc.matching)
+                  .empty_level_penalty(icc.penalty)
+                  .icc_distance_mode(icc.mode)
+                  .tangent_embedding(embedding)
+                  .random_seed(seed)
+                  .number_of_threads(opt.threads)
+                  .progress_callback(std::function<void(std::size_t, std::size_t)>(
+                      [&progress](std::size_t d, std::size_t n) { progress.set(d, n); })));
+  progress.finish();
+  out.seconds.matching = seconds_between(t0, std::chrono::steady_clock::now());
+  return out;
+}
+
 inline Method_output run_method(const std::string& name, const Collection& col, const std::vector<std::size_t>& ok,
                                 const Options& opt, CGAL_bof::Bof_shared_work& shared)
 {
@@ -373,6 +508,7 @@ inline Method_output run_method(const std::string& name, const Collection& col, 
     return o;
   }
   if(is_bof_spec(name)) return run_bof(name, col, ok, opt, shared);
+  if(is_icc_spec(name)) return run_icc(name, col, ok, opt, shared);
   throw std::runtime_error("method '" + name + "' is not available in this build yet");
 }
 

@@ -14,10 +14,7 @@ endif()
 
 # Headers that other work in progress is still writing; they are kept out of the manual until
 # their comments build without warning. Remove a line to put the header in the manual.
-set(CGAL_BOF_DOC_EXCLUDE_FILES
-    "${PROJECT_SOURCE_DIR}/include/CGAL_bof/Baselines/icc_distance.h"
-    "${PROJECT_SOURCE_DIR}/include/CGAL_bof/Datasets/make_partial_model.h"
-    "${PROJECT_SOURCE_DIR}/include/CGAL_bof/Datasets/make_combined_model.h")
+set(CGAL_BOF_DOC_EXCLUDE_FILES)
 
 set(CGAL_BOF_DOC_MATHJAX_RELPATH "https://cdn.jsdelivr.net/npm/mathjax@2" CACHE STRING
     "Where the manual's HTML loads MathJax 2 from (e.g. /usr/share/javascript/mathjax with Debian's libjs-mathjax, for offline reading)")

@@ -9,7 +9,9 @@ packages=(cmake ninja-build g++ libcgal-dev libeigen3-dev libspectra-dev libboos
 for arg in "$@"; do
   case "$arg" in
     --with-doc) packages+=(doxygen graphviz) ;;
-    --with-fuzz) packages+=(clang libclang-rt-14-dev) ;;
+    # libFuzzer's runtime is in libclang-rt-14-dev, which clang only recommends; llvm provides
+    # llvm-symbolizer for readable sanitizer stack traces.
+    --with-fuzz) packages+=(clang libclang-rt-14-dev llvm) ;;
     --with-python) packages+=(python3-scipy python3-numpy) ;;
     *) echo "bootstrap.sh: unknown option '$arg'" >&2; exit 2 ;;
   esac

@@ -3,6 +3,9 @@
 # build, ctest. Extra arguments are passed to ctest (e.g. -R Spectral).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# ccache (installed by bootstrap.sh) reuses objects across clones: paths under the clone are
+# rewritten relative to it, and the compile commands hold no absolute path of the clone.
+export CCACHE_BASEDIR="$PWD" CCACHE_NOHASHDIR=true
 scripts/bootstrap.sh
 cmake --preset test >/dev/null
 cmake --build --preset test -j "$(nproc)"

@@ -1,6 +1,13 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+file(RELATIVE_PATH bof_rel_data_dir ${CMAKE_CURRENT_BINARY_DIR} ${CGAL_BOF_DATA_DIR})
+file(RELATIVE_PATH bof_rel_reference_dir ${CMAKE_CURRENT_BINARY_DIR} ${CGAL_BOF_REFERENCE_DIR})
+file(RELATIVE_PATH bof_rel_binary_dir ${CMAKE_CURRENT_BINARY_DIR} ${CMAKE_BINARY_DIR})
+if(bof_rel_binary_dir STREQUAL "")
+  set(bof_rel_binary_dir ".")
+endif()
+
 # One executable per stage (compile time: every TU instantiates CGAL + Eigen + Spectra).
 function(bof_add_test name)
   set(sources ${ARGN})
@@ -12,10 +19,13 @@ function(bof_add_test name)
   add_executable(${name} ${sources})
   target_link_libraries(${name} PRIVATE CGAL_bof::CGAL_bof GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  # Paths relative to the folder the tests run in (ctest runs them in this binary folder; BOF_DATA_DIR
+  # and BOF_REFERENCE_DIR in the environment override them), so that the compile commands do not
+  # depend on where the clone is and ccache can reuse objects across clones.
   target_compile_definitions(${name} PRIVATE
-    BOF_DATA_DIR_DEFAULT="${CGAL_BOF_DATA_DIR}"
-    BOF_REFERENCE_DIR_DEFAULT="${CGAL_BOF_REFERENCE_DIR}"
-    BOF_BINARY_DIR="${CMAKE_BINARY_DIR}")
+    BOF_DATA_DIR_DEFAULT="${bof_rel_data_dir}"
+    BOF_REFERENCE_DIR_DEFAULT="${bof_rel_reference_dir}"
+    BOF_BINARY_DIR="${bof_rel_binary_dir}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
@@ -31,6 +41,21 @@ bof_add_test(test_retrieval test_retrieval.cpp)
 bof_add_test(test_baselines test_baselines.cpp)
 bof_add_test(test_partial test_partial.cpp)
 bof_add_test(test_benchmark_cli test_benchmark_cli.cpp)
+bof_add_test(test_fuzz_regressions test_fuzz_regressions.cpp)
+# test_benchmark_cli runs bof_benchmark (BOF_BENCHMARK_EXE; its tests skip without it). The top
+# level adds benchmark/ after test/, so whether that target exists is known only at the end of the
+# configuration: the wiring is deferred to then (CMake >= 3.19).
+function(bof_wire_benchmark_cli_test)
+  if(TARGET bof_benchmark AND TARGET test_benchmark_cli)
+    target_compile_definitions(test_benchmark_cli PRIVATE BOF_BENCHMARK_EXE="$<TARGET_FILE:bof_benchmark>")
+    add_dependencies(test_benchmark_cli bof_benchmark)
+  endif()
+endfunction()
+if(CMAKE_VERSION VERSION_LESS 3.19)
+  bof_wire_benchmark_cli_test()
+else()
+  cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL bof_wire_benchmark_cli_test)
+endif()
 
 # The installed package works for a consumer project (find_package + target_link_libraries).
 add_test(NAME InstalledPackageBuildsConsumer

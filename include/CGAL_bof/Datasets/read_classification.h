@@ -475,10 +475,25 @@ inline Classification read_classification(const std::string& file)
 /// Writes `c` as a PSB `.cla` file (`PSB 1`, the counts, then each class line followed by its
 /// ids, a blank line between classes), in the order of `c`.
 /// \throws Invalid_input if a name or id is empty or contains white space, a class is empty, a
-///         class or id appears twice, or the file cannot be written
+///         class or id appears twice, a class is named `0`, a parent is not a class listed before
+///         its child, or the file cannot be written
 inline void write_cla(const std::string& file, const Classification& c)
 {
   internal::check_writable_classification(file, c, "");
+  // What read_cla() refuses must not be written: a class named 0 (it means "no parent") and a
+  // parent that is not a class defined above.
+  for(std::size_t i = 0; i < c.classes.size(); ++i)
+  {
+    const Classification::Class& k = c.classes[i];
+    if(k.name == "0")
+      throw Invalid_input(file, "a class named '0' cannot be written to a .cla file ('0' means 'no parent' there)");
+    if(k.parent == "0") continue;
+    bool defined = false;
+    for(std::size_t j = 0; j < i && !defined; ++j) defined = c.classes[j].name == k.parent;
+    if(!defined)
+      throw Invalid_input(file, "the parent " + internal::quote_text(k.parent) + " of class " + internal::quote_text(k.name) +
+                                    " is not a class listed before it (a .cla file defines parents first)");
+  }
   std::ostringstream out;
   out << "PSB 1\n" << c.number_of_classes() << ' ' << c.number_of_models() << '\n';
   for(const Classification::Class& k : c.classes)

@@ -11,6 +11,7 @@
 /// | input | outcome |
 /// |---|---|
 /// | no face, fewer than 3 vertices after cleaning, total area 0 | `Invalid_input` |
+/// | a degenerate sliver: longest edge more than 1e30 times the square root of the total area (double precision overflows at unit area) | `Invalid_input` |
 /// | a non-finite (NaN, inf) coordinate | `Invalid_input` naming the vertex |
 /// | a face that is not a triangle | `Invalid_input` (`read_triangle_mesh()` triangulates polygons of a file instead) |
 /// | isolated vertices | removed, counted in the report |
@@ -162,6 +163,36 @@ double face_area(typename boost::graph_traits<TriangleMesh>::face_descriptor f, 
   return triangle_area(get(vpm, source(h, tm)), get(vpm, target(h, tm)), get(vpm, target(next(h, tm), tm)));
 }
 
+// Six times the volume enclosed by a closed triangle mesh, positive when its faces are oriented
+// outwards (divergence theorem), with the origin at a vertex of the mesh.
+template <class TriangleMesh, class VPM>
+double signed_volume(const TriangleMesh& tm, const VPM& vpm)
+{
+  double ox = 0, oy = 0, oz = 0, volume = 0;
+  bool first = true;
+  for(auto f : faces(tm))
+  {
+    auto h = halfedge(f, tm);
+    const auto& p = get(vpm, source(h, tm));
+    const auto& q = get(vpm, target(h, tm));
+    const auto& r = get(vpm, target(next(h, tm), tm));
+    if(first)
+    {
+      ox = CGAL::to_double(p.x()), oy = CGAL::to_double(p.y()), oz = CGAL::to_double(p.z());
+      first = false;
+    }
+    const double ax = CGAL::to_double(p.x()) - ox, ay = CGAL::to_double(p.y()) - oy, az = CGAL::to_double(p.z()) - oz;
+    const double bx = CGAL::to_double(q.x()) - ox, by = CGAL::to_double(q.y()) - oy, bz = CGAL::to_double(q.z()) - oz;
+    const double cx = CGAL::to_double(r.x()) - ox, cy = CGAL::to_double(r.y()) - oy, cz = CGAL::to_double(r.z()) - oz;
+    volume += ax * (by * cz - bz * cy) - ay * (bx * cz - bz * cx) + az * (bx * cy - by * cx);
+  }
+  return volume;
+}
+
+// Bound on (longest edge) / sqrt(total area): at unit area, squared lengths and the products of
+// Heron's formula stay far from the overflow of double (1e308).
+constexpr double max_edge_to_sqrt_area = 1e30;
+
 template <class TriangleMesh, class NamedParameters>
 Mesh_preparation_report prepare_triangle_mesh_impl(TriangleMesh& tm, const std::string& input_name,
                                                    Mesh_preparation_report report, const NamedParameters& np)
@@ -233,10 +264,12 @@ Mesh_preparation_report prepare_triangle_mesh_impl(TriangleMesh& tm, const std::
   if(vertices(tm).size() < 3 || faces(tm).empty())
     throw Invalid_input(input_name, "fewer than 3 vertices remain after cleaning");
 
-  // Orientation of closed meshes: outward normals.
+  // Orientation of closed meshes: outward normals, i.e. a positive enclosed (signed) volume.
+  // PMP::is_outward_oriented() is not used: it requires a mesh without self-intersections and
+  // asserts on degenerate ones (a fuzzed OBJ file: test_fuzz_regressions.cpp).
   if(CGAL::is_closed(tm) && (report.components <= 1 || largest_only))
   {
-    if(!PMP::is_outward_oriented(tm, CGAL::parameters::vertex_point_map(vpm)))
+    if(signed_volume(tm, vpm) < 0)
     {
       PMP::reverse_face_orientations(tm);
       report.orientation_reversed = true;
@@ -252,17 +285,47 @@ Mesh_preparation_report prepare_triangle_mesh_impl(TriangleMesh& tm, const std::
     const double a = face_area(f, tm, vpm);
     areas.push_back(a);
     max_face = (std::max)(max_face, a);
-    auto h = halfedge(f, tm);
-    const Point& p = get(vpm, source(h, tm));
-    const Point& q = get(vpm, target(h, tm));
-    const Point& r = get(vpm, target(next(h, tm), tm));
     area += a;
-    cx += a * (CGAL::to_double(p.x()) + CGAL::to_double(q.x()) + CGAL::to_double(r.x())) / 3;
-    cy += a * (CGAL::to_double(p.y()) + CGAL::to_double(q.y()) + CGAL::to_double(r.y())) / 3;
-    cz += a * (CGAL::to_double(p.z()) + CGAL::to_double(q.z()) + CGAL::to_double(r.z())) / 3;
   }
   if(!(area > 0) || !std::isfinite(area))
     throw Invalid_input(input_name, "the total area of the mesh is zero or not finite");
+  {
+    // Weights a / area and thirds of the coordinates: the centroid cannot overflow.
+    std::size_t i = 0;
+    for(face_descriptor f : faces(tm))
+    {
+      const double w = areas[i++] / area;
+      auto h = halfedge(f, tm);
+      const Point& p = get(vpm, source(h, tm));
+      const Point& q = get(vpm, target(h, tm));
+      const Point& r = get(vpm, target(next(h, tm), tm));
+      cx += w * (CGAL::to_double(p.x()) / 3 + CGAL::to_double(q.x()) / 3 + CGAL::to_double(r.x()) / 3);
+      cy += w * (CGAL::to_double(p.y()) / 3 + CGAL::to_double(q.y()) / 3 + CGAL::to_double(r.y()) / 3);
+      cz += w * (CGAL::to_double(p.z()) / 3 + CGAL::to_double(q.z()) / 3 + CGAL::to_double(r.z()) / 3);
+    }
+  }
+  // A mesh whose longest edge is enormous compared with the square root of its area is a
+  // degenerate sliver (e.g. a triangle 1e200 long and 1e-200 wide): once scaled to unit area, the
+  // squared edge lengths of the Laplacian overflow double precision.
+  {
+    double longest = 0;
+    for(auto e : edges(tm))
+    {
+      const Point& p = get(vpm, source(halfedge(e, tm), tm));
+      const Point& q = get(vpm, target(halfedge(e, tm), tm));
+      longest = (std::max)(longest, std::hypot(CGAL::to_double(p.x()) - CGAL::to_double(q.x()),
+                                               CGAL::to_double(p.y()) - CGAL::to_double(q.y()),
+                                               CGAL::to_double(p.z()) - CGAL::to_double(q.z())));
+    }
+    const double ratio = longest / std::sqrt(area);
+    if(!(ratio <= max_edge_to_sqrt_area))
+    {
+      std::ostringstream s;
+      s << "degenerate mesh: its longest edge is " << ratio << " times the square root of its area (more than "
+        << max_edge_to_sqrt_area << "), too thin a sliver for double precision";
+      throw Invalid_input(input_name, s.str());
+    }
+  }
   for(double a : areas)
     if(a <= 1e-12 * max_face) ++report.degenerate_faces;
   report.boundary_edges = 0;
@@ -273,9 +336,9 @@ Mesh_preparation_report prepare_triangle_mesh_impl(TriangleMesh& tm, const std::
   report.scale_factor = normalize ? 1.0 / std::sqrt(area) : 1.0;
   if(center)
   {
-    report.translation[0] = cx / area;
-    report.translation[1] = cy / area;
-    report.translation[2] = cz / area;
+    report.translation[0] = cx;
+    report.translation[1] = cy;
+    report.translation[2] = cz;
   }
   if(normalize || center)
   {
@@ -283,9 +346,13 @@ Mesh_preparation_report prepare_triangle_mesh_impl(TriangleMesh& tm, const std::
     for(vertex_descriptor v : vertices(tm))
     {
       const Point& p = get(vpm, v);
-      put(vpm, v, Point(s * (CGAL::to_double(p.x()) - report.translation[0]),
-                        s * (CGAL::to_double(p.y()) - report.translation[1]),
-                        s * (CGAL::to_double(p.z()) - report.translation[2])));
+      const double x = s * (CGAL::to_double(p.x()) - report.translation[0]);
+      const double y = s * (CGAL::to_double(p.y()) - report.translation[1]);
+      const double z = s * (CGAL::to_double(p.z()) - report.translation[2]);
+      if(!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z))
+        throw Invalid_input(input_name, "the coordinates are too large for double precision once centered and scaled "
+                                        "(a coordinate beyond 1e307 in magnitude?)");
+      put(vpm, v, Point(x, y, z));
     }
   }
   collect_garbage_if_any(tm);

@@ -8,11 +8,17 @@
 /// `MutableFaceGraph`, repairs what can be repaired at the level of the polygon soup, and runs
 /// stage 0 (`prepare_triangle_mesh()`).
 ///
+/// OFF files are read by CGAL_bof's own reader (ASCII and binary `[ST][C][N][4][n]OFF`, `#`
+/// comments, one vertex and one face per line in ASCII; the normals, colors and texture
+/// coordinates are ignored; binary OFF with normals, colors or textures and `nOFF` of a dimension
+/// other than 3 are refused). The other formats are read by `CGAL::IO::read_polygon_soup()`.
+///
 /// Soup-level outcomes, in order:
 /// | input | outcome |
 /// |---|---|
 /// | missing or unreadable file, empty file, unknown extension, parse error | `Invalid_input` naming the file and the reason |
-/// | OFF header announcing more elements than the file can hold | `Invalid_input` (no allocation is attempted) |
+/// | OFF header announcing more elements than the file can hold, a face announcing more indices than its line (or the rest of a binary file) holds | `Invalid_input` (no allocation is attempted) |
+/// | PLY header or body that CGAL's reader cannot read safely: no `end_header`, a property before any element or of an unknown type, an element with a count but no property, vertex coordinates of an integer type, a list length beyond the rest of the file, a value that does not parse as its declared type | `Invalid_input` with the line, element or item (checked before CGAL reads the file) |
 /// | a face index out of range | `Invalid_input` naming the face |
 /// | a non-finite coordinate in a vertex used by a face | `Invalid_input` naming the vertex |
 /// | polygons with fewer than 3 distinct vertices, duplicated polygons | removed, counted |
@@ -21,6 +27,7 @@
 /// | non-manifold edges or vertices, inconsistent orientations | `CGAL::Polygon_mesh_processing::orient_polygon_soup()` orients the soup consistently (the polygons whose orientation disagreed are counted) and duplicates the points where no manifold orientation exists (counted) |
 /// Then the rules of `prepare_triangle_mesh()` apply.
 
+#include <CGAL_bof/Preparation/internal/mesh_file_checks.h>
 #include <CGAL_bof/Preparation/prepare_triangle_mesh.h>
 
 #include <CGAL/IO/polygon_soup_io.h>
@@ -49,38 +56,6 @@ inline std::string lowercase_extension(const std::string& file)
   std::string ext = file.substr(dot + 1);
   for(char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return ext;
-}
-
-// Checks the element counts of an OFF header against the size of the file, so that a corrupted
-// header cannot make the reader allocate gigabytes. Returns an empty string when plausible.
-inline std::string check_off_header(const std::string& file, std::uintmax_t file_size)
-{
-  std::ifstream in(file);
-  std::string word;
-  if(!(in >> word)) return "cannot read the OFF header";
-  std::string lower = word;
-  for(char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if(lower.find("off") == std::string::npos) return std::string(); // let CGAL report it
-  if(lower.find("binary") != std::string::npos) return std::string();
-  // skip comments
-  long long nv = -1, nf = -1, ne = -1;
-  std::string line;
-  while(std::getline(in, line))
-  {
-    const std::size_t start = line.find_first_not_of(" \t\r");
-    if(start == std::string::npos || line[start] == '#') continue;
-    std::istringstream ls(line);
-    ls >> nv >> nf >> ne;
-    break;
-  }
-  if(nv < 0 || nf < 0)
-    return "the OFF header does not give the numbers of vertices and faces";
-  // An ASCII vertex needs at least 6 bytes ("0 0 0\n"), a face at least 8 ("3 0 1 2\n").
-  const long double needed = 6.0L * nv + 8.0L * nf;
-  if(needed > static_cast<long double>(file_size) + 16)
-    return "the OFF header announces " + std::to_string(nv) + " vertices and " + std::to_string(nf) +
-           " faces, more than a file of " + std::to_string(file_size) + " bytes can hold (truncated file?)";
-  return std::string();
 }
 
 // After a parse failure: does the (text) file contain a "nan" or "inf" token, which CGAL's text
@@ -195,30 +170,37 @@ Mesh_preparation_report read_triangle_mesh(const std::string& file, TriangleMesh
   const std::string ext = internal::lowercase_extension(file);
   if(ext != "off" && ext != "obj" && ext != "ply" && ext != "stl")
     throw Invalid_input(file, "unsupported file extension '" + ext + "' (expected .off, .obj, .ply or .stl)");
-  std::uintmax_t size = 0;
   {
     std::ifstream probe(file, std::ios::binary | std::ios::ate);
     if(!probe) throw Invalid_input(file, "cannot open the file (missing or unreadable)");
     const std::streamoff end = probe.tellg();
     if(end <= 0) throw Invalid_input(file, "the file is empty");
-    size = static_cast<std::uintmax_t>(end);
   }
-  if(ext == "off")
+  if(ext == "ply")
   {
-    const std::string problem = internal::check_off_header(file, size);
+    // CGAL's PLY reader trusts the header and the list lengths: check them first.
+    const std::string problem = internal::check_ply_structure(file);
     if(!problem.empty()) throw Invalid_input(file, problem);
   }
 
   std::vector<Point> points;
   std::vector<std::vector<std::size_t>> polygons;
   bool ok = false;
-  try
+  if(ext == "off")
   {
-    ok = CGAL::IO::read_polygon_soup(file, points, polygons);
+    internal::read_off_polygon_soup(file, points, polygons); // throws Invalid_input with the reason
+    ok = true;
   }
-  catch(const std::exception& e)
+  else
   {
-    throw Invalid_input(file, std::string("the reader failed: ") + e.what());
+    try
+    {
+      ok = CGAL::IO::read_polygon_soup(file, points, polygons);
+    }
+    catch(const std::exception& e)
+    {
+      throw Invalid_input(file, std::string("the reader failed: ") + e.what());
+    }
   }
   if(!ok)
   {

@@ -83,6 +83,9 @@ inline Laplacian_statistics assemble_cotangent_laplacian(const Mesh_arrays& mesh
       L[f][k] = std::sqrt(dx * dx + dy * dy + dz * dz);
       sum_len += L[f][k];
     }
+  if(!std::isfinite(sum_len))
+    throw Invalid_input("mesh", "the edge lengths overflow double precision (a squared length beyond 1e308): rescale "
+                                "the mesh, e.g. with prepare_triangle_mesh(), which scales it to unit area");
   const double mean_len = nf > 0 ? sum_len / (3.0 * nf) : 1.0;
   const double margin = epsilon * mean_len;
   double delta = 0;
@@ -131,17 +134,21 @@ inline Laplacian_statistics assemble_cotangent_laplacian(const Mesh_arrays& mesh
       int obtuse = -1;
       for(int k = 0; k < 3; ++k)
         if(cot[k] < 0) obtuse = k;
+      double w[3];
       for(int k = 0; k < 3; ++k)
       {
-        double w;
         if(obtuse < 0)
           // Voronoi area at corner k: (|e_{k+1}|^2 cot_{k+1} + |e_{k+2}|^2 cot_{k+2}) / 8,
           // where e_m is the edge opposite corner m (both edges incident to corner k).
-          w = (l2[(k + 1) % 3] * cot[(k + 1) % 3] + l2[(k + 2) % 3] * cot[(k + 2) % 3]) / 8.0;
+          w[k] = (l2[(k + 1) % 3] * cot[(k + 1) % 3] + l2[(k + 2) % 3] * cot[(k + 2) % 3]) / 8.0;
         else
-          w = (k == obtuse) ? area / 2.0 : area / 4.0;
-        mt.emplace_back(t[k], t[k], w);
+          w[k] = (k == obtuse) ? area / 2.0 : area / 4.0;
       }
+      // The three Voronoi areas sum to the area of the triangle, but the cotangents of a sliver
+      // lose digits (cancellation in l2 sums): rescale so that M keeps summing to the area.
+      const double sum = w[0] + w[1] + w[2];
+      const double fix = obtuse < 0 && sum > 0 ? area / sum : 1.0;
+      for(int k = 0; k < 3; ++k) mt.emplace_back(t[k], t[k], w[k] * fix);
       break;
     }
     case Mass_matrix_type::FULL_FEM:
@@ -156,6 +163,14 @@ inline Laplacian_statistics assemble_cotangent_laplacian(const Mesh_arrays& mesh
   M.setFromTriplets(mt.begin(), mt.end());
   S.makeCompressed();
   M.makeCompressed();
+  // Squared edge lengths beyond 1e308 (a mesh far from unit scale, or a sliver) make inf and NaN
+  // entries; report them instead of returning them.
+  const auto finite = [](const Eigen::SparseMatrix<double>& A) {
+    return Eigen::Map<const Eigen::VectorXd>(A.valuePtr(), A.nonZeros()).allFinite();
+  };
+  if(!std::isfinite(stats.total_area) || !finite(S) || !finite(M))
+    throw Invalid_input("mesh", "the cotangent Laplacian has non-finite entries: the mesh is too far from unit scale for "
+                                "double precision (rescale it, e.g. with prepare_triangle_mesh(), which scales it to unit area)");
   return stats;
 }
 
@@ -178,7 +193,8 @@ inline Laplacian_statistics assemble_cotangent_laplacian(const Mesh_arrays& mesh
 /// | `mass_matrix_type` | the mass discretisation | `Mass_matrix_type` | `Mass_matrix_type::LUMPED_BARYCENTRIC` |
 /// | `cotangent_epsilon` | relative margin ε of the intrinsic mollification | `double` | `1e-6` |
 /// \returns the total area of the mesh (the sum of the entries of `M`)
-/// \throws Invalid_input on a non-triangle face or a non-finite coordinate
+/// \throws Invalid_input on a non-triangle face, a non-finite coordinate, or edge lengths whose
+///         squares overflow double precision (non-finite entries)
 template <class TriangleMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
 double cotangent_laplacian(const TriangleMesh& tm, Eigen::SparseMatrix<double>& S, Eigen::SparseMatrix<double>& M,
                            const NamedParameters& np = CGAL::parameters::default_values())

@@ -1,0 +1,283 @@
+// Partial and combined queries of bof_benchmark (the seed paper's §7; included by bof_benchmark.cpp).
+//
+// --partial F[,F...] [--partial-mode ball|plane|grow]: for every usable model of the dataset, a
+// query is cut from it by make_partial_model() (the removed fraction F of the area; seed: --seed
+// and the model's index), prepared like any input mesh (largest component, unit area), and run
+// through stages 1–4. Each method then computes its distances on the joint collection "database
+// (the complete models) + queries" — the vocabularies of bof and hks-bof are therefore built,
+// without labels, from the curves / signatures of both — and the Q × N block "queries × database"
+// is scored with evaluate_query_retrieval(), the complete original of each query being excluded
+// from its ranking. A query that cannot be made (the remaining part too small, ...) or that yields
+// no curve is reported and skipped.
+//
+// --combined: for each class c (in .cla order), one query joins a model of class c and a model of
+// class c+1 (cyclically; the models drawn from --seed) with make_combined_model(); for every method
+// the rank of the first model of each of the two classes is reported (1 = first result).
+#ifndef CGAL_BOF_BENCHMARK_PARTIAL_H
+#define CGAL_BOF_BENCHMARK_PARTIAL_H
+
+#include "bof_benchmark_methods.h"
+
+#include <CGAL_bof/Datasets/make_combined_model.h>
+#include <CGAL_bof/Datasets/make_partial_model.h>
+#include <CGAL_bof/Preparation/prepare_triangle_mesh.h>
+#include <CGAL_bof/Retrieval/evaluate_retrieval.h>
+#include <CGAL_bof/internal/random.h>
+
+#include <fstream>
+#include <iomanip>
+
+namespace bof_benchmark {
+
+struct Query_set
+{
+  std::string label;                 // "ball 0.2", "combined"
+  Collection queries;                // the usable queries have ok == true
+  std::vector<std::size_t> original; // per query: index into the database order (ok), or none
+  std::vector<std::size_t> second;   // combined: the second model (index into ok)
+  double mean_removed_fraction = 0;
+};
+
+struct Query_method_result
+{
+  std::string method;
+  CGAL_bof::Retrieval_scores psb, paper;
+  std::vector<std::pair<std::size_t, std::size_t>> combined_ranks; // per usable combined query
+  double seconds = 0;
+};
+
+// Stages 1-4 on a prepared mesh.
+inline void describe_prepared_mesh(const Mesh& mesh, Model_data& m, const Options& opt, bool with_curves)
+{
+  namespace bp = CGAL_bof::parameters;
+  m.basis = CGAL_bof::compute_laplace_beltrami_eigenbasis(mesh, bp::number_of_eigenpairs(opt.eigenpairs));
+  m.ok = true;
+  if(!with_curves) return;
+  std::vector<Mesh::Vertex_index> fp;
+  CGAL_bof::extract_shape_curves(mesh, m.basis, std::back_inserter(m.curves),
+                                 bp::feature_points_output(std::back_inserter(fp)).curve_statistics(&m.curve_statistics));
+  m.feature_points = fp.size();
+  if(m.curves.empty())
+  {
+    m.ok = false;
+    m.error = "no closed curve could be extracted";
+  }
+}
+
+// The partial queries of one mode and fraction.
+inline Query_set make_partial_queries(const Collection& database, const std::vector<std::size_t>& ok,
+                                      CGAL_bof::Partial_mode mode, double fraction, const Options& opt)
+{
+  namespace bp = CGAL_bof::parameters;
+  Query_set set;
+  set.label = std::string(CGAL_bof::partial_mode_name(mode)) + " " + std::to_string(fraction).substr(0, 4);
+  set.queries.with_curves = database.with_curves;
+  set.queries.models.resize(ok.size());
+  set.original.resize(ok.size());
+  std::vector<double> removed(ok.size(), 0);
+  Progress progress("partial " + set.label, ok.size(), opt.quiet);
+  CGAL_bof::internal::parallel_for(ok.size(), opt.threads, [&](std::size_t k) {
+    const Model_data& src = database.models[ok[k]];
+    Model_data& q = set.queries.models[k];
+    q.name = src.name + "-partial";
+    q.mesh_file = src.mesh_file;
+    q.class_index = src.class_index;
+    set.original[k] = k;
+    try
+    {
+      Mesh mesh, part;
+      CGAL_bof::read_triangle_mesh(src.mesh_file, mesh);
+      const CGAL_bof::Partial_model_report r = CGAL_bof::make_partial_model(
+          mesh, mode, fraction, part, bp::random_seed(static_cast<unsigned>(opt.seed * 1000003u + ok[k])).eigenbasis(&src.basis));
+      removed[k] = r.removed_fraction;
+      q.preparation = CGAL_bof::prepare_triangle_mesh(part);
+      describe_prepared_mesh(part, q, opt, set.queries.with_curves);
+    }
+    catch(const std::exception& e)
+    {
+      q.ok = false;
+      q.error = e.what();
+    }
+    progress.tick();
+  });
+  progress.finish();
+  std::size_t n = 0;
+  for(std::size_t k = 0; k < ok.size(); ++k)
+    if(set.queries.models[k].ok) { set.mean_removed_fraction += removed[k]; ++n; }
+  if(n) set.mean_removed_fraction /= double(n);
+  return set;
+}
+
+// One combined query per class: a model of class c joined with a model of class c+1.
+inline Query_set make_combined_queries(const Collection& database, const std::vector<std::size_t>& ok,
+                                       std::size_t number_of_classes, const Options& opt)
+{
+  Query_set set;
+  set.label = "combined";
+  set.queries.with_curves = database.with_curves;
+  std::vector<std::vector<std::size_t>> by_class(number_of_classes);
+  for(std::size_t k = 0; k < ok.size(); ++k) by_class[database.models[ok[k]].class_index].push_back(k);
+  std::vector<std::size_t> classes;
+  for(std::size_t c = 0; c < number_of_classes; ++c)
+    if(!by_class[c].empty()) classes.push_back(c);
+  if(classes.size() < 2) return set;
+  CGAL_bof::internal::Random rng(opt.seed + 7);
+  for(std::size_t j = 0; j < classes.size(); ++j)
+  {
+    const auto& A = by_class[classes[j]];
+    const auto& B = by_class[classes[(j + 1) % classes.size()]];
+    set.original.push_back(A[static_cast<std::size_t>(rng.below(A.size()))]);
+    set.second.push_back(B[static_cast<std::size_t>(rng.below(B.size()))]);
+  }
+  set.queries.models.resize(set.original.size());
+  Progress progress("combined", set.original.size(), opt.quiet);
+  CGAL_bof::internal::parallel_for(set.original.size(), opt.threads, [&](std::size_t k) {
+    const Model_data& a = database.models[ok[set.original[k]]];
+    const Model_data& b = database.models[ok[set.second[k]]];
+    Model_data& q = set.queries.models[k];
+    q.name = a.name + "+" + b.name;
+    q.mesh_file = a.mesh_file + " + " + b.mesh_file;
+    q.class_index = a.class_index;
+    try
+    {
+      Mesh ma, mb, joined;
+      CGAL_bof::read_triangle_mesh(a.mesh_file, ma);
+      CGAL_bof::read_triangle_mesh(b.mesh_file, mb);
+      CGAL_bof::make_combined_model(ma, mb, joined);
+      q.preparation = CGAL_bof::prepare_triangle_mesh(joined);
+      describe_prepared_mesh(joined, q, opt, set.queries.with_curves);
+    }
+    catch(const std::exception& e)
+    {
+      q.ok = false;
+      q.error = e.what();
+    }
+    progress.tick();
+  });
+  progress.finish();
+  return set;
+}
+
+// Runs every method on database + usable queries and scores the queries against the database.
+// The database's models are moved into the joint collection and moved back.
+inline std::vector<Query_method_result> evaluate_queries(Collection& database, const std::vector<std::size_t>& ok,
+                                                         Query_set& set, const std::vector<std::string>& class_names,
+                                                         const Options& opt)
+{
+  std::vector<std::size_t> usable;
+  for(std::size_t k = 0; k < set.queries.models.size(); ++k)
+    if(set.queries.models[k].ok) usable.push_back(k);
+  std::vector<Query_method_result> results;
+  if(usable.empty()) return results;
+  const std::size_t n = ok.size(), q = usable.size();
+  Collection joint;
+  joint.with_curves = database.with_curves;
+  joint.models.reserve(n + q);
+  for(std::size_t i : ok) joint.models.push_back(std::move(database.models[i]));
+  for(std::size_t k : usable) joint.models.push_back(std::move(set.queries.models[k]));
+  std::vector<std::size_t> all(n + q);
+  for(std::size_t i = 0; i < all.size(); ++i) all[i] = i;
+  auto restore = [&]() {
+    for(std::size_t j = 0; j < n; ++j) database.models[ok[j]] = std::move(joint.models[j]);
+    for(std::size_t j = 0; j < q; ++j) set.queries.models[usable[j]] = std::move(joint.models[n + j]);
+  };
+  std::vector<std::string> db_labels, q_labels;
+  for(std::size_t j = 0; j < n; ++j) db_labels.push_back(class_names[joint.models[j].class_index]);
+  for(std::size_t j = 0; j < q; ++j) q_labels.push_back(class_names[joint.models[n + j].class_index]);
+  std::vector<std::size_t> excluded;
+  if(set.second.empty())
+    for(std::size_t k : usable) excluded.push_back(set.original[k]);
+  try
+  {
+    for(const std::string& name : opt.methods)
+    {
+      Query_method_result r;
+      r.method = name;
+      CGAL_bof::Bof_shared_work shared;
+      const auto t0 = std::chrono::steady_clock::now();
+      const Eigen::MatrixXd D = run_method(name, joint, all, opt, shared).distances;
+      r.seconds = seconds_between(t0, std::chrono::steady_clock::now());
+      const Eigen::MatrixXd cross = D.bottomLeftCorner(static_cast<Eigen::Index>(q), static_cast<Eigen::Index>(n));
+      if(set.second.empty())
+      {
+        r.psb = CGAL_bof::evaluate_query_retrieval(cross, q_labels, db_labels, excluded);
+        r.paper = CGAL_bof::evaluate_query_retrieval(cross, q_labels, db_labels, excluded,
+                                                     CGAL_bof::parameters::include_query(true));
+      }
+      else
+        for(std::size_t j = 0; j < q; ++j)
+        {
+          std::vector<std::size_t> order(n);
+          for(std::size_t i = 0; i < n; ++i) order[i] = i;
+          std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return cross(j, a) < cross(j, b); });
+          const std::size_t ca = joint.models[set.original[usable[j]]].class_index;
+          const std::size_t cb = joint.models[set.second[usable[j]]].class_index;
+          std::size_t ra = 0, rb = 0;
+          for(std::size_t rank = 0; rank < n; ++rank)
+          {
+            const std::size_t c = joint.models[order[rank]].class_index;
+            if(!ra && c == ca) ra = rank + 1;
+            if(!rb && c == cb) rb = rank + 1;
+          }
+          r.combined_ranks.emplace_back(ra, rb);
+        }
+      results.push_back(std::move(r));
+    }
+  }
+  catch(...)
+  {
+    restore();
+    throw;
+  }
+  restore();
+  return results;
+}
+
+// NN and FT (PSB) against the removed fraction, one colour per method (NN solid, FT dashed).
+inline void write_partial_svg(const std::string& file, const std::string& title, const std::vector<double>& fractions,
+                              const std::vector<std::string>& methods,
+                              const std::map<std::string, std::vector<std::pair<double, double>>>& nn_ft)
+{
+  const double W = 640, H = 420, L = 60, R = 170, T = 40, B = 50;
+  const double fmax = fractions.empty() ? 1 : std::max(0.05, *std::max_element(fractions.begin(), fractions.end()));
+  auto X = [&](double f) { return L + (W - L - R) * f / fmax; };
+  auto Y = [&](double v) { return H - B - (H - T - B) * v; };
+  static const char* colours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b", "#e377c2", "#17becf"};
+  std::ofstream s(file);
+  s << "<svg xmlns='http://www.w3.org/2000/svg' width='" << W << "' height='" << H << "' font-family='sans-serif' font-size='12'>\n"
+    << "<rect width='100%' height='100%' fill='white'/>\n<text x='" << L << "' y='22' font-size='14'>" << title << "</text>\n";
+  for(int i = 0; i <= 10; ++i)
+  {
+    const double v = i / 10.0;
+    s << "<line x1='" << L << "' x2='" << W - R << "' y1='" << Y(v) << "' y2='" << Y(v) << "' stroke='#ddd'/>"
+      << "<text x='" << L - 8 << "' y='" << Y(v) + 4 << "' text-anchor='end'>" << std::setprecision(2) << v << "</text>\n";
+  }
+  for(double f : fractions)
+    s << "<text x='" << X(f) << "' y='" << H - B + 18 << "' text-anchor='middle'>" << f << "</text>\n";
+  s << "<text x='" << X(0) << "' y='" << H - B + 18 << "' text-anchor='middle'>0</text>\n"
+    << "<text x='" << (L + W - R) / 2 << "' y='" << H - 12 << "' text-anchor='middle'>removed fraction of the area</text>\n"
+    << "<text x='16' y='" << (T + H - B) / 2 << "' transform='rotate(-90 16 " << (T + H - B) / 2
+    << ")' text-anchor='middle'>NN (solid), FT (dashed), PSB convention</text>\n"
+    << "<rect x='" << L << "' y='" << T << "' width='" << W - L - R << "' height='" << H - T - B << "' fill='none' stroke='black'/>\n";
+  for(std::size_t m = 0; m < methods.size(); ++m)
+  {
+    const auto it = nn_ft.find(methods[m]);
+    if(it == nn_ft.end()) continue;
+    const char* c = colours[m % 8];
+    for(int which = 0; which < 2; ++which)
+    {
+      s << "<polyline fill='none' stroke='" << c << "' stroke-width='2'" << (which ? " stroke-dasharray='6 4'" : "") << " points='";
+      for(std::size_t k = 0; k < it->second.size() && k < fractions.size(); ++k)
+        s << X(fractions[k]) << ',' << Y(which ? it->second[k].second : it->second[k].first) << ' ';
+      s << "'/>\n";
+    }
+    s << "<line x1='" << W - R + 12 << "' x2='" << W - R + 36 << "' y1='" << T + 16 + 18 * m << "' y2='" << T + 16 + 18 * m
+      << "' stroke='" << c << "' stroke-width='2'/><text x='" << W - R + 42 << "' y='" << T + 20 + 18 * m << "'>" << methods[m]
+      << "</text>\n";
+  }
+  s << "</svg>\n";
+}
+
+} // namespace bof_benchmark
+
+#endif // CGAL_BOF_BENCHMARK_PARTIAL_H

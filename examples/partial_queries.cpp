@@ -1,0 +1,78 @@
+// Partial queries (the seed paper's section 7): remove 20% of a model's area around an extremity
+// and compare the closed curves of the partial model with those of the complete one.
+//   partial_queries [mesh.off|-] [OUT.off]    (defaults: a synthetic humanoid, "partial_query.off")
+// Writes the partial model as OFF and prints the number of curves per level of both models.
+#include <CGAL_bof/Datasets/make_partial_model.h>
+#include <CGAL_bof/Datasets/make_synthetic_dataset.h>
+#include <CGAL_bof/Level_curves/extract_shape_curves.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/IO/OFF.h>
+
+#include <iomanip>
+#include <iostream>
+#include <vector>
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef CGAL::Surface_mesh<K::Point_3> Mesh;
+namespace bp = CGAL_bof::parameters;
+
+int main(int argc, char** argv)
+{
+  if(argc > 3 || (argc > 1 && (std::string(argv[1]) == "-h" || std::string(argv[1]) == "--help")))
+  {
+    std::cerr << "usage: " << argv[0] << " [mesh.off|-] [OUT.off]\n"
+              << "  removes 20% of the area around an extremity of the mesh (default, or '-': a synthetic\n"
+              << "  humanoid), writes the partial model to OUT.off (default partial_query.off) and prints\n"
+              << "  the number of closed curves per level of the complete and the partial model\n";
+    return argc > 3 ? 1 : 0;
+  }
+  const std::string out_file = argc > 2 ? argv[2] : "partial_query.off";
+  try
+  {
+    Mesh complete;
+    if(argc > 1 && std::string(argv[1]) != "-")
+      CGAL_bof::read_triangle_mesh(argv[1], complete); // stage 0: repaired, one component, unit area
+    else
+    {
+      CGAL_bof::make_synthetic_model(CGAL_bof::Synthetic_class::HUMANOID, 0, 1, complete);
+      CGAL_bof::prepare_triangle_mesh(complete);
+    }
+
+    // The complete model's curves; its eigenbasis is kept to choose the extremity of the ball.
+    CGAL_bof::Laplace_beltrami_eigenbasis basis;
+    CGAL_bof::Level_curve_statistics complete_stats;
+    std::vector<CGAL_bof::Closed_curve_3> complete_curves;
+    CGAL_bof::extract_shape_curves(complete, std::back_inserter(complete_curves),
+                                   bp::eigenbasis_output(&basis).curve_statistics(&complete_stats));
+
+    // 20% of the area removed in a geodesic ball around a feature point chosen by the seed.
+    // (Other modes: Partial_mode::PLANE, Partial_mode::GROW; bp::ball_distance(DIFFUSION).)
+    Mesh partial;
+    const CGAL_bof::Partial_model_report report = CGAL_bof::make_partial_model(
+        complete, CGAL_bof::Partial_mode::BALL, 0.2, partial, bp::random_seed(1u).eigenbasis(&basis));
+    std::cout << report.summary() << '\n';
+    if(!CGAL::IO::write_OFF(out_file, partial, CGAL::parameters::stream_precision(17)))
+      throw std::runtime_error("cannot write " + out_file);
+    std::cout << "wrote " << out_file << '\n';
+
+    // The partial model's curves: the loops that reach the boundary are dropped.
+    CGAL_bof::Level_curve_statistics partial_stats;
+    std::vector<CGAL_bof::Closed_curve_3> partial_curves;
+    CGAL_bof::extract_shape_curves(partial, std::back_inserter(partial_curves), bp::curve_statistics(&partial_stats));
+
+    std::cout << "level  complete  partial\n";
+    for(std::size_t l = 0; l < complete_stats.levels; ++l)
+      std::cout << std::setw(5) << l + 1 << std::setw(10) << complete_stats.curves_per_level[l] << std::setw(9)
+                << partial_stats.curves_per_level[l] << '\n';
+    std::cout << "total" << std::setw(10) << complete_curves.size() << std::setw(9) << partial_curves.size() << "  ("
+              << partial_stats.open_loops_dropped << " open loops dropped on the partial model)\n";
+  }
+  catch(const std::exception& e)
+  {
+    std::cerr << e.what() << '\n';
+    return 1;
+  }
+  return 0;
+}

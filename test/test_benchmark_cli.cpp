@@ -1,0 +1,643 @@
+// The bof_benchmark command line (DESIGN.md §5): bad input is reported and never crashes it, and a
+// normal run writes results.json with the keys of DESIGN.md and one PSB matrix per method.
+//
+// Each test runs the executable (BOF_BENCHMARK_EXE, set by test/CMakeLists.txt when the target
+// bof_benchmark exists; the tests skip otherwise) on a tiny dataset written into a temporary
+// folder: procedural meshes (spheres with two or four limbs, ~640 vertices), so that nothing
+// depends on ../shared/data, except the last test, which links a few SHREC'10 meshes from there
+// (skipped without the data). Set BOF_KEEP_TEST_FILES=1 to keep the temporary folders.
+//
+// This translation unit includes no CGAL header (compile time): it only writes files, runs a
+// process and reads what it wrote.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// ------------------------------------------------------------------ a minimal JSON reader
+
+struct Json
+{
+  enum Type { NUL, BOOLEAN, NUMBER, STRING, ARRAY, OBJECT } type = NUL;
+  bool boolean = false;
+  double number = 0;
+  std::string string;
+  std::vector<Json> items;        // array elements, or object values
+  std::vector<std::string> keys;  // object keys (same order as items)
+
+  bool has(const std::string& k) const { return type == OBJECT && find(k) != nullptr; }
+  const Json* find(const std::string& k) const
+  {
+    for(std::size_t i = 0; i < keys.size(); ++i)
+      if(keys[i] == k) return &items[i];
+    return nullptr;
+  }
+  const Json& operator[](const std::string& k) const
+  {
+    static const Json null;
+    const Json* j = find(k);
+    return j ? *j : null;
+  }
+};
+
+class Json_parser
+{
+public:
+  explicit Json_parser(const std::string& text) : s_(text) {}
+
+  // Throws std::runtime_error with the offset on a syntax error.
+  Json parse()
+  {
+    Json j = value();
+    space();
+    if(i_ != s_.size()) fail("trailing characters");
+    return j;
+  }
+
+private:
+  [[noreturn]] void fail(const std::string& what) const
+  {
+    throw std::runtime_error("JSON: " + what + " at offset " + std::to_string(i_));
+  }
+  void space()
+  {
+    while(i_ < s_.size() && std::isspace(static_cast<unsigned char>(s_[i_]))) ++i_;
+  }
+  void expect(char c)
+  {
+    space();
+    if(i_ >= s_.size() || s_[i_] != c) fail(std::string("expected '") + c + "'");
+    ++i_;
+  }
+  bool literal(const char* word)
+  {
+    const std::size_t n = std::strlen(word);
+    if(s_.compare(i_, n, word) != 0) return false;
+    i_ += n;
+    return true;
+  }
+  std::string string_value()
+  {
+    expect('"');
+    std::string out;
+    while(i_ < s_.size() && s_[i_] != '"')
+    {
+      if(s_[i_] == '\\')
+      {
+        if(++i_ >= s_.size()) fail("unterminated escape");
+        const char c = s_[i_];
+        if(c == 'n') out += '\n';
+        else if(c == 't') out += '\t';
+        else if(c == 'u') { out += '?'; i_ += 4; } // not produced by bof_benchmark
+        else out += c;
+        ++i_;
+      }
+      else out += s_[i_++];
+    }
+    if(i_ >= s_.size()) fail("unterminated string");
+    ++i_;
+    return out;
+  }
+  Json value()
+  {
+    space();
+    if(i_ >= s_.size()) fail("unexpected end");
+    Json j;
+    const char c = s_[i_];
+    if(c == '{')
+    {
+      j.type = Json::OBJECT;
+      ++i_;
+      space();
+      if(i_ < s_.size() && s_[i_] == '}') { ++i_; return j; }
+      for(;;)
+      {
+        j.keys.push_back(string_value());
+        expect(':');
+        j.items.push_back(value());
+        space();
+        if(i_ < s_.size() && s_[i_] == ',') { ++i_; continue; }
+        expect('}');
+        return j;
+      }
+    }
+    if(c == '[')
+    {
+      j.type = Json::ARRAY;
+      ++i_;
+      space();
+      if(i_ < s_.size() && s_[i_] == ']') { ++i_; return j; }
+      for(;;)
+      {
+        j.items.push_back(value());
+        space();
+        if(i_ < s_.size() && s_[i_] == ',') { ++i_; continue; }
+        expect(']');
+        return j;
+      }
+    }
+    if(c == '"') { j.type = Json::STRING; j.string = string_value(); return j; }
+    if(literal("null")) return j;
+    if(literal("true")) { j.type = Json::BOOLEAN; j.boolean = true; return j; }
+    if(literal("false")) { j.type = Json::BOOLEAN; return j; }
+    const char* begin = s_.c_str() + i_;
+    char* end = nullptr;
+    j.number = std::strtod(begin, &end);
+    if(end == begin) fail("unexpected character");
+    j.type = Json::NUMBER;
+    i_ += static_cast<std::size_t>(end - begin);
+    return j;
+  }
+
+  const std::string& s_;
+  std::size_t i_ = 0;
+};
+
+std::string read_text(const fs::path& file)
+{
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void write_text(const fs::path& file, const std::string& text)
+{
+  std::ofstream out(file, std::ios::binary);
+  out << text;
+}
+
+// ------------------------------------------------------------------ procedural meshes
+
+typedef std::array<double, 3> Point;
+typedef std::array<std::size_t, 3> Triangle;
+
+// Icosphere: the icosahedron subdivided `levels` times, projected on the unit sphere.
+void icosphere(int levels, std::vector<Point>& pts, std::vector<Triangle>& tris)
+{
+  const double t = (1.0 + std::sqrt(5.0)) / 2.0;
+  pts = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
+         {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
+  tris = {{0, 11, 5}, {0, 5, 1}, {0, 1, 7}, {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
+          {11, 10, 2}, {10, 7, 6}, {7, 1, 8}, {3, 9, 4}, {3, 4, 2}, {3, 2, 6}, {3, 6, 8},
+          {3, 8, 9}, {4, 9, 5}, {2, 4, 11}, {6, 2, 10}, {8, 6, 7}, {9, 8, 1}};
+  for(int l = 0; l < levels; ++l)
+  {
+    std::map<std::pair<std::size_t, std::size_t>, std::size_t> mid;
+    auto midpoint = [&](std::size_t a, std::size_t b) {
+      const auto key = std::make_pair(std::min(a, b), std::max(a, b));
+      auto it = mid.find(key);
+      if(it != mid.end()) return it->second;
+      pts.push_back({(pts[a][0] + pts[b][0]) / 2, (pts[a][1] + pts[b][1]) / 2, (pts[a][2] + pts[b][2]) / 2});
+      return mid[key] = pts.size() - 1;
+    };
+    std::vector<Triangle> next;
+    for(const Triangle& f : tris)
+    {
+      const std::size_t a = midpoint(f[0], f[1]), b = midpoint(f[1], f[2]), c = midpoint(f[2], f[0]);
+      next.push_back({f[0], a, c});
+      next.push_back({f[1], b, a});
+      next.push_back({f[2], c, b});
+      next.push_back({a, b, c});
+    }
+    tris.swap(next);
+  }
+  for(Point& p : pts)
+  {
+    const double n = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+    for(double& x : p) x /= n;
+  }
+}
+
+// A sphere with `limbs` limbs (radial bumps) in fixed directions, perturbed per model by `seed`:
+// directions jittered, lengths within ±15%.
+std::string limbed_sphere_off(int limbs, unsigned seed)
+{
+  static const double dirs[4][3] = {{1, 0, 0}, {-1, 0.1, 0}, {0, 1, 0.2}, {0.1, -0.3, -1}};
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<std::array<double, 3>> d(limbs);
+  std::vector<double> len(limbs);
+  for(int k = 0; k < limbs; ++k)
+  {
+    double n = 0;
+    for(int c = 0; c < 3; ++c) { d[k][c] = dirs[k][c] + 0.1 * u(rng); n += d[k][c] * d[k][c]; }
+    for(int c = 0; c < 3; ++c) d[k][c] /= std::sqrt(n);
+    len[k] = 1.6 * (1.0 + 0.15 * u(rng));
+  }
+  std::vector<Point> pts;
+  std::vector<Triangle> tris;
+  icosphere(3, pts, tris);
+  for(Point& p : pts)
+  {
+    double r = 1;
+    for(int k = 0; k < limbs; ++k)
+    {
+      const double c = p[0] * d[k][0] + p[1] * d[k][1] + p[2] * d[k][2];
+      if(c > 0.9) r += len[k] * std::sqrt((c - 0.9) / 0.1);
+    }
+    for(double& x : p) x *= r;
+  }
+  std::ostringstream s;
+  s.precision(10);
+  s << "OFF\n" << pts.size() << ' ' << tris.size() << " 0\n";
+  for(const Point& p : pts) s << p[0] << ' ' << p[1] << ' ' << p[2] << '\n';
+  for(const Triangle& t : tris) s << "3 " << t[0] << ' ' << t[1] << ' ' << t[2] << '\n';
+  return s.str();
+}
+
+// A .cla file: classes in order, each with its ids.
+std::string cla_text(const std::vector<std::pair<std::string, std::vector<std::string>>>& classes)
+{
+  std::size_t n = 0;
+  for(const auto& c : classes) n += c.second.size();
+  std::ostringstream s;
+  s << "PSB 1\n" << classes.size() << ' ' << n << "\n";
+  for(const auto& c : classes)
+  {
+    s << "\n" << c.first << " 0 " << c.second.size() << "\n";
+    for(const std::string& id : c.second) s << id << "\n";
+  }
+  return s.str();
+}
+
+std::string shell_quote(const std::string& s)
+{
+  std::string out = "'";
+  for(char c : s)
+  {
+    if(c == '\'') out += "'\\''";
+    else out += c;
+  }
+  return out + "'";
+}
+
+bool contains(const std::string& text, const std::string& what) { return text.find(what) != std::string::npos; }
+
+// ------------------------------------------------------------------ the fixture
+
+struct Run_result
+{
+  bool exited = false; // false: killed by a signal (a crash)
+  int code = -1;       // exit code, or the signal number when !exited
+  std::string output;  // stdout and stderr
+};
+
+class BenchmarkCli : public ::testing::Test
+{
+protected:
+  void SetUp() override
+  {
+#ifndef BOF_BENCHMARK_EXE
+    GTEST_SKIP() << "BOF_BENCHMARK_EXE is not defined (bof_benchmark is not built in this configuration)";
+#else
+    exe_ = BOF_BENCHMARK_EXE;
+    if(!fs::is_regular_file(exe_)) GTEST_SKIP() << "bof_benchmark not found at " << exe_;
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::temp_directory_path() / ("bof_cli_" + std::to_string(getpid()) + "_" + info->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+#endif
+  }
+  void TearDown() override
+  {
+    if(!dir_.empty() && std::getenv("BOF_KEEP_TEST_FILES") == nullptr)
+    {
+      std::error_code ec;
+      fs::remove_all(dir_, ec);
+    }
+  }
+
+  // A dataset folder DIR/name with meshes/ holding `models` (stem → OFF text).
+  fs::path make_dataset(const std::string& name, const std::map<std::string, std::string>& models, const std::string& cla)
+  {
+    const fs::path d = dir_ / name;
+    fs::create_directories(d / "meshes");
+    for(const auto& [stem, text] : models) write_text(d / "meshes" / (stem + ".off"), text);
+    write_text(d / (name + ".cla"), cla);
+    return d;
+  }
+
+  // Two classes of procedural meshes: "twolimbs" T1..T<n2>, "fourlimbs" T<n2+1>..T<n2+n4>.
+  std::map<std::string, std::string> procedural_models(int n2, int n4) const
+  {
+    std::map<std::string, std::string> m;
+    for(int i = 1; i <= n2 + n4; ++i) m["T" + std::to_string(i)] = limbed_sphere_off(i <= n2 ? 2 : 4, 17u * i + 3u);
+    return m;
+  }
+  static std::vector<std::string> ids(int first, int last)
+  {
+    std::vector<std::string> v;
+    for(int i = first; i <= last; ++i) v.push_back(std::to_string(i));
+    return v;
+  }
+
+  Run_result run(const std::string& arguments) const
+  {
+    Run_result r;
+    const std::string command = shell_quote(exe_) + " " + arguments + " 2>&1";
+    FILE* p = popen(command.c_str(), "r");
+    if(p == nullptr) { r.output = "popen failed"; return r; }
+    std::array<char, 4096> buffer;
+    std::size_t n;
+    while((n = std::fread(buffer.data(), 1, buffer.size(), p)) > 0) r.output.append(buffer.data(), n);
+    const int status = pclose(p);
+    r.exited = WIFEXITED(status);
+    r.code = r.exited ? WEXITSTATUS(status) : (WIFSIGNALED(status) ? WTERMSIG(status) : -1);
+    return r;
+  }
+
+  std::string exe_;
+  fs::path dir_;
+};
+
+// The scores of a convention: every key present and a number in [0, 1].
+void expect_scores(const Json& j, const std::vector<std::string>& keys, const std::string& where)
+{
+  ASSERT_EQ(j.type, Json::OBJECT) << where;
+  for(const std::string& k : keys)
+  {
+    ASSERT_TRUE(j.has(k)) << where << " lacks \"" << k << "\"";
+    ASSERT_EQ(j[k].type, Json::NUMBER) << where << "." << k;
+    EXPECT_GE(j[k].number, 0.0) << where << "." << k;
+    EXPECT_LE(j[k].number, 1.0) << where << "." << k;
+  }
+}
+
+// A PSB matrix: 4·n² bytes of finite float32, zero diagonal, non-negative.
+void expect_psb_matrix(const fs::path& file, std::size_t n)
+{
+  ASSERT_TRUE(fs::is_regular_file(file)) << file;
+  ASSERT_EQ(fs::file_size(file), 4 * n * n) << file;
+  std::ifstream in(file, std::ios::binary);
+  std::vector<float> d(n * n);
+  in.read(reinterpret_cast<char*>(d.data()), static_cast<std::streamsize>(4 * n * n));
+  for(std::size_t i = 0; i < n; ++i)
+    for(std::size_t j = 0; j < n; ++j)
+    {
+      const float x = d[i * n + j];
+      ASSERT_TRUE(std::isfinite(x)) << file << " (" << i << ", " << j << ")";
+      EXPECT_GE(x, 0.0f) << file << " (" << i << ", " << j << ")";
+      if(i == j)
+      {
+        EXPECT_NEAR(x, 0.0f, 1e-6f) << file << " diagonal " << i;
+      }
+    }
+}
+
+} // namespace
+
+// ------------------------------------------------------------------ errors
+
+TEST_F(BenchmarkCli, MissingDatasetFolderFailsNamingTheFolder)
+{
+  const fs::path missing = dir_ / "no_such_dataset";
+  const fs::path out = dir_ / "out";
+  const Run_result r = run("--dataset " + shell_quote(missing.string()) + " --methods shapedna --quiet --out " +
+                           shell_quote(out.string()));
+  ASSERT_TRUE(r.exited) << "killed by signal " << r.code << "\n" << r.output;
+  EXPECT_NE(r.code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, missing.string())) << r.output;
+  EXPECT_TRUE(contains(r.output, "does not exist")) << r.output;
+  EXPECT_FALSE(fs::exists(out / "results.json"));
+}
+
+TEST_F(BenchmarkCli, UnknownMethodIsAUsageErrorListingTheKnownOnes)
+{
+  const fs::path d = make_dataset("tiny", procedural_models(3, 0), cla_text({{"twolimbs", ids(1, 3)}}));
+  const fs::path out = dir_ / "out";
+  const Run_result r = run("--dataset " + shell_quote(d.string()) + " --methods shapedna,frobnicate --quiet --out " +
+                           shell_quote(out.string()));
+  ASSERT_TRUE(r.exited) << "killed by signal " << r.code << "\n" << r.output;
+  EXPECT_NE(r.code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "unknown method 'frobnicate'")) << r.output;
+  for(const char* m : {"bof", "bof-paper", "shapedna", "hks-bof"}) EXPECT_TRUE(contains(r.output, m)) << m << "\n" << r.output;
+  EXPECT_FALSE(fs::exists(out / "results.json"));
+}
+
+// DESIGN.md §5: "a .cla naming a mesh that does not exist ... [is a] clear error with a non-zero
+// exit code" (the dataset is rejected before any computation; nothing is written).
+TEST_F(BenchmarkCli, ClaNamingAMissingMeshFailsNamingTheModel)
+{
+  const fs::path d = make_dataset("tiny", procedural_models(3, 1),
+                                  cla_text({{"twolimbs", ids(1, 3)}, {"fourlimbs", {"4", "999"}}}));
+  const fs::path out = dir_ / "out";
+  const Run_result r = run("--dataset " + shell_quote(d.string()) + " --methods shapedna --quiet --out " +
+                           shell_quote(out.string()));
+  ASSERT_TRUE(r.exited) << "killed by signal " << r.code << "\n" << r.output;
+  EXPECT_NE(r.code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "'999'")) << r.output;
+  EXPECT_TRUE(contains(r.output, "tiny.cla")) << r.output;
+  EXPECT_TRUE(contains(r.output, "mesh")) << r.output;
+  EXPECT_FALSE(fs::exists(out / "results.json"));
+}
+
+TEST_F(BenchmarkCli, EmptyClassFailsNamingTheClass)
+{
+  const fs::path d = make_dataset("tiny", procedural_models(3, 0), cla_text({{"twolimbs", ids(1, 3)}, {"nothing", {}}}));
+  const Run_result r = run("--dataset " + shell_quote(d.string()) + " --methods shapedna --quiet --out " +
+                           shell_quote((dir_ / "out").string()));
+  ASSERT_TRUE(r.exited) << "killed by signal " << r.code << "\n" << r.output;
+  EXPECT_NE(r.code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "'nothing'")) << r.output;
+  EXPECT_TRUE(contains(r.output, "empty")) << r.output;
+}
+
+// DESIGN.md §5: an unreadable or degenerate mesh is reported by name with the reason and skipped;
+// the run completes on the others and the summary says how many were skipped.
+TEST_F(BenchmarkCli, GarbageMeshesAreReportedWithTheirReasonAndSkipped)
+{
+  std::map<std::string, std::string> models = procedural_models(3, 1);
+  const std::string good_t1 = models["T1"];
+  models["T5"] = "this is not a mesh\n";                          // not an OFF file
+  models["T6"] = "";                                              // empty file
+  models["T7"] = good_t1.substr(0, good_t1.size() / 3);           // truncated
+  models["T8"] = "OFF\n3 1 0\nnan 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";  // NaN coordinate
+  models["T9"] = "OFF\n3 1 0\n0 0 0\n1 0 0\n2 0 0\n3 0 1 2\n";    // zero area
+  const fs::path d = make_dataset("tiny", models, cla_text({{"twolimbs", ids(1, 3)}, {"fourlimbs", ids(4, 9)}}));
+  const fs::path out = dir_ / "out";
+  const Run_result r = run("--dataset " + shell_quote(d.string()) + " --methods shapedna --quiet --out " +
+                           shell_quote(out.string()));
+  ASSERT_TRUE(r.exited) << "killed by signal " << r.code << "\n" << r.output;
+  ASSERT_EQ(r.code, 0) << r.output;
+  // The reason of each, as one of a few words (the exact wording belongs to read_triangle_mesh()).
+  const std::map<std::string, std::vector<std::string>> reasons = {{"T5", {"OFF header", "parse", "malformed"}},
+                                                                   {"T6", {"empty"}},
+                                                                   {"T7", {"truncated"}},
+                                                                   {"T8", {"non-finite", "nan"}},
+                                                                   {"T9", {"area"}}};
+  auto gives_reason = [&](const std::string& stem, const std::string& text) {
+    for(const std::string& w : reasons.at(stem))
+      if(contains(text, w)) return true;
+    return false;
+  };
+  for(const auto& entry : reasons)
+  {
+    // one line per skipped model, naming the model, its file and the reason
+    const std::string& stem = entry.first;
+    const std::string file = (d / "meshes" / (stem + ".off")).string();
+    std::istringstream lines(r.output);
+    std::string line;
+    bool found = false;
+    while(std::getline(lines, line))
+      if(contains(line, "skipped " + stem + " ") && contains(line, file) && gives_reason(stem, line)) found = true;
+    EXPECT_TRUE(found) << stem << " not reported with its file and reason:\n" << r.output;
+  }
+  EXPECT_TRUE(contains(r.output, "(5 skipped)")) << r.output;
+
+  Json j;
+  ASSERT_NO_THROW(j = Json_parser(read_text(out / "results.json")).parse());
+  EXPECT_EQ(j["models"].number, 4);
+  ASSERT_EQ(j["skipped"].type, Json::ARRAY);
+  ASSERT_EQ(j["skipped"].items.size(), 5u);
+  for(const Json& s : j["skipped"].items)
+  {
+    ASSERT_TRUE(reasons.count(s["model"].string)) << s["model"].string;
+    EXPECT_TRUE(contains(s["file"].string, s["model"].string + ".off"));
+    EXPECT_TRUE(gives_reason(s["model"].string, s["reason"].string)) << s["reason"].string;
+  }
+  expect_scores(j["methods"]["shapedna"]["psb"], {"nn", "ft", "st", "e", "dcg"}, "shapedna.psb");
+  expect_psb_matrix(out / "shapedna.matrix", 4);
+  // the classification of the evaluated models, for psbTable
+  ASSERT_TRUE(fs::is_regular_file(out / "evaluated.cla"));
+  const std::string cla = read_text(out / "evaluated.cla");
+  EXPECT_TRUE(contains(cla, "twolimbs 0 3")) << cla;
+  EXPECT_TRUE(contains(cla, "fourlimbs 0 1")) << cla;
+}
+
+// ------------------------------------------------------------------ a normal run
+
+// Every method of DESIGN.md §5 that is available, on 6 small procedural models (3 + 3).
+TEST_F(BenchmarkCli, TinyRunWritesResultsJsonAndMatricesAsInDesign)
+{
+  const fs::path d = make_dataset("tiny", procedural_models(3, 3), cla_text({{"twolimbs", ids(1, 3)}, {"fourlimbs", ids(4, 6)}}));
+  const fs::path out = dir_ / "out";
+  const std::vector<std::string> methods = {"bof", "bof-paper", "shapedna", "hks-bof"};
+  std::string list;
+  for(const std::string& m : methods) list += (list.empty() ? "" : ",") + m;
+  const Run_result r = run("--dataset " + shell_quote(d.string()) + " --methods " + list + " --threads 2 --seed 3 --quiet --out " +
+                           shell_quote(out.string()));
+  ASSERT_TRUE(r.exited) << "killed by signal " << r.code << "\n" << r.output;
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "tiny: 6 models, 2 classes")) << r.output;
+  EXPECT_TRUE(contains(r.output, "Paper convention")) << r.output;
+  EXPECT_TRUE(contains(r.output, "PSB convention")) << r.output;
+  EXPECT_FALSE(contains(r.output, "skipped")) << r.output;
+
+  Json j;
+  ASSERT_NO_THROW(j = Json_parser(read_text(out / "results.json")).parse()) << read_text(out / "results.json");
+  ASSERT_EQ(j.type, Json::OBJECT);
+  EXPECT_EQ(j["dataset"].string, "tiny");
+  EXPECT_EQ(j["models"].number, 6);
+  EXPECT_EQ(j["classes"].number, 2);
+  EXPECT_EQ(j["threads"].number, 2);
+  ASSERT_EQ(j["peak_rss_mb"].type, Json::NUMBER);
+  EXPECT_GT(j["peak_rss_mb"].number, 0);
+  const Json& seconds = j["seconds"];
+  for(const char* k : {"eigenbasis", "curves", "total"})
+  {
+    ASSERT_EQ(seconds[k].type, Json::NUMBER) << "seconds." << k;
+    EXPECT_GE(seconds[k].number, 0) << "seconds." << k;
+  }
+  ASSERT_EQ(j["methods"].type, Json::OBJECT);
+  EXPECT_EQ(j["methods"].keys, methods);
+  for(const std::string& m : methods)
+  {
+    SCOPED_TRACE(m);
+    const Json& jm = j["methods"][m];
+    expect_scores(jm["psb"], {"nn", "ft", "st", "e", "dcg"}, m + ".psb");
+    expect_scores(jm["paper"], {"nn", "ft", "st", "e"}, m + ".paper");
+    ASSERT_EQ(jm["per_class"].type, Json::OBJECT);
+    EXPECT_EQ(jm["per_class"].keys, (std::vector<std::string>{"twolimbs", "fourlimbs"}));
+    for(const char* c : {"twolimbs", "fourlimbs"})
+    {
+      expect_scores(jm["per_class"][c]["psb"], {"nn", "ft", "st", "e", "dcg"}, m + ".per_class." + c + ".psb");
+      expect_scores(jm["per_class"][c]["paper"], {"nn", "ft", "st", "e"}, m + ".per_class." + c + ".paper");
+    }
+    for(const char* k : {"descriptors", "vocabulary", "matching"})
+    {
+      ASSERT_EQ(jm["seconds"][k].type, Json::NUMBER) << m << ".seconds." << k;
+      EXPECT_GE(jm["seconds"][k].number, 0) << m << ".seconds." << k;
+    }
+    expect_psb_matrix(out / (m + ".matrix"), 6);
+  }
+  for(const char* f : {"pr_curves.csv", "pr_curves.svg", "table.md"})
+  {
+    EXPECT_TRUE(fs::is_regular_file(out / f)) << f;
+    EXPECT_GT(fs::file_size(out / f), 0u) << f;
+  }
+  EXPECT_FALSE(fs::exists(out / "evaluated.cla")); // nothing was skipped
+}
+
+// icc is a method of DESIGN.md §5; until the build has it, bof_benchmark says so (then skipped).
+TEST_F(BenchmarkCli, IccRunWritesItsScoresAndMatrix)
+{
+  const fs::path d = make_dataset("tiny", procedural_models(3, 3), cla_text({{"twolimbs", ids(1, 3)}, {"fourlimbs", ids(4, 6)}}));
+  const fs::path out = dir_ / "out";
+  const Run_result r = run("--dataset " + shell_quote(d.string()) + " --methods icc --quiet --out " + shell_quote(out.string()));
+  ASSERT_TRUE(r.exited) << "killed by signal " << r.code << "\n" << r.output;
+  if(r.code != 0 && contains(r.output, "not available in this build")) GTEST_SKIP() << r.output;
+  ASSERT_EQ(r.code, 0) << r.output;
+  Json j;
+  ASSERT_NO_THROW(j = Json_parser(read_text(out / "results.json")).parse());
+  expect_scores(j["methods"]["icc"]["psb"], {"nn", "ft", "st", "e", "dcg"}, "icc.psb");
+  expect_scores(j["methods"]["icc"]["paper"], {"nn", "ft", "st", "e"}, "icc.paper");
+  for(const char* k : {"descriptors", "vocabulary", "matching"})
+    EXPECT_EQ(j["methods"]["icc"]["seconds"][k].type, Json::NUMBER) << "icc.seconds." << k;
+  expect_psb_matrix(out / "icc.matrix", 6);
+}
+
+// The real-data path: a classes.csv over six SHREC'10 meshes of ../shared/data, linked (not
+// copied) into the temporary dataset folder.
+TEST_F(BenchmarkCli, ClassesCsvOverSharedDataMeshesRuns)
+{
+  std::string data = std::getenv("BOF_DATA_DIR") ? std::getenv("BOF_DATA_DIR") : "";
+#ifdef BOF_DATA_DIR_DEFAULT
+  if(data.empty()) data = BOF_DATA_DIR_DEFAULT;
+#endif
+  const fs::path src = fs::absolute(fs::path(data) / "shrec10_subset25" / "meshes");
+  const std::vector<std::pair<std::string, std::string>> models = {
+      {"T7", "pliers"}, {"T17", "pliers"}, {"T18", "pliers"}, {"T27", "snakes"}, {"T50", "snakes"}, {"T52", "snakes"}};
+  for(const auto& m : models)
+    if(!fs::is_regular_file(src / (m.first + ".off"))) GTEST_SKIP() << "data not found: " << src << " (set BOF_DATA_DIR)";
+  const fs::path d = dir_ / "shrec_six";
+  fs::create_directories(d / "meshes");
+  std::string csv = "model,class\n";
+  for(const auto& m : models)
+  {
+    fs::create_symlink(fs::absolute(src / (m.first + ".off")), d / "meshes" / (m.first + ".off"));
+    csv += m.first + "," + m.second + "\n";
+  }
+  write_text(d / "classes.csv", csv);
+  const fs::path out = dir_ / "out";
+  const Run_result r = run("--dataset " + shell_quote(d.string()) + " --methods shapedna --quiet --out " +
+                           shell_quote(out.string()));
+  ASSERT_TRUE(r.exited) << "killed by signal " << r.code << "\n" << r.output;
+  ASSERT_EQ(r.code, 0) << r.output;
+  Json j;
+  ASSERT_NO_THROW(j = Json_parser(read_text(out / "results.json")).parse());
+  EXPECT_EQ(j["models"].number, 6);
+  EXPECT_TRUE(contains(j["classification"].string, "classes.csv"));
+  EXPECT_EQ(j["methods"]["shapedna"]["per_class"].keys, (std::vector<std::string>{"pliers", "snakes"}));
+  expect_scores(j["methods"]["shapedna"]["psb"], {"nn", "ft", "st", "e", "dcg"}, "shapedna.psb");
+  expect_psb_matrix(out / "shapedna.matrix", 6);
+}

@@ -1,0 +1,704 @@
+// Partial and combined queries (the seed paper's §7): the generators and the pipeline on their
+// meshes. The procedural tests always run; the tests on SHREC'10 models skip when the data is absent.
+#include <CGAL_bof/Datasets/make_combined_model.h>
+#include <CGAL_bof/Datasets/make_partial_model.h>
+#include <CGAL_bof/Level_curves/extract_shape_curves.h>
+#include <CGAL_bof/Preparation/read_triangle_mesh.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/border.h>
+#include <CGAL/Polygon_mesh_processing/connected_components.h>
+#include <CGAL/Polygon_mesh_processing/manifoldness.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/Polygon_mesh_processing/orientation.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/Polyhedron_3.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/graph_traits_Polyhedron_3.h>
+#include <CGAL/boost/graph/properties_Polyhedron_3.h>
+
+#include <gtest/gtest.h>
+
+#include "test_meshes.h"
+
+#include <array>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <memory>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace PMP = CGAL::Polygon_mesh_processing;
+namespace bp = CGAL_bof::parameters;
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef CGAL::Surface_mesh<K::Point_3> Mesh;
+typedef CGAL::Polyhedron_3<K> Polyhedron;
+using CGAL_bof::Partial_mode;
+
+namespace {
+
+const Partial_mode all_modes[] = {Partial_mode::BALL, Partial_mode::PLANE, Partial_mode::GROW};
+const double fractions[] = {0.1, 0.2, 0.3};
+
+// A sphere with six limbs of different lengths along +-x, +-y, +-z (2562 vertices).
+bof_test::Soup jack()
+{
+  bof_test::Soup s = bof_test::icosphere(4);
+  const double dirs[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+  const double len[6] = {1.6, 1.2, 1.4, 1.0, 1.8, 1.3};
+  for(auto& p : s.points)
+  {
+    double r = 1;
+    for(int k = 0; k < 6; ++k)
+    {
+      const double c = p[0] * dirs[k][0] + p[1] * dirs[k][1] + p[2] * dirs[k][2];
+      if(c > 0.94) r += 1.6 * len[k] * std::pow((c - 0.94) / 0.06, 0.5);
+    }
+    for(double& x : p) x *= r;
+  }
+  return s;
+}
+
+std::string shrec_file(const std::string& id) { return bof_test::data_dir() + "/shrec10_nonrigid/meshes/" + id + ".off"; }
+bool have_shrec() { return bof_test::file_exists(shrec_file("T0")); }
+
+// One model of each of the ten SHREC'10 classes (classes.csv).
+const char* const shrec_models[] = {"T0" /*humans*/,  "T1" /*hands*/,   "T3" /*crabs*/,  "T4" /*octopuses*/,
+                                    "T5" /*spectacles*/, "T6" /*spiders*/, "T7" /*pliers*/, "T8" /*ants*/,
+                                    "T10" /*teddy*/,  "T27" /*snakes*/};
+
+template <class TM>
+TM read_model(const std::string& id)
+{
+  TM tm;
+  CGAL_bof::read_triangle_mesh(shrec_file(id), tm);
+  return tm;
+}
+
+// A mesh as points and faces, in the order of vertices() and faces(); each face rotated so that
+// its smallest index comes first (the cyclic order, i.e. the orientation, is kept).
+struct Indexed
+{
+  std::vector<std::array<double, 3>> points;
+  std::vector<std::array<std::size_t, 3>> faces;
+  bool operator==(const Indexed& o) const { return points == o.points && faces == o.faces; }
+};
+
+std::array<std::size_t, 3> canonical(std::array<std::size_t, 3> t)
+{
+  while(t[0] > t[1] || t[0] > t[2]) t = {t[1], t[2], t[0]};
+  return t;
+}
+
+template <class TM>
+Indexed indexed(const TM& tm)
+{
+  typedef typename boost::graph_traits<TM>::vertex_descriptor vertex_descriptor;
+  Indexed r;
+  std::map<vertex_descriptor, std::size_t> id;
+  for(vertex_descriptor v : vertices(tm))
+  {
+    id[v] = r.points.size();
+    const auto& p = get(CGAL::vertex_point, tm, v);
+    r.points.push_back({p.x(), p.y(), p.z()});
+  }
+  for(auto f : faces(tm))
+  {
+    std::array<std::size_t, 3> t;
+    std::size_t k = 0;
+    for(auto h : CGAL::halfedges_around_face(halfedge(f, tm), tm))
+    {
+      if(k < 3) t[k] = id[source(h, tm)];
+      ++k;
+    }
+    EXPECT_EQ(k, 3u);
+    r.faces.push_back(canonical(t));
+  }
+  return r;
+}
+
+std::size_t number_of_components(const Mesh& tm)
+{
+  auto fcc = get(CGAL::dynamic_face_property_t<std::size_t>(), tm);
+  return PMP::connected_components(tm, fcc);
+}
+
+std::size_t number_of_non_manifold_vertices(const Mesh& tm)
+{
+  std::size_t n = 0;
+  for(auto v : vertices(tm))
+    if(PMP::is_non_manifold_vertex(v, tm)) ++n;
+  return n;
+}
+
+long euler_characteristic(const Mesh& tm)
+{
+  return long(num_vertices(tm)) - long(num_edges(tm)) + long(num_faces(tm));
+}
+
+// One input model with its partial versions (every mode and fraction), computed once.
+struct Partial_case
+{
+  std::string name;
+  Partial_mode mode;
+  CGAL_bof::Ball_distance distance;
+  double fraction;
+  CGAL_bof::Partial_model_report report;
+  Mesh partial;
+  std::vector<std::size_t> origin;
+};
+
+struct Model
+{
+  std::string name;
+  Mesh mesh;
+  std::vector<Partial_case> cases;
+};
+
+void make_cases(Model& m, bool with_diffusion)
+{
+  const CGAL_bof::Laplace_beltrami_eigenbasis basis = CGAL_bof::compute_laplace_beltrami_eigenbasis(m.mesh);
+  for(Partial_mode mode : all_modes)
+    for(int diffusion = 0; diffusion < (mode == Partial_mode::BALL && with_diffusion ? 2 : 1); ++diffusion)
+      for(double f : fractions)
+      {
+        Partial_case c;
+        c.name = m.name + " " + CGAL_bof::partial_mode_name(mode) + (diffusion ? " (diffusion)" : "") + " " +
+                 std::to_string(f);
+        c.mode = mode;
+        c.distance = diffusion ? CGAL_bof::Ball_distance::DIFFUSION : CGAL_bof::Ball_distance::GEODESIC;
+        c.fraction = f;
+        c.report = CGAL_bof::make_partial_model(m.mesh, mode, f, c.partial,
+                                                bp::random_seed(1u).eigenbasis(&basis).ball_distance(c.distance)
+                                                    .vertex_origin_output(&c.origin));
+        m.cases.push_back(std::move(c));
+      }
+}
+
+// The models of the partial tests: the jack always, the ten SHREC'10 models when available.
+const std::vector<std::unique_ptr<Model>>& partial_models()
+{
+  static std::vector<std::unique_ptr<Model>> models;
+  if(models.empty())
+  {
+    models.emplace_back(new Model{"jack", bof_test::to_mesh<Mesh>(jack()), {}});
+    make_cases(*models.back(), true);
+    if(have_shrec())
+      for(const char* id : shrec_models)
+      {
+        models.emplace_back(new Model{id, read_model<Mesh>(id), {}});
+        make_cases(*models.back(), id == std::string("T0"));
+      }
+  }
+  return models;
+}
+
+// Undirected edges of the boundary of `tm`, as pairs of vertex rows.
+std::set<std::pair<std::size_t, std::size_t>> boundary_edges(const Mesh& tm)
+{
+  std::set<std::pair<std::size_t, std::size_t>> e;
+  for(auto h : halfedges(tm))
+    if(is_border(h, tm))
+    {
+      const std::size_t a = source(h, tm).idx(), b = target(h, tm).idx();
+      e.insert({std::min(a, b), std::max(a, b)});
+    }
+  return e;
+}
+
+// Checks the curves of a mesh with boundary: finite, closed, every sample inside a face of the
+// mesh and never on a boundary edge or at a boundary vertex.
+void expect_curves_inside(const Mesh& tm, const std::vector<CGAL_bof::Closed_curve_3>& curves, const std::string& what)
+{
+  const auto border = boundary_edges(tm);
+  std::set<std::size_t> border_vertices;
+  for(const auto& e : border)
+  {
+    border_vertices.insert(e.first);
+    border_vertices.insert(e.second);
+  }
+  std::set<std::array<std::size_t, 3>> face_set;
+  for(const auto& t : indexed(tm).faces)
+  {
+    std::array<std::size_t, 3> s = t;
+    std::sort(s.begin(), s.end());
+    face_set.insert(s);
+  }
+  for(const auto& c : curves)
+  {
+    ASSERT_EQ(c.size(), 100u) << what;
+    ASSERT_TRUE(c.samples().allFinite()) << what << " level " << c.level;
+    ASSERT_TRUE(std::isfinite(c.level_value) && std::isfinite(c.length) && c.length > 0) << what;
+    ASSERT_EQ(c.locations.size(), c.size()) << what;
+    double max_step = 0;
+    for(std::size_t i = 0; i < c.size(); ++i)
+      max_step = std::max(max_step, (c.sample((i + 1) % c.size()) - c.sample(i)).norm());
+    EXPECT_LT(max_step, 0.05) << what << " level " << c.level << ": not closed";
+    for(const auto& loc : c.locations)
+    {
+      std::array<std::size_t, 3> s = loc.vertices;
+      std::sort(s.begin(), s.end());
+      ASSERT_TRUE(face_set.count(s)) << what << ": a sample is not in a face of the mesh";
+      std::size_t zero = 0;
+      for(int k = 0; k < 3; ++k)
+      {
+        ASSERT_TRUE(std::isfinite(loc.weights[k])) << what;
+        if(std::abs(loc.weights[k]) <= 1e-12) ++zero;
+      }
+      for(int k = 0; k < 3; ++k)
+      {
+        if(zero == 1 && std::abs(loc.weights[k]) <= 1e-12)
+        {
+          const std::size_t a = loc.vertices[(k + 1) % 3], b = loc.vertices[(k + 2) % 3];
+          EXPECT_FALSE(border.count({std::min(a, b), std::max(a, b)})) << what << ": a sample on a boundary edge";
+        }
+        if(zero == 2 && std::abs(loc.weights[k]) > 1e-12)
+        {
+          EXPECT_FALSE(border_vertices.count(loc.vertices[k])) << what << ": a sample at a boundary vertex";
+        }
+      }
+    }
+  }
+}
+
+} // namespace
+
+// ---------------------------------------------------------------------------------------------
+// Partial models
+
+TEST(PartialModel, RemovesTheRequestedFractionOfTheAreaInEveryModeWithinTwoPercent)
+{
+  std::size_t checked = 0, pieces = 0, pinched = 0, ears = 0;
+  double worst = 0;
+  for(const auto& m : partial_models())
+  {
+    const double input_area = PMP::area(m->mesh);
+    for(const auto& c : m->cases)
+    {
+      const double removed = 1 - PMP::area(c.partial) / input_area;
+      EXPECT_NEAR(removed, c.fraction, 0.02) << c.name;
+      EXPECT_NEAR(c.report.removed_fraction, removed, 1e-9) << c.name << ": the report must measure the output";
+      EXPECT_EQ(c.report.requested_fraction, c.fraction);
+      EXPECT_EQ(c.report.vertices, num_vertices(c.partial)) << c.name;
+      EXPECT_EQ(c.report.faces, num_faces(c.partial)) << c.name;
+      worst = std::max(worst, std::abs(removed - c.fraction));
+      pieces += c.report.components_dropped;
+      pinched += c.report.pinched_vertices_fixed;
+      ears += c.report.ears_removed;
+      ++checked;
+    }
+  }
+  EXPECT_GE(checked, 12u);
+  EXPECT_GT(ears, 0u) << "the cleaning was never exercised";
+  std::cout << checked << " partial models, largest deviation of the removed fraction " << worst << "; cleaning dropped "
+            << pieces << " pieces, fixed " << pinched << " pinched vertices, removed " << ears << " ears" << std::endl;
+}
+
+TEST(PartialModel, IsOneConnectedTwoManifoldTriangleMeshWithBoundary)
+{
+  for(const auto& m : partial_models())
+    for(const auto& c : m->cases)
+    {
+      const Mesh& p = c.partial;
+      ASSERT_FALSE(faces(p).empty()) << c.name;
+      EXPECT_TRUE(CGAL::is_valid_polygon_mesh(p)) << c.name;
+      EXPECT_TRUE(CGAL::is_triangle_mesh(p)) << c.name;
+      EXPECT_EQ(number_of_non_manifold_vertices(p), 0u) << c.name;
+      EXPECT_EQ(number_of_components(p), 1u) << c.name;
+      EXPECT_FALSE(CGAL::is_closed(p)) << c.name;
+      std::vector<Mesh::Halfedge_index> cycles;
+      PMP::extract_boundary_cycles(p, std::back_inserter(cycles));
+      EXPECT_GE(cycles.size(), 1u) << c.name;
+      EXPECT_EQ(cycles.size(), c.report.boundary_loops) << c.name;
+      EXPECT_EQ(euler_characteristic(p), c.report.euler_characteristic) << c.name;
+      // Removing whole faces: every vertex and face is one of the input, with its orientation.
+      ASSERT_EQ(c.origin.size(), num_vertices(p)) << c.name;
+      const Indexed in = indexed(m->mesh), out = indexed(p);
+      const std::set<std::array<std::size_t, 3>> input_faces(in.faces.begin(), in.faces.end());
+      for(std::size_t v = 0; v < out.points.size(); ++v) ASSERT_EQ(out.points[v], in.points[c.origin[v]]) << c.name;
+      for(const auto& t : out.faces)
+        ASSERT_TRUE(input_faces.count(canonical({c.origin[t[0]], c.origin[t[1]], c.origin[t[2]]})))
+            << c.name << ": a face that is not a face of the input (or with another orientation)";
+    }
+}
+
+TEST(PartialModel, TheBallIsCentredOnAFeaturePointAndTheCleaningLeavesNoEar)
+{
+  const auto& jack_model = *partial_models().front();
+  const auto basis = CGAL_bof::compute_laplace_beltrami_eigenbasis(jack_model.mesh);
+  std::vector<Mesh::Vertex_index> fp;
+  CGAL_bof::detect_feature_points(jack_model.mesh, basis, std::back_inserter(fp));
+  for(const auto& c : jack_model.cases)
+  {
+    if(c.mode == Partial_mode::BALL)
+    {
+      bool is_feature = false;
+      for(auto v : fp) is_feature = is_feature || v.idx() == c.report.center_vertex;
+      EXPECT_TRUE(is_feature) << c.name;
+      // The centre was removed with the ball.
+      for(std::size_t o : c.origin) EXPECT_NE(o, c.report.center_vertex) << c.name;
+    }
+    // No kept face has two boundary edges (ears are removed).
+    for(auto f : faces(c.partial))
+    {
+      int border = 0;
+      for(auto h : CGAL::halfedges_around_face(halfedge(f, c.partial), c.partial))
+        if(is_border(opposite(h, c.partial), c.partial)) ++border;
+      EXPECT_LT(border, 2) << c.name;
+    }
+  }
+}
+
+TEST(PartialModel, SameSeedGivesTheSameMeshAnotherSeedAnotherOne)
+{
+  const Mesh tm = bof_test::to_mesh<Mesh>(jack());
+  const auto basis = CGAL_bof::compute_laplace_beltrami_eigenbasis(tm);
+  for(Partial_mode mode : all_modes)
+  {
+    std::vector<Indexed> results;
+    std::set<std::size_t> centres;
+    for(unsigned seed = 0; seed < 6; ++seed)
+    {
+      Mesh a, b;
+      const auto ra = CGAL_bof::make_partial_model(tm, mode, 0.2, a, bp::random_seed(seed).eigenbasis(&basis));
+      CGAL_bof::make_partial_model(tm, mode, 0.2, b, bp::random_seed(seed).eigenbasis(&basis));
+      EXPECT_TRUE(indexed(a) == indexed(b)) << CGAL_bof::partial_mode_name(mode) << " seed " << seed;
+      results.push_back(indexed(a));
+      centres.insert(ra.center_vertex);
+    }
+    if(mode == Partial_mode::BALL)
+    {
+      // The seed chooses among the extremities: several of them over six seeds.
+      EXPECT_GE(centres.size(), 2u);
+      std::size_t distinct = 0;
+      for(std::size_t i = 0; i < results.size(); ++i)
+      {
+        bool seen = false;
+        for(std::size_t j = 0; j < i; ++j) seen = seen || results[i] == results[j];
+        if(!seen) ++distinct;
+      }
+      EXPECT_EQ(distinct, centres.size()) << "one partial model per centre";
+    }
+    else
+      for(std::size_t i = 1; i < results.size(); ++i)
+        EXPECT_FALSE(results[i] == results[i - 1]) << CGAL_bof::partial_mode_name(mode) << " seeds " << i - 1 << ", " << i;
+  }
+}
+
+TEST(PartialModel, SurfaceMeshAndPolyhedronGiveTheSameMesh)
+{
+  // The default path (the eigenbasis and the feature points computed inside) on both types.
+  const bof_test::Soup s = jack();
+  const Mesh sm = bof_test::to_mesh<Mesh>(s);
+  const Polyhedron ph = bof_test::to_mesh<Polyhedron>(s);
+  for(Partial_mode mode : all_modes)
+  {
+    Mesh a;
+    Polyhedron b;
+    const auto ra = CGAL_bof::make_partial_model(sm, mode, 0.2, a, bp::random_seed(3u));
+    const auto rb = CGAL_bof::make_partial_model(ph, mode, 0.2, b, bp::random_seed(3u));
+    EXPECT_TRUE(indexed(a) == indexed(b)) << CGAL_bof::partial_mode_name(mode);
+    EXPECT_EQ(ra.removed_fraction, rb.removed_fraction);
+    EXPECT_EQ(ra.summary(), rb.summary());
+  }
+  if(have_shrec())
+  {
+    const Mesh rs = read_model<Mesh>("T8");
+    const Polyhedron rp = read_model<Polyhedron>("T8");
+    Mesh a;
+    Polyhedron b;
+    CGAL_bof::make_partial_model(rs, Partial_mode::BALL, 0.3, a, bp::random_seed(9u));
+    CGAL_bof::make_partial_model(rp, Partial_mode::BALL, 0.3, b, bp::random_seed(9u));
+    EXPECT_TRUE(indexed(a) == indexed(b)) << "T8";
+  }
+}
+
+TEST(PartialModel, TooLargeFractionOrTooSmallRemainderIsAClearError)
+{
+  const Mesh tm = bof_test::to_mesh<Mesh>(jack());
+  Mesh out;
+  auto message = [&](Partial_mode mode, double f, const auto& np) -> std::string {
+    try
+    {
+      CGAL_bof::make_partial_model(tm, mode, f, out, np);
+    }
+    catch(const CGAL_bof::Invalid_input& e)
+    {
+      return e.what();
+    }
+    return "no error";
+  };
+  const auto seed = bp::random_seed(1u);
+  for(double f : {0.95, 1.0, 0.0, -0.1, std::numeric_limits<double>::quiet_NaN()})
+    EXPECT_NE(message(Partial_mode::PLANE, f, seed).find("must be in (0, 0.9]"), std::string::npos) << f;
+  std::string m = message(Partial_mode::GROW, 0.3, seed.minimum_remaining_vertices(std::size_t(2000)));
+  EXPECT_NE(m.find("the remaining part is too small"), std::string::npos) << m;
+  EXPECT_NE(m.find("vertices"), std::string::npos) << m;
+  m = message(Partial_mode::PLANE, 0.3, seed.minimum_remaining_area(0.8));
+  EXPECT_NE(m.find("the remaining part is too small"), std::string::npos) << m;
+  EXPECT_NE(m.find("of the area"), std::string::npos) << m;
+  // An icosahedron has 12 vertices: whatever is removed, fewer than 100 remain.
+  const Mesh small = bof_test::to_mesh<Mesh>(bof_test::icosphere(0));
+  try
+  {
+    CGAL_bof::make_partial_model(small, Partial_mode::PLANE, 0.2, out, bp::random_seed(1u).area_tolerance(0.2));
+    ADD_FAILURE() << "no error on a 12-vertex model";
+  }
+  catch(const CGAL_bof::Invalid_input& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("too small"), std::string::npos) << e.what();
+  }
+  // A target that removal cannot reach: the message gives the closest fraction.
+  m = message(Partial_mode::PLANE, 0.5, seed.area_tolerance(1e-9).number_of_attempts(std::size_t(2)));
+  EXPECT_NE(m.find("could not remove 0.5"), std::string::npos) << m;
+  EXPECT_NE(m.find("the closest was"), std::string::npos) << m;
+  // Bad input meshes.
+  bof_test::Soup two = bof_test::icosphere(3), other = bof_test::transformed(bof_test::icosphere(3), 0, {0, 0, 1}, 1, {5, 0, 0});
+  for(auto t : other.triangles) two.triangles.push_back({t[0] + two.points.size(), t[1] + two.points.size(), t[2] + two.points.size()});
+  two.points.insert(two.points.end(), other.points.begin(), other.points.end());
+  const Mesh disconnected = bof_test::to_mesh<Mesh>(two);
+  EXPECT_THROW(CGAL_bof::make_partial_model(disconnected, Partial_mode::PLANE, 0.2, out), CGAL_bof::Invalid_input);
+  EXPECT_THROW(CGAL_bof::make_partial_model(Mesh(), Partial_mode::PLANE, 0.2, out), CGAL_bof::Invalid_input);
+  EXPECT_THROW(CGAL_bof::partial_mode_from_name("cube"), CGAL_bof::Invalid_input);
+  EXPECT_EQ(CGAL_bof::partial_mode_from_name("grow"), Partial_mode::GROW);
+}
+
+TEST(PartialModel, GivenBallCentreIsTheCentreOfARoundCap)
+{
+  // On a sphere the geodesic ball is a spherical cap: the removed vertices are the nearest to the
+  // centre, up to the jagged rim (about one edge, 0.08 here).
+  const Mesh tm = bof_test::to_mesh<Mesh>(bof_test::icosphere(4));
+  const Mesh::Vertex_index centre(7);
+  Mesh out;
+  std::vector<std::size_t> origin;
+  const auto r = CGAL_bof::make_partial_model(tm, Partial_mode::BALL, 0.15, out,
+                                              bp::ball_center(centre).vertex_origin_output(&origin));
+  EXPECT_EQ(r.center_vertex, 7u);
+  EXPECT_EQ(r.attempts, 1u);
+  EXPECT_EQ(r.boundary_loops, 1u);
+  EXPECT_EQ(r.euler_characteristic, 1);
+  EXPECT_NEAR(r.removed_fraction, 0.15, 0.02);
+  const std::set<std::size_t> kept(origin.begin(), origin.end());
+  EXPECT_FALSE(kept.count(7)) << "the centre is removed";
+  const auto& p0 = tm.point(centre);
+  double nearest_kept = 1e30, farthest_removed = 0;
+  for(auto v : vertices(tm))
+  {
+    const double d = std::sqrt(CGAL::squared_distance(tm.point(v), p0));
+    if(kept.count(v.idx())) nearest_kept = std::min(nearest_kept, d);
+    else farthest_removed = std::max(farthest_removed, d);
+  }
+  EXPECT_GT(nearest_kept, farthest_removed - 0.1);
+  // The cap of 15% of the sphere's area has a chord radius sqrt(2 h), h = 0.3.
+  EXPECT_NEAR(nearest_kept, std::sqrt(0.6), 0.1);
+}
+
+TEST(PartialModel, PipelineKeepsOnlyClosedCurvesAwayFromTheBoundary)
+{
+  std::size_t runs = 0, open_dropped = 0;
+  for(const auto& m : partial_models())
+  {
+    if(m->name != "jack" && m->name != "T0" && m->name != "T8" && m->name != "T7") continue;
+    for(const auto& c : m->cases)
+    {
+      if(c.fraction != 0.2 || c.distance != CGAL_bof::Ball_distance::GEODESIC) continue;
+      std::vector<CGAL_bof::Closed_curve_3> curves;
+      CGAL_bof::Level_curve_statistics st;
+      CGAL_bof::extract_shape_curves(c.partial, std::back_inserter(curves),
+                                     bp::keep_surface_locations(true).curve_statistics(&st));
+      EXPECT_GE(curves.size(), 10u) << c.name;
+      EXPECT_EQ(st.curves, curves.size()) << c.name;
+      expect_curves_inside(c.partial, curves, c.name);
+      open_dropped += st.open_loops_dropped;
+      ++runs;
+    }
+  }
+  EXPECT_GE(runs, 3u);
+  EXPECT_GT(open_dropped, 0u) << "the boundary cut no level set: the test does not test the boundary";
+}
+
+// ---------------------------------------------------------------------------------------------
+// Combined models
+
+namespace {
+
+void expect_valid_combined(const Mesh& c, const CGAL_bof::Combined_model_report& r, double area_a, double area_b,
+                           long euler_a, long euler_b, const std::string& what)
+{
+  EXPECT_TRUE(CGAL::is_valid_polygon_mesh(c)) << what;
+  EXPECT_TRUE(CGAL::is_triangle_mesh(c)) << what;
+  EXPECT_TRUE(CGAL::is_closed(c)) << what;
+  EXPECT_EQ(number_of_non_manifold_vertices(c), 0u) << what;
+  EXPECT_EQ(number_of_components(c), 1u) << what;
+  EXPECT_EQ(euler_characteristic(c), euler_a + euler_b - 2) << what;
+  EXPECT_EQ(r.euler_characteristic, euler_characteristic(c)) << what;
+  EXPECT_EQ(r.vertices(), num_vertices(c)) << what;
+  EXPECT_EQ(r.faces(), num_faces(c)) << what;
+  EXPECT_TRUE(PMP::is_outward_oriented(c)) << what;
+  const double area = PMP::area(c);
+  EXPECT_NEAR(area, r.combined_area, 1e-9 * area) << what;
+  EXPECT_NEAR(area / (area_a + area_b), 1.0, 0.05) << what;
+  EXPECT_GT(r.bridge_area, 0.0) << what;
+  EXPECT_GT(r.bridge_faces, 0u) << what;
+}
+
+} // namespace
+
+TEST(CombinedModel, TwoSpheresGiveOneClosedSphereWhoseBridgeTouchesNothing)
+{
+  const Mesh a = bof_test::to_mesh<Mesh>(bof_test::icosphere(3));
+  const Mesh b = bof_test::to_mesh<Mesh>(bof_test::perturbed(bof_test::icosphere(3, 0.7), 0.02, 4));
+  const double area_a = PMP::area(a), area_b = PMP::area(b);
+  for(const std::array<double, 3>& axis : {std::array<double, 3>{1, 0, 0}, std::array<double, 3>{0.3, -1, 0.5}})
+    for(double neck : {1.0, 0.5})
+    {
+      Mesh c;
+      const auto r = CGAL_bof::make_combined_model(a, b, c, bp::combination_axis(axis).bridge_neck(neck));
+      const std::string what = "axis " + std::to_string(axis[1]) + " neck " + std::to_string(neck);
+      expect_valid_combined(c, r, area_a, area_b, 2, 2, what);
+      EXPECT_FALSE(PMP::does_self_intersect(c)) << what;
+      EXPECT_TRUE(r.angular_parametrization) << what;
+      EXPECT_NEAR(r.hole_area_a / area_a, 0.01, 0.01) << what;
+      EXPECT_NEAR(r.hole_area_b / area_b, 0.01, 0.01) << what;
+      // The parts: a unchanged, b translated, then the bridge.
+      const Indexed ia = indexed(a), ib = indexed(b), ic = indexed(c);
+      std::size_t row = 0;
+      for(std::size_t v = 0; v < ia.points.size() && row < r.vertices_from_a; ++v)
+        if(ic.points[row] == ia.points[v]) ++row;
+      EXPECT_EQ(row, r.vertices_from_a) << what << ": the vertices of a, in order, come first";
+      std::size_t matched = 0;
+      for(std::size_t v = 0; v < ib.points.size() && matched < r.vertices_from_b; ++v)
+      {
+        const auto& q = ic.points[r.vertices_from_a + matched];
+        bool same = true;
+        for(int k = 0; k < 3; ++k) same = same && std::abs(q[k] - (ib.points[v][k] + r.translation[k])) < 1e-12;
+        if(same) ++matched;
+      }
+      EXPECT_EQ(matched, r.vertices_from_b) << what << ": then those of b, translated";
+      // The gap between the extreme points along the axis.
+      const double n = std::sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]);
+      double max_a = -1e30, min_b = 1e30;
+      for(std::size_t v = 0; v < r.vertices_from_a; ++v)
+        max_a = std::max(max_a, (ic.points[v][0] * axis[0] + ic.points[v][1] * axis[1] + ic.points[v][2] * axis[2]) / n);
+      for(std::size_t v = r.vertices_from_a; v < r.vertices_from_a + r.vertices_from_b; ++v)
+        min_b = std::min(min_b, (ic.points[v][0] * axis[0] + ic.points[v][1] * axis[1] + ic.points[v][2] * axis[2]) / n);
+      EXPECT_GE(min_b - max_a, r.gap - 1e-9) << what << ": the parts are separated by at least the gap";
+      EXPECT_NEAR(r.gap, 0.1 * std::sqrt((area_a + area_b) / 2), 1e-12) << what;
+    }
+  // A narrower neck makes a smaller bridge.
+  Mesh c1, c2;
+  const auto r1 = CGAL_bof::make_combined_model(a, b, c1);
+  const auto r2 = CGAL_bof::make_combined_model(a, b, c2, bp::bridge_neck(0.3).bridge_length(0.4));
+  const auto r3 = CGAL_bof::make_combined_model(a, b, c2, bp::bridge_length(0.4));
+  EXPECT_LT(r2.bridge_area, r3.bridge_area);
+  EXPECT_LT(r1.bridge_area, r3.bridge_area);
+}
+
+TEST(CombinedModel, InwardOrientedPartIsReversed)
+{
+  bof_test::Soup s = bof_test::icosphere(3);
+  for(auto& t : s.triangles) std::swap(t[1], t[2]);
+  const Mesh a = bof_test::to_mesh<Mesh>(jack());
+  const Mesh b = bof_test::to_mesh<Mesh>(s);
+  Mesh c;
+  const auto r = CGAL_bof::make_combined_model(a, b, c, bp::combination_axis(K::Vector_3(0, 2, 0))); // any vector type
+  EXPECT_TRUE(r.b_reversed);
+  EXPECT_EQ(r.axis, (std::array<double, 3>{0, 1, 0}));
+  expect_valid_combined(c, r, PMP::area(a), PMP::area(b), 2, 2, "jack + inward sphere");
+}
+
+TEST(CombinedModel, SurfaceMeshAndPolyhedronGiveTheSameMesh)
+{
+  const Mesh sa = bof_test::to_mesh<Mesh>(jack());
+  const Mesh sb = bof_test::to_mesh<Mesh>(bof_test::icosphere(3));
+  const Polyhedron pa = bof_test::to_mesh<Polyhedron>(jack());
+  const Polyhedron pb = bof_test::to_mesh<Polyhedron>(bof_test::icosphere(3));
+  Mesh c1;
+  Polyhedron c2;
+  Mesh c3;
+  CGAL_bof::make_combined_model(sa, sb, c1);
+  CGAL_bof::make_combined_model(pa, pb, c2);
+  CGAL_bof::make_combined_model(sa, pb, c3); // mixed input types
+  EXPECT_TRUE(indexed(c1) == indexed(c2));
+  EXPECT_TRUE(indexed(c1) == indexed(c3));
+}
+
+TEST(CombinedModel, RealModelsOfDifferentClassesGiveOneClosedManifold)
+{
+  if(!have_shrec()) GTEST_SKIP() << "data not found: " << shrec_file("T0") << " (set BOF_DATA_DIR)";
+  const std::pair<const char*, const char*> pairs[] = {{"T0", "T1"}, {"T8", "T7"}, {"T27", "T10"}, {"T4", "T5"}, {"T3", "T6"}};
+  const std::array<double, 3> axes[] = {{1, 0, 0}, {0, 1, 0}, {0, 0, -1}, {1, 1, 0}, {-1, 0.2, 0.4}};
+  std::size_t k = 0;
+  for(const auto& p : pairs)
+  {
+    const Mesh a = read_model<Mesh>(p.first), b = read_model<Mesh>(p.second);
+    Mesh c;
+    const auto r = CGAL_bof::make_combined_model(a, b, c, bp::combination_axis(axes[k++]));
+    const std::string what = std::string(p.first) + " + " + p.second;
+    expect_valid_combined(c, r, PMP::area(a), PMP::area(b), 2, 2, what);
+    std::cout << what << ": " << r.summary() << std::endl;
+  }
+}
+
+TEST(CombinedModel, PipelineFindsCurvesOnBothParts)
+{
+  const bool real = have_shrec();
+  const Mesh a = real ? read_model<Mesh>("T0") : bof_test::to_mesh<Mesh>(jack());
+  const Mesh b = real ? read_model<Mesh>("T1")
+                      : bof_test::to_mesh<Mesh>(bof_test::transformed(jack(), 0.7, {1, 2, 3}, 1.0, {0, 0, 0}));
+  Mesh c;
+  const auto r = CGAL_bof::make_combined_model(a, b, c);
+  std::vector<CGAL_bof::Closed_curve_3> curves;
+  CGAL_bof::Level_curve_statistics st;
+  CGAL_bof::extract_shape_curves(c, std::back_inserter(curves), bp::keep_surface_locations(true).curve_statistics(&st));
+  std::size_t on_a = 0, on_b = 0, on_bridge = 0;
+  for(const auto& curve : curves)
+  {
+    ASSERT_TRUE(curve.samples().allFinite());
+    ASSERT_EQ(curve.locations.size(), curve.size());
+    std::size_t na = 0, nb = 0;
+    for(const auto& loc : curve.locations)
+    {
+      const std::size_t v = loc.vertices[0];
+      if(v < r.vertices_from_a) ++na;
+      else if(v < r.vertices_from_a + r.vertices_from_b) ++nb;
+    }
+    if(na == curve.size()) ++on_a;
+    else if(nb == curve.size()) ++on_b;
+    else ++on_bridge;
+  }
+  std::cout << (real ? "T0 + T1" : "jack + jack") << ": " << curves.size() << " curves, " << on_a << " on a, " << on_b
+            << " on b, " << on_bridge << " through the bridge" << std::endl;
+  EXPECT_EQ(st.open_loops_dropped, 0u) << "a closed mesh has no open level set";
+  EXPECT_GE(on_a, 5u);
+  EXPECT_GE(on_b, 5u);
+}
+
+TEST(CombinedModel, BadInputIsAClearError)
+{
+  const Mesh a = bof_test::to_mesh<Mesh>(bof_test::icosphere(3));
+  Mesh c;
+  auto message = [&](const Mesh& x, const Mesh& y, const auto& np) -> std::string {
+    try
+    {
+      CGAL_bof::make_combined_model(x, y, c, np);
+    }
+    catch(const CGAL_bof::Invalid_input& e)
+    {
+      return e.what();
+    }
+    return "no error";
+  };
+  EXPECT_NE(message(a, a, bp::combination_axis(std::array<double, 3>{0, 0, 0})).find("combination_axis"), std::string::npos);
+  EXPECT_NE(message(a, a, bp::bridge_length(0.0)).find("bridge_length"), std::string::npos);
+  EXPECT_NE(message(a, a, bp::bridge_hole_area(0.5)).find("bridge_hole_area"), std::string::npos);
+  EXPECT_NE(message(a, a, bp::bridge_neck(-1.0)).find("bridge_neck"), std::string::npos);
+  Mesh open;
+  CGAL_bof::make_partial_model(bof_test::to_mesh<Mesh>(jack()), Partial_mode::PLANE, 0.2, open, bp::random_seed(2u));
+  const std::string m = message(open, a, bp::bridge_length(0.1));
+  EXPECT_NE(m.find("mesh a"), std::string::npos) << m;
+  EXPECT_NE(m.find("not closed"), std::string::npos) << m;
+  EXPECT_NE(message(a, Mesh(), bp::bridge_length(0.1)).find("mesh b"), std::string::npos);
+}
