@@ -100,8 +100,8 @@ for t in "${targets[@]}"; do
   rc=$?
   set -e
   elapsed=$(( $(date +%s) - start ))
-  execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' | tail -n 1)
-  [[ -n "$execs" ]] || execs=$(grep -o '^#[0-9]*' "$log" | tail -n 1 | tr -d '#')
+  execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' | tail -n 1 || true)
+  [[ -n "$execs" ]] || execs=$(grep -o '^#[0-9]*' "$log" | tail -n 1 | tr -d '#' || true)
   corpus=$(find "$dir/corpus/$t" -type f | wc -l)
   after=$(find "$artifacts" -type f | wc -l)
   new=$(( after - before ))
