@@ -291,13 +291,24 @@ TEST_F(MeshFuzzRegressions, PlyTruncatedBinaryBodyIsAnError)
   expect_mesh_error("binary_truncated.ply", ply, "element 'vertex' item 2, property 'z': the file ends here (truncated file?)");
 }
 
+TEST_F(MeshFuzzRegressions, PlyNanCoordinateIsAnError)
+{
+  const std::string header = "element vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                             "element face 1\nproperty list uchar int vertex_indices\nend_header\n";
+  expect_mesh_error("nan_ascii.ply", "ply\nformat ascii 1.0\n" + header + "0 0 0\n1 nan 0\n0 1 0\n3 0 1 2\n", "non-finite");
+  std::string binary = "ply\nformat binary_little_endian 1.0\n" + header;
+  for(float c : {0.f, 0.f, 0.f, 1.f, std::numeric_limits<float>::quiet_NaN(), 0.f, 0.f, 1.f, 0.f}) binary += le(c);
+  binary += std::string(1, '\3') + le<std::int32_t>(0) + le<std::int32_t>(1) + le<std::int32_t>(2);
+  expect_mesh_error("nan_binary.ply", binary, "vertex 1 has a non-finite coordinate");
+}
+
 // =============================================================================================
 // OBJ / STL and stage 0
 // =============================================================================================
 
 TEST_F(MeshFuzzRegressions, ObjIndexOutOfRangeIsAnError)
 {
-  expect_mesh_error("out_of_range.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n", "");
+  expect_mesh_error("out_of_range.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n", "cannot be parsed as a .obj file");
 }
 
 TEST_F(MeshFuzzRegressions, DegenerateClosedMeshIsOrientedWithoutAnAssertion)
