@@ -64,6 +64,25 @@ inline void describe_prepared_mesh(const Mesh& mesh, Model_data& m, const Option
   }
 }
 
+// A query mesh made by `make` (partial or combined), prepared like any input, through stages 1-4;
+// a failure is recorded in the query (it is then skipped and reported).
+template <class MakeMesh>
+void describe_query(Model_data& q, const Options& opt, bool with_curves, const MakeMesh& make)
+{
+  try
+  {
+    Mesh mesh;
+    make(mesh);
+    q.preparation = CGAL_bof::prepare_triangle_mesh(mesh);
+    describe_prepared_mesh(mesh, q, opt, with_curves);
+  }
+  catch(const std::exception& e)
+  {
+    q.ok = false;
+    q.error = e.what();
+  }
+}
+
 // The partial queries of one mode and fraction.
 inline Query_set make_partial_queries(const Collection& database, const std::vector<std::size_t>& ok,
                                       CGAL_bof::Partial_mode mode, double fraction, const Options& opt)
@@ -83,21 +102,14 @@ inline Query_set make_partial_queries(const Collection& database, const std::vec
     q.mesh_file = src.mesh_file;
     q.class_index = src.class_index;
     set.original[k] = k;
-    try
-    {
-      Mesh mesh, part;
+    describe_query(q, opt, set.queries.with_curves, [&](Mesh& part) {
+      Mesh mesh;
       CGAL_bof::read_triangle_mesh(src.mesh_file, mesh);
-      const CGAL_bof::Partial_model_report r = CGAL_bof::make_partial_model(
-          mesh, mode, fraction, part, bp::random_seed(static_cast<unsigned>(opt.seed * 1000003u + ok[k])).eigenbasis(&src.basis));
-      removed[k] = r.removed_fraction;
-      q.preparation = CGAL_bof::prepare_triangle_mesh(part);
-      describe_prepared_mesh(part, q, opt, set.queries.with_curves);
-    }
-    catch(const std::exception& e)
-    {
-      q.ok = false;
-      q.error = e.what();
-    }
+      removed[k] = CGAL_bof::make_partial_model(
+                       mesh, mode, fraction, part,
+                       bp::random_seed(static_cast<unsigned>(opt.seed * 1000003u + ok[k])).eigenbasis(&src.basis))
+                       .removed_fraction;
+    });
     progress.tick();
   });
   progress.finish();
@@ -138,20 +150,12 @@ inline Query_set make_combined_queries(const Collection& database, const std::ve
     q.name = a.name + "+" + b.name;
     q.mesh_file = a.mesh_file + " + " + b.mesh_file;
     q.class_index = a.class_index;
-    try
-    {
-      Mesh ma, mb, joined;
+    describe_query(q, opt, set.queries.with_curves, [&](Mesh& joined) {
+      Mesh ma, mb;
       CGAL_bof::read_triangle_mesh(a.mesh_file, ma);
       CGAL_bof::read_triangle_mesh(b.mesh_file, mb);
       CGAL_bof::make_combined_model(ma, mb, joined);
-      q.preparation = CGAL_bof::prepare_triangle_mesh(joined);
-      describe_prepared_mesh(joined, q, opt, set.queries.with_curves);
-    }
-    catch(const std::exception& e)
-    {
-      q.ok = false;
-      q.error = e.what();
-    }
+    });
     progress.tick();
   });
   progress.finish();
