@@ -1,8 +1,12 @@
 // Stage 1: the Laplace-Beltrami eigenbasis of a mesh, computed once and queried.
 //   laplace_beltrami_eigenbasis [mesh.off] [--eigenfunction I | --hks T] [--k K] [--out FILE.ply]
+//                               [--svg PREFIX]
 // Prints the first eigenvalues and the timings, and writes a PLY coloured by the I-th
-// eigenfunction (default 1, the Fiedler vector) or by the heat kernel signature at time T.
+// eigenfunction (0-based: default 1, the Fiedler vector) or by the heat kernel signature at time T.
+// With --svg, also PREFIX_eigenfunctions.svg: the eigenfunctions 1, 2, 4 and 9 (phi_2, phi_3, phi_5
+// and phi_10 when counted from 1, as in the manual) side by side, 0 in the middle of the colour ramp.
 #include <CGAL_bof/Datasets/make_synthetic_dataset.h>
+#include <CGAL_bof/IO/write_mesh_svg.h>
 #include <CGAL_bof/IO/write_visualization.h>
 #include <CGAL_bof/Preparation/read_triangle_mesh.h>
 #include <CGAL_bof/Spectral/compute_laplace_beltrami_eigenbasis.h>
@@ -11,7 +15,9 @@
 #include <CGAL/Surface_mesh.h>
 
 #include <chrono>
+#include <iomanip>
 #include <iostream>
+#include <sstream>
 #include <string>
 
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
@@ -20,7 +26,7 @@ namespace bp = CGAL_bof::parameters;
 
 int main(int argc, char** argv)
 {
-  std::string file, out = "eigenbasis.ply";
+  std::string file, out = "eigenbasis.ply", svg_prefix;
   std::size_t k = 100, which = 1;
   double hks_time = -1;
   for(int i = 1; i < argc; ++i)
@@ -30,6 +36,7 @@ int main(int argc, char** argv)
     else if(a == "--hks" && i + 1 < argc) hks_time = std::stod(argv[++i]);
     else if(a == "--k" && i + 1 < argc) k = std::stoul(argv[++i]);
     else if(a == "--out" && i + 1 < argc) out = argv[++i];
+    else if(a == "--svg" && i + 1 < argc) svg_prefix = argv[++i];
     else file = a;
   }
   try
@@ -54,6 +61,26 @@ int main(int argc, char** argv)
     CGAL_bof::write_colored_mesh_ply(out, mesh, value);
     std::cout << "wrote " << out << " coloured by " << (hks_time > 0 ? "the heat kernel signature at t = " + std::to_string(hks_time)
                                                                      : "eigenfunction " + std::to_string(which)) << '\n';
+    if(!svg_prefix.empty())
+    {
+      std::vector<CGAL_bof::Svg_mesh_panel> panels;
+      for(std::size_t i : {1, 2, 4, 9})
+        if(i < basis.size())
+        {
+          CGAL_bof::Svg_mesh_panel p;
+          for(auto v : vertices(mesh)) p.values.push_back(basis.eigenfunction(i)[v.idx()]);
+          std::ostringstream title;
+          title << "\u03c6" << i + 1 << ", \u03bb = " << std::fixed << std::setprecision(2) << basis.eigenvalue(i);
+          p.title = title.str();
+          panels.push_back(p);
+        }
+      CGAL_bof::Svg_rendering_options view;
+      view.width = 300;
+      view.height = 220;
+      view.symmetric_value_range = true;
+      CGAL_bof::write_mesh_svg_panels(svg_prefix + "_eigenfunctions.svg", mesh, panels, 4, view);
+      std::cout << "wrote " << svg_prefix << "_eigenfunctions.svg\n";
+    }
   }
   catch(const std::exception& e)
   {

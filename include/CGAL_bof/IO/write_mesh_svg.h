@@ -13,9 +13,20 @@
 /// decided with a software depth buffer of the triangles at the resolution of the image. The default view looks along the axis of least
 /// variance of the vertices (principal component analysis), which shows articulated shapes from
 /// their "side"; the second principal axis is vertical.
+///
+/// Values: the colour ramp of `ramp_color()` spans [min, max] of the finite values, or
+/// [−m, m] with m = max |value| when `Svg_rendering_options::symmetric_value_range` is set (0 is
+/// then the middle, green, colour: for signed functions such as eigenfunctions).
+///
+/// Size: coordinates are written to 0.1 pixel and colours in hex; with
+/// `Svg_rendering_options::drop_hidden_triangles` (default) a triangle is written only if it is
+/// the nearest one at the centre of some pixel or one of its vertices passes the visibility test
+/// of the curves, which leaves the image unchanged up to sub-pixel slivers and halves the file for
+/// a closed surface (a mesh of 2000 triangles: about 100 kB per view).
 
 #include <CGAL_bof/Closed_curve_3.h>
 #include <CGAL_bof/exceptions.h>
+#include <CGAL_bof/IO/internal/svg_utilities.h>
 #include <CGAL_bof/IO/write_visualization.h>
 
 #include <CGAL/boost/graph/iterator.h>
@@ -23,8 +34,10 @@
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <fstream>
+#include <iomanip>
 #include <limits>
 #include <sstream>
 #include <string>
@@ -52,17 +65,36 @@ struct Svg_rendering_options
   double point_radius = 5;
   /// Optional title drawn at the top.
   std::string title;
+  /// Colour ramp over [−m, m], m = max |value|, instead of [min, max] (see the file documentation).
+  bool symmetric_value_range = false;
+  /// Omit the triangles hidden by others (see the file documentation).
+  bool drop_hidden_triangles = true;
 };
 
 /// \ingroup PkgCGAL_bofIO
-/// Renders a mesh (given as `points` and `triangles`, for example from a FaceGraph with
-/// `write_mesh_svg(file, tm, ...)` below) with optional per-vertex `values` (empty: plain
-/// colour), `curves` (drawn in mesh coordinates with `Closed_curve_3::position()`, coloured by
-/// level) and `marks` (points drawn as dots) to an SVG file.
-inline void write_mesh_svg(const std::string& file, const std::vector<Eigen::Vector3d>& points,
-                           const std::vector<std::array<std::size_t, 3>>& triangles, const std::vector<double>& values,
-                           const std::vector<Closed_curve_3>& curves, const std::vector<Eigen::Vector3d>& marks,
-                           const Svg_rendering_options& opt = Svg_rendering_options())
+/// One view of `write_mesh_svg_panels()`: what is drawn on the shared mesh, as for
+/// `write_mesh_svg()`.
+struct Svg_mesh_panel
+{
+  /// Per-vertex values, by row of the vertex index map (empty: plain colour).
+  std::vector<double> values;
+  /// Curves drawn on the mesh (mesh coordinates, `Closed_curve_3::position()`), coloured by level.
+  std::vector<Closed_curve_3> curves;
+  /// Points drawn as dots.
+  std::vector<Eigen::Vector3d> marks;
+  /// Title of the panel (replaces `Svg_rendering_options::title`).
+  std::string title;
+};
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+
+// Writes the elements of one rendering (opt.width x opt.height) inside a group translated by
+// (offset_x, offset_y); the caller writes the <svg> element around it.
+inline void render_mesh_svg(std::ostream& out, double offset_x, double offset_y, const std::vector<Eigen::Vector3d>& points,
+                            const std::vector<std::array<std::size_t, 3>>& triangles, const std::vector<double>& values,
+                            const std::vector<Closed_curve_3>& curves, const std::vector<Eigen::Vector3d>& marks,
+                            const Svg_rendering_options& opt, const std::string& file)
 {
   if(points.empty() || triangles.empty()) throw Invalid_input(file, "nothing to render (empty mesh)");
   // View frame.
@@ -93,6 +125,11 @@ inline void write_mesh_svg(const std::string& file, const std::vector<Eigen::Vec
 
   double vlo = 1e300, vhi = -1e300;
   for(double v : values) if(std::isfinite(v)) { vlo = std::min(vlo, v); vhi = std::max(vhi, v); }
+  if(opt.symmetric_value_range && vhi >= vlo)
+  {
+    vhi = std::max(std::abs(vlo), std::abs(vhi));
+    vlo = -vhi;
+  }
   if(!(vhi > vlo)) vhi = vlo + 1;
   int lmin = 1 << 30, lmax = -(1 << 30);
   for(const auto& c : curves) { lmin = std::min(lmin, c.level); lmax = std::max(lmax, c.level); }
@@ -100,18 +137,15 @@ inline void write_mesh_svg(const std::string& file, const std::vector<Eigen::Vec
   struct Item
   {
     double depth;
+    std::size_t triangle;
     std::string svg;
   };
   std::vector<Item> items;
-  items.reserve(triangles.size() + 200 * curves.size());
-  auto rgb = [](double r, double g, double b) {
-    std::ostringstream s;
-    s << "rgb(" << int(std::lround(255 * std::min(1.0, std::max(0.0, r)))) << ',' << int(std::lround(255 * std::min(1.0, std::max(0.0, g))))
-      << ',' << int(std::lround(255 * std::min(1.0, std::max(0.0, b)))) << ')';
-    return s.str();
-  };
-  for(const auto& t : triangles)
+  items.reserve(triangles.size());
+  auto rgb = [](double r, double g, double b) { return svg_hex_color(r, g, b); };
+  for(std::size_t ti = 0; ti < triangles.size(); ++ti)
   {
+    const auto& t = triangles[ti];
     const Eigen::Vector3d &a = q[t[0]], &b = q[t[1]], &c = q[t[2]];
     const Eigen::Vector3d n = (points[t[1]] - points[t[0]]).cross(points[t[2]] - points[t[0]]);
     const double shade = n.norm() > 0 ? 0.35 + 0.65 * std::abs(n.normalized().dot(view)) : 0.35;
@@ -123,17 +157,19 @@ inline void write_mesh_svg(const std::string& file, const std::vector<Eigen::Vec
       base = Eigen::Vector3d(col[0], col[1], col[2]) / 255.0;
     }
     std::ostringstream s;
-    s.precision(5);
+    s << std::fixed << std::setprecision(1);
     const std::string fill = rgb(shade * base[0], shade * base[1], shade * base[2]);
-    s << "<polygon points=\"" << sx(a) << ',' << sy(a) << ' ' << sx(b) << ',' << sy(b) << ' ' << sx(c) << ',' << sy(c)
-      << "\" fill=\"" << fill << "\" stroke=\"" << fill << "\" stroke-width=\"0.4\"/>";
-    items.push_back({(a.z() + b.z() + c.z()) / 3.0, s.str()});
+    s << "<path d=\"M" << sx(a) << ' ' << sy(a) << 'L' << sx(b) << ' ' << sy(b) << 'L' << sx(c) << ' ' << sy(c)
+      << "Z\" fill=\"" << fill << "\" stroke=\"" << fill << "\"/>";
+    items.push_back({(a.z() + b.z() + c.z()) / 3.0, ti, s.str()});
   }
   // Depth buffer of the triangles (depth = distance along the view direction; smaller = nearer).
   const int W = opt.width, H = opt.height;
   std::vector<float> zbuf(static_cast<std::size_t>(W) * static_cast<std::size_t>(H), std::numeric_limits<float>::infinity());
-  for(const auto& t : triangles)
+  std::vector<std::size_t> owner(zbuf.size(), triangles.size()); // the nearest triangle at each pixel centre
+  for(std::size_t ti = 0; ti < triangles.size(); ++ti)
   {
+    const auto& t = triangles[ti];
     const double x0 = sx(q[t[0]]), y0 = sy(q[t[0]]), x1 = sx(q[t[1]]), y1 = sy(q[t[1]]), x2 = sx(q[t[2]]), y2 = sy(q[t[2]]);
     const double det = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0);
     if(std::abs(det) < 1e-12) continue;
@@ -148,8 +184,12 @@ inline void write_mesh_svg(const std::string& file, const std::vector<Eigen::Vec
         const double l0 = 1 - l1 - l2;
         if(l0 < -1e-6 || l1 < -1e-6 || l2 < -1e-6) continue;
         const float z = float(l0 * q[t[0]].z() + l1 * q[t[1]].z() + l2 * q[t[2]].z());
-        float& zb = zbuf[static_cast<std::size_t>(py) * static_cast<std::size_t>(W) + static_cast<std::size_t>(px)];
-        zb = std::min(zb, z);
+        const std::size_t pixel = static_cast<std::size_t>(py) * static_cast<std::size_t>(W) + static_cast<std::size_t>(px);
+        if(z < zbuf[pixel])
+        {
+          zbuf[pixel] = z;
+          owner[pixel] = ti;
+        }
       }
   }
   const double tolerance = 0.015 * (xmax - xmin);
@@ -165,6 +205,12 @@ inline void write_mesh_svg(const std::string& file, const std::vector<Eigen::Vec
       }
     return a.z() <= best + tolerance;
   };
+  std::vector<char> keep(triangles.size(), opt.drop_hidden_triangles ? 0 : 1);
+  for(std::size_t o : owner)
+    if(o < triangles.size()) keep[o] = 1;
+  for(std::size_t ti = 0; ti < triangles.size(); ++ti)
+    for(std::size_t k = 0; k < 3 && !keep[ti]; ++k)
+      if(visible(q[triangles[ti][k]])) keep[ti] = 1;
   std::vector<std::string> overlay;
   for(const auto& c : curves)
   {
@@ -175,9 +221,9 @@ inline void write_mesh_svg(const std::string& file, const std::vector<Eigen::Vec
       const Eigen::Vector3d a = project(c.position(i)), b = project(c.position((i + 1) % c.size()));
       if(!visible(a) || !visible(b)) continue;
       std::ostringstream s;
-      s.precision(5);
+      s << std::fixed << std::setprecision(1);
       s << "<line x1=\"" << sx(a) << "\" y1=\"" << sy(a) << "\" x2=\"" << sx(b) << "\" y2=\"" << sy(b) << "\" stroke=\""
-        << stroke << "\" stroke-width=\"" << opt.curve_width << "\" stroke-linecap=\"round\"/>";
+        << stroke << "\"/>";
       overlay.push_back(s.str());
     }
   }
@@ -185,54 +231,129 @@ inline void write_mesh_svg(const std::string& file, const std::vector<Eigen::Vec
   {
     const Eigen::Vector3d a = project(m);
     std::ostringstream s;
-    s.precision(5);
+    s << std::fixed << std::setprecision(1);
     s << "<circle cx=\"" << sx(a) << "\" cy=\"" << sy(a) << "\" r=\"" << opt.point_radius
-      << "\" fill=\"rgb(200,20,20)\" stroke=\"white\" stroke-width=\"1.2\"" << (visible(a) ? "" : " fill-opacity=\"0.35\"") << "/>";
+      << "\" fill=\"#c81414\" stroke=\"white\" stroke-width=\"1.2\"" << (visible(a) ? "" : " fill-opacity=\"0.35\"") << "/>";
     overlay.push_back(s.str());
   }
   // back to front: larger depth (farther along the view direction) first
   std::stable_sort(items.begin(), items.end(), [](const Item& x, const Item& y) { return x.depth > y.depth; });
-  std::ofstream out(file);
-  if(!out) throw Invalid_input(file, "cannot open the file for writing");
-  out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << opt.width << "\" height=\"" << opt.height
-      << "\" viewBox=\"0 0 " << opt.width << ' ' << opt.height << "\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  out << "<g transform=\"translate(" << offset_x << ' ' << offset_y << ")\">\n";
   if(!opt.title.empty())
     out << "<text x=\"" << opt.width / 2 << "\" y=\"20\" text-anchor=\"middle\" font-family=\"sans-serif\" font-size=\"16\">"
-        << opt.title << "</text>\n";
-  for(const auto& it : items) out << it.svg << '\n';
+        << xml_escape(opt.title) << "</text>\n";
+  out << "<g stroke-width=\"0.4\">\n";
+  for(const auto& it : items)
+    if(keep[it.triangle]) out << it.svg << '\n';
+  out << "</g>\n<g stroke-width=\"" << opt.curve_width << "\" stroke-linecap=\"round\">\n";
   for(const auto& o : overlay) out << o << '\n';
-  out << "</svg>\n";
-  if(!out) throw Invalid_input(file, "writing failed");
+  out << "</g>\n</g>\n";
 }
 
-/// \ingroup PkgCGAL_bofIO
-/// Same as above for a FaceGraph `tm`; `value_map` may be `nullptr`-like (`values` empty) — pass
-/// the values as a vector indexed by the rows of the vertex index map, or an empty vector.
-template <class TriangleMesh, class VertexRange>
-void write_mesh_svg(const std::string& file, const TriangleMesh& tm, const std::vector<double>& values_by_row,
-                    const std::vector<Closed_curve_3>& curves, const VertexRange& marked_vertices,
-                    const Svg_rendering_options& opt = Svg_rendering_options())
+// Rows of the vertex index map: points and triangles of a FaceGraph.
+template <class TriangleMesh>
+void mesh_arrays(const TriangleMesh& tm, std::vector<Eigen::Vector3d>& pts, std::vector<std::array<std::size_t, 3>>& tris)
 {
   auto vpm = get_const_property_map(CGAL::vertex_point, tm);
   auto vim = CGAL::get_initialized_vertex_index_map(tm, CGAL::parameters::default_values());
-  std::vector<Eigen::Vector3d> pts(vertices(tm).size());
+  pts.assign(vertices(tm).size(), Eigen::Vector3d::Zero());
   for(auto v : vertices(tm))
   {
     const auto& p = get(vpm, v);
     pts[get(vim, v)] = Eigen::Vector3d(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
   }
-  std::vector<std::array<std::size_t, 3>> tris;
+  tris.clear();
   for(auto f : faces(tm))
   {
     std::array<std::size_t, 3> t;
     int k = 0;
     for(auto h : CGAL::halfedges_around_face(halfedge(f, tm), tm))
-      if(k < 3) t[k++] = get(vim, source(h, tm));
+      if(k < 3) t[static_cast<std::size_t>(k++)] = get(vim, source(h, tm));
     tris.push_back(t);
   }
+}
+
+} // namespace internal
+/// \endcond
+
+/// \ingroup PkgCGAL_bofIO
+/// Renders a mesh (given as `points` and `triangles`, for example from a FaceGraph with
+/// `write_mesh_svg(file, tm, ...)` below) with optional per-vertex `values` (empty: plain
+/// colour), `curves` (drawn in mesh coordinates with `Closed_curve_3::position()`, coloured by
+/// level) and `marks` (points drawn as dots) to an SVG file.
+/// \throws Invalid_input if the mesh is empty or the file cannot be written.
+inline void write_mesh_svg(const std::string& file, const std::vector<Eigen::Vector3d>& points,
+                           const std::vector<std::array<std::size_t, 3>>& triangles, const std::vector<double>& values,
+                           const std::vector<Closed_curve_3>& curves, const std::vector<Eigen::Vector3d>& marks,
+                           const Svg_rendering_options& opt = Svg_rendering_options())
+{
+  std::ostringstream body;
+  internal::render_mesh_svg(body, 0, 0, points, triangles, values, curves, marks, opt, file);
+  std::ofstream out(file);
+  if(!out) throw Invalid_input(file, "cannot open the file for writing");
+  out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << opt.width << "\" height=\"" << opt.height
+      << "\" viewBox=\"0 0 " << opt.width << ' ' << opt.height << "\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
+      << body.str() << "</svg>\n";
+  if(!out) throw Invalid_input(file, "writing failed");
+}
+
+/// \ingroup PkgCGAL_bofIO
+/// Renders several views of one mesh (`points`, `triangles`) side by side in one SVG file:
+/// `columns` panels per row (0: all in one row), each `opt.width` × `opt.height` pixels, with the
+/// same view frame, drawn as by `write_mesh_svg()` with the panel's values, curves, marks and title.
+/// \throws Invalid_input if the mesh or `panels` is empty or the file cannot be written.
+inline void write_mesh_svg_panels(const std::string& file, const std::vector<Eigen::Vector3d>& points,
+                                  const std::vector<std::array<std::size_t, 3>>& triangles,
+                                  const std::vector<Svg_mesh_panel>& panels, std::size_t columns = 0,
+                                  const Svg_rendering_options& opt = Svg_rendering_options())
+{
+  if(panels.empty()) throw Invalid_input(file, "no panel to render");
+  const std::size_t cols = columns == 0 ? panels.size() : std::min(columns, panels.size());
+  const std::size_t rows = (panels.size() + cols - 1) / cols;
+  std::ostringstream body;
+  for(std::size_t i = 0; i < panels.size(); ++i)
+  {
+    Svg_rendering_options o = opt;
+    o.title = panels[i].title;
+    internal::render_mesh_svg(body, double((i % cols) * std::size_t(opt.width)), double((i / cols) * std::size_t(opt.height)),
+                              points, triangles, panels[i].values, panels[i].curves, panels[i].marks, o, file);
+  }
+  const std::size_t W = cols * std::size_t(opt.width), H = rows * std::size_t(opt.height);
+  std::ofstream out(file);
+  if(!out) throw Invalid_input(file, "cannot open the file for writing");
+  out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << W << "\" height=\"" << H << "\" viewBox=\"0 0 " << W << ' ' << H
+      << "\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n" << body.str() << "</svg>\n";
+  if(!out) throw Invalid_input(file, "writing failed");
+}
+
+/// \ingroup PkgCGAL_bofIO
+/// Same as above for a FaceGraph `tm`; `values_by_row` holds the values by row of the vertex
+/// index map (empty: plain colour), `marked_vertices` is a range of vertex descriptors drawn as dots.
+template <class TriangleMesh, class VertexRange>
+void write_mesh_svg(const std::string& file, const TriangleMesh& tm, const std::vector<double>& values_by_row,
+                    const std::vector<Closed_curve_3>& curves, const VertexRange& marked_vertices,
+                    const Svg_rendering_options& opt = Svg_rendering_options())
+{
+  std::vector<Eigen::Vector3d> pts;
+  std::vector<std::array<std::size_t, 3>> tris;
+  internal::mesh_arrays(tm, pts, tris);
+  auto vim = CGAL::get_initialized_vertex_index_map(tm, CGAL::parameters::default_values());
   std::vector<Eigen::Vector3d> marks;
   for(auto v : marked_vertices) marks.push_back(pts[get(vim, v)]);
   write_mesh_svg(file, pts, tris, values_by_row, curves, marks, opt);
+}
+
+/// \ingroup PkgCGAL_bofIO
+/// Same as `write_mesh_svg_panels()` above for a FaceGraph `tm` (panel values by row of the
+/// vertex index map).
+template <class TriangleMesh>
+void write_mesh_svg_panels(const std::string& file, const TriangleMesh& tm, const std::vector<Svg_mesh_panel>& panels,
+                           std::size_t columns = 0, const Svg_rendering_options& opt = Svg_rendering_options())
+{
+  std::vector<Eigen::Vector3d> pts;
+  std::vector<std::array<std::size_t, 3>> tris;
+  internal::mesh_arrays(tm, pts, tris);
+  write_mesh_svg_panels(file, pts, tris, panels, columns, opt);
 }
 
 } // namespace CGAL_bof

@@ -17,6 +17,7 @@
 
 #include <CGAL_bof/Retrieval/evaluate_retrieval.h>
 #include <CGAL_bof/exceptions.h>
+#include <CGAL_bof/IO/internal/svg_utilities.h>
 
 #include <algorithm>
 #include <charconv>
@@ -37,24 +38,6 @@ typedef std::vector<std::pair<std::string, Precision_recall_curve>> Named_precis
 
 /// \cond SKIP_IN_MANUAL
 namespace internal {
-
-inline std::string xml_escape(const std::string& s)
-{
-  std::string out;
-  for(char c : s)
-  {
-    switch(c)
-    {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 inline std::string csv_field(const std::string& s)
 {
