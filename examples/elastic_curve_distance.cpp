@@ -1,14 +1,19 @@
 // Elastic shape distance between two closed curves, and their alignment. Usage:
-//   elastic_curve_distance [a.polylines.txt b.polylines.txt [aligned.polylines.txt]]
+//   elastic_curve_distance [a.polylines.txt b.polylines.txt [aligned.polylines.txt]] [--svg PREFIX]
 // Reads the first polyline of each file (CGAL format "n x1 y1 z1 ... xn yn zn"; two made-up curves
 // without arguments), resamples both to 100 points uniformly in arc length (centred, unit length),
 // prints the distances (fast, exhaustive), writes the first curve and the second aligned onto it.
+// With --svg, also PREFIX_alignment.svg: the pair before and after the alignment, with the matched
+// samples joined.
 #include <CGAL_bof/Curve_distance/Elastic_closed_curve_distance.h>
 #include <CGAL_bof/Curve_distance/internal/resample_closed_polyline.h>
 #include <CGAL_bof/Curve_distance/internal/synthetic_closed_curves.h>
+#include <CGAL_bof/IO/write_curves_svg.h>
 
 #include <fstream>
+#include <iomanip>
 #include <iostream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -33,16 +38,31 @@ void write_closed_polyline(std::ostream& out, const bof::Srv_matrix& x)
   out << '\n';
 }
 
+// The samples centred and scaled to unit length (the length of the closed polygon is ‖q‖²).
+bof::Srv_matrix unit_length(bof::Srv_matrix x)
+{
+  x.colwise() -= x.rowwise().mean();
+  const bof::Srv_matrix q = bof::curve_to_srv(x);
+  return x / bof::srv_inner_product(q, q);
+}
+
 int main(int argc, char** argv)
 {
+  std::vector<std::string> files;
+  std::string svg_prefix;
+  for(int i = 1; i < argc; ++i)
+  {
+    if(std::string(argv[i]) == "--svg" && i + 1 < argc) svg_prefix = argv[++i];
+    else files.push_back(argv[i]);
+  }
   try
   {
     const std::size_t T = 100;
     bof::Closed_curve_3 a, b;
-    if(argc >= 3)
+    if(files.size() >= 2)
     {
-      a = bof::internal::resample_closed_polyline(read_first_polyline(argv[1]), T, argv[1]);
-      b = bof::internal::resample_closed_polyline(read_first_polyline(argv[2]), T, argv[2]);
+      a = bof::internal::resample_closed_polyline(read_first_polyline(files[0]), T, files[0]);
+      b = bof::internal::resample_closed_polyline(read_first_polyline(files[1]), T, files[1]);
     }
     else // a bent ellipse, and a wobbly, rotated, unevenly sampled version of it
     {
@@ -62,13 +82,45 @@ int main(int argc, char** argv)
     const bof::Curve_alignment al = fast.align(a, b); // b onto a
     std::cout << "rotation angle " << Eigen::AngleAxisd(al.rotation).angle() << " rad, start point "
               << al.start << " (seed sample " << al.shift << ")\n";
-    const std::string out_name = argc >= 4 ? argv[3] : "aligned.polylines.txt";
+    const std::string out_name = files.size() >= 3 ? files[2] : "aligned.polylines.txt";
     std::ofstream out(out_name);
     write_closed_polyline(out, a.samples()); // the target
-    bof::Srv_matrix y = bof::apply_alignment(b.samples(), al); // b aligned onto it
-    const bof::Srv_matrix q = bof::curve_to_srv(y);
-    write_closed_polyline(out, y / bof::srv_inner_product(q, q)); // at unit length (‖q‖² = length)
+    const bof::Srv_matrix y = unit_length(bof::apply_alignment(b.samples(), al)); // b aligned onto it
+    write_closed_polyline(out, y);
     std::cout << "wrote " << out_name << '\n';
+
+    if(!svg_prefix.empty())
+    {
+      // Sample j of the aligned curve is R b(start + γ_j): before the rotation, b(start + γ_j) is
+      // the point of b matched to sample j of a.
+      bof::Srv_matrix matched;
+      bof::warp_closed_curve(b.samples(), al.start, al.gamma, matched, al.interpolation);
+      bof::Svg_curve target, before, after;
+      target.samples = a.samples();
+      before.samples = unit_length(matched);
+      after.samples = y;
+      before.color = after.color = Eigen::Vector3d(0.85, 0.37, 0.0);
+      before.offset = Eigen::Vector2d(0.6, 0); // beside a; both curves have unit length
+      bof::Svg_curve beside = after;
+      beside.offset = before.offset;
+      std::vector<std::size_t> every_10th, every_5th; // the samples joined in each panel
+      for(std::size_t j = 0; j < T; j += 5)
+      {
+        every_5th.push_back(j);
+        if(j % 10 == 0) every_10th.push_back(j);
+      }
+      const std::vector<bof::Svg_curves_panel> panels = {{"before: a (blue), b (orange)", {target, before}, every_10th},
+                                                         {"after the alignment of b", {target, beside}, every_10th},
+                                                         {"after, overlaid", {target, after}, every_5th}};
+      bof::Svg_curves_options fig;
+      fig.panel_width = 360;
+      fig.panel_height = 160;
+      std::ostringstream title;
+      title << "elastic distance " << std::setprecision(3) << al.distance << " rad";
+      fig.title = title.str();
+      bof::write_curves_svg(svg_prefix + "_alignment.svg", panels, fig);
+      std::cout << "wrote " << svg_prefix << "_alignment.svg\n";
+    }
     return 0;
   }
   catch(const bof::Invalid_input& e)
