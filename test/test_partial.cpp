@@ -6,6 +6,7 @@
 #include <CGAL_bof/Preparation/read_triangle_mesh.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/Polygon_mesh_processing/border.h>
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
 #include <CGAL/Polygon_mesh_processing/manifoldness.h>
@@ -495,7 +496,7 @@ TEST(PartialModel, GivenBallCentreIsTheCentreOfARoundCap)
   EXPECT_NEAR(nearest_kept, std::sqrt(0.6), 0.1);
 }
 
-TEST(PartialModel, PipelineKeepsOnlyClosedCurvesAwayFromTheBoundary)
+TEST(PartialModel, WithCutsIgnoredThePipelineDropsTheOpenLoopsAndKeepsClosedCurvesAwayFromTheBoundary)
 {
   std::size_t runs = 0, open_dropped = 0;
   for(const auto& m : partial_models())
@@ -506,8 +507,9 @@ TEST(PartialModel, PipelineKeepsOnlyClosedCurvesAwayFromTheBoundary)
       if(c.fraction != 0.2 || c.distance != CGAL_bof::Ball_distance::GEODESIC) continue;
       std::vector<CGAL_bof::Closed_curve_3> curves;
       CGAL_bof::Level_curve_statistics st;
-      CGAL_bof::extract_shape_curves(c.partial, std::back_inserter(curves),
-                                     bp::keep_surface_locations(true).curve_statistics(&st));
+      CGAL_bof::extract_shape_curves(
+          c.partial, std::back_inserter(curves),
+          bp::keep_surface_locations(true).curve_statistics(&st).boundary_extremity_min_edges(std::size_t(0)));
       EXPECT_GE(curves.size(), 10u) << c.name;
       EXPECT_EQ(st.curves, curves.size()) << c.name;
       expect_curves_inside(c.partial, curves, c.name);
@@ -517,6 +519,74 @@ TEST(PartialModel, PipelineKeepsOnlyClosedCurvesAwayFromTheBoundary)
   }
   EXPECT_GE(runs, 3u);
   EXPECT_GT(open_dropped, 0u) << "the boundary cut no level set: the test does not test the boundary";
+}
+
+TEST(PartialModel, ACutIsAnExtremityTheMappingIsZeroOnItAndNoLevelSetReachesIt)
+{
+  // With the default (a boundary loop of >= 6 edges is a cut, hence an extremity), F = 0 along the
+  // cut, no loop is dropped for reaching the boundary, and the partial model keeps more of the
+  // complete model's curves than when cuts are ignored (then its levels that cross the cut lose
+  // their curves).
+  std::size_t runs = 0, closer = 0;
+  for(const auto& m : partial_models())
+  {
+    if(m->name != "jack" && m->name != "T0" && m->name != "T8" && m->name != "T7") continue;
+    std::vector<CGAL_bof::Closed_curve_3> complete;
+    CGAL_bof::extract_shape_curves(m->mesh, std::back_inserter(complete));
+    for(const auto& c : m->cases)
+    {
+      if(c.fraction != 0.2 || c.distance != CGAL_bof::Ball_distance::GEODESIC) continue;
+      auto fmap = get(CGAL::dynamic_vertex_property_t<double>(), c.partial);
+      std::vector<CGAL_bof::Closed_curve_3> with_cut, without_cut;
+      CGAL_bof::Level_curve_statistics st;
+      CGAL_bof::extract_shape_curves(c.partial, std::back_inserter(with_cut),
+                                     bp::keep_surface_locations(true).curve_statistics(&st).vertex_mapping_map(fmap));
+      CGAL_bof::extract_shape_curves(c.partial, std::back_inserter(without_cut),
+                                     bp::boundary_extremity_min_edges(std::size_t(0)));
+      std::size_t border_vertices = 0;
+      for(auto v : vertices(c.partial))
+        if(CGAL::is_border(v, c.partial))
+        {
+          EXPECT_EQ(get(fmap, v), 0.0) << c.name;
+          ++border_vertices;
+        }
+      EXPECT_GE(border_vertices, 6u) << c.name;
+      EXPECT_EQ(st.open_loops_dropped, 0u) << c.name;
+      expect_curves_inside(c.partial, with_cut, c.name);
+      const auto gap = [&](std::size_t n) { return std::abs(double(n) - double(complete.size())); };
+      if(gap(with_cut.size()) < gap(without_cut.size())) ++closer;
+      ++runs;
+    }
+  }
+  EXPECT_GE(runs, 3u);
+  EXPECT_GE(closer, runs - 1) << "treating the cut as an extremity should keep the curve count closer to the complete model's";
+}
+
+TEST(PartialModel, AHoleOfOneMissingTriangleIsNotACut)
+{
+  // A closed mesh with one face removed has a 3-edge boundary loop: a hole, below the default
+  // threshold of 6 edges, so the mapping function is exactly the one with boundaries ignored.
+  Mesh tm = bof_test::to_mesh<Mesh>(jack());
+  CGAL::Euler::remove_face(halfedge(*faces(tm).begin(), tm), tm);
+  tm.collect_garbage();
+  ASSERT_FALSE(CGAL::is_closed(tm));
+  const CGAL_bof::Laplace_beltrami_eigenbasis basis = CGAL_bof::compute_laplace_beltrami_eigenbasis(tm);
+  std::vector<Mesh::Vertex_index> fp;
+  CGAL_bof::detect_feature_points(tm, basis, std::back_inserter(fp));
+  auto f_default = get(CGAL::dynamic_vertex_property_t<double>(), tm);
+  auto f_ignored = get(CGAL::dynamic_vertex_property_t<double>(), tm);
+  auto f_cut = get(CGAL::dynamic_vertex_property_t<double>(), tm);
+  CGAL_bof::compute_mapping_function(tm, basis, fp, f_default);
+  CGAL_bof::compute_mapping_function(tm, basis, fp, f_ignored, bp::boundary_extremity_min_edges(std::size_t(0)));
+  CGAL_bof::compute_mapping_function(tm, basis, fp, f_cut, bp::boundary_extremity_min_edges(std::size_t(3)));
+  std::size_t differ = 0;
+  for(auto v : vertices(tm))
+  {
+    EXPECT_EQ(get(f_default, v), get(f_ignored, v));
+    if(CGAL::is_border(v, tm)) EXPECT_EQ(get(f_cut, v), 0.0); // with a threshold of 3 it is a cut
+    if(get(f_cut, v) != get(f_ignored, v)) ++differ;
+  }
+  EXPECT_GT(differ, 0u);
 }
 
 // ---------------------------------------------------------------------------------------------

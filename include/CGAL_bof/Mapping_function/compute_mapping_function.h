@@ -16,16 +16,27 @@
 /// in the centre of the object") are consistent only with `min` (algorithms.md §1.3 of the project
 /// notes). `Mapping_aggregation::MAXIMUM` reproduces the literal eq. 3 (then `s` is an
 /// extremity and F/F(s) ranges over [min F/F(s), 1]).
+///
+/// Meshes with boundary (partial models, the seed paper's §7): a boundary loop of at least
+/// `boundary_extremity_min_edges` edges (default 6) is where a part of the surface was cut off, so
+/// it is an extremity of what remains — with the minimum aggregation its vertices join the feature
+/// points in the minimum (F = 0 along the cut). The level sets near a cut are then closed loops
+/// parallel to it, as they are near any extremity, instead of arcs that reach the boundary and
+/// are dropped, and the source point stays away from the cut. Shorter loops (a missing triangle
+/// or two, as in scanned or simplified meshes) are holes, not cuts, and are ignored. Closed meshes
+/// are unaffected.
 
 #include <CGAL_bof/exceptions.h>
 #include <CGAL_bof/parameters.h>
 #include <CGAL_bof/Spectral/Laplace_beltrami_eigenbasis.h>
 #include <CGAL_bof/Spectral/spectral_distances.h>
 
+#include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 
 #include <cmath>
 #include <limits>
+#include <set>
 #include <vector>
 
 namespace CGAL_bof {
@@ -92,9 +103,15 @@ public:
   operator()(const TriangleMesh& tm, const Laplace_beltrami_eigenbasis& basis, const VertexRange& features,
              VertexValueMap value_map, const NamedParameters& np = CGAL::parameters::default_values()) const
   {
+    using CGAL::parameters::choose_parameter;
+    using CGAL::parameters::get_parameter;
     auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
     std::vector<std::size_t> rows;
     for(auto v : features) rows.push_back(static_cast<std::size_t>(get(vim, v)));
+    const std::size_t min_edges =
+        choose_parameter(get_parameter(np, internal_np::boundary_extremity_min_edges), std::size_t(6));
+    if(m_aggregation == Mapping_aggregation::MINIMUM && min_edges > 0)
+      append_cut_boundary_rows(tm, vim, min_edges, rows);
     Eigen::VectorXd values;
     const std::size_t s = compute(basis, rows, values);
     typename boost::graph_traits<TriangleMesh>::vertex_descriptor source_vertex = *vertices(tm).begin();
@@ -108,6 +125,29 @@ public:
   }
 
 private:
+  // Appends the rows of the vertices of every boundary loop of at least `min_edges` edges.
+  template <class TriangleMesh, class VertexIndexMap>
+  static void append_cut_boundary_rows(const TriangleMesh& tm, const VertexIndexMap& vim, std::size_t min_edges,
+                                       std::vector<std::size_t>& rows)
+  {
+    typedef typename boost::graph_traits<TriangleMesh>::halfedge_descriptor halfedge_descriptor;
+    std::set<halfedge_descriptor> visited;
+    std::vector<std::size_t> loop;
+    for(halfedge_descriptor h : halfedges(tm))
+    {
+      if(!CGAL::is_border(h, tm) || visited.count(h)) continue;
+      loop.clear();
+      halfedge_descriptor g = h;
+      do
+      {
+        visited.insert(g);
+        loop.push_back(static_cast<std::size_t>(get(vim, target(g, tm))));
+        g = next(g, tm);
+      } while(g != h && loop.size() <= num_halfedges(tm));
+      if(loop.size() >= min_edges) rows.insert(rows.end(), loop.begin(), loop.end());
+    }
+  }
+
   Spectral_distance m_distance;
   Mapping_aggregation m_aggregation;
 };
@@ -125,6 +165,7 @@ private:
 /// |---|---|---|---|
 /// | `spectral_distance` | the distance to the feature points | a model of `SpectralDistance` | `Commute_time_distance()` |
 /// | `mapping_aggregation` | min (nearest feature point) or max (literal eq. 3) | `Mapping_aggregation` | `MINIMUM` |
+/// | `boundary_extremity_min_edges` | a boundary loop of at least this many edges is a cut, hence an extremity (minimum aggregation only; 0: boundaries ignored) | `std::size_t` | `6` |
 /// | `vertex_index_map` | row of each vertex | a model of `ReadablePropertyMap` | `CGAL::get_initialized_vertex_index_map(tm, np)` |
 template <class TriangleMesh, class VertexRange, class VertexValueMap,
           class NamedParameters = CGAL::parameters::Default_named_parameters>

@@ -17,7 +17,7 @@
 ///   votes, a spatially sensitive histogram over 25 level bands (one per level: the position of a
 ///   curve between the centre and the extremities counts), raw counts (the number of curves, the
 ///   strongest cue, is kept), the curve size relative to √area as a coordinate of the curve's word
-///   (`size_weight` 0.5), L1 distance; then a late fusion with the bag of heat kernel signatures:
+///   (`size_weight` 0.35), L1 distance; then a late fusion with the bag of heat kernel signatures:
 ///   `D = D_curves / median(D_curves) + D_hks / median(D_hks)` (each distance normalised by the
 ///   median of its off-diagonal entries; no label is used).
 /// Every field of the configuration is also a switch of the ablation study.
@@ -76,7 +76,7 @@ struct Bof_configuration
     c.histogram.soft_assignment = true;
     c.histogram.number_of_level_bands = 25;
     c.histogram.normalization = Histogram_normalization::NONE;
-    c.size_weight = 0.5;
+    c.size_weight = 0.35;
     c.hks_fusion = 1;
     return c;
   }

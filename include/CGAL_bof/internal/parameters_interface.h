@@ -37,6 +37,7 @@ CGAL_BOF_add_named_parameter(spectral_distance_t, spectral_distance, spectral_di
 CGAL_BOF_add_named_parameter(mapping_aggregation_t, mapping_aggregation, mapping_aggregation)
 CGAL_BOF_add_named_parameter(vertex_mapping_map_t, vertex_mapping_map, vertex_mapping_map)
 CGAL_BOF_add_named_parameter(source_vertex_output_t, source_vertex_output, source_vertex_output)
+CGAL_BOF_add_named_parameter(boundary_extremity_min_edges_t, boundary_extremity_min_edges, boundary_extremity_min_edges)
 
 // ---- stage 4: level curves
 CGAL_BOF_add_named_parameter(curve_extractor_t, curve_extractor, curve_extractor)
