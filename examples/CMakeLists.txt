@@ -1,17 +1,26 @@
-# One small program per use case; each is also a listing of the manual.
+# One small program per use case; each is also a listing of the manual. With the tests, each runs
+# once as the test example_<name>, on its synthetic inputs (no file argument), with TEST_ARGS:
+# the examples that make figures of the manual write them too (--svg), in examples/example_runs.
 function(bof_add_example name)
   if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cpp)
     return()
   endif()
+  cmake_parse_arguments(PARSE_ARGV 1 bof_example "" "" "TEST_ARGS")
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE CGAL_bof::CGAL_bof)
+  if(CGAL_BOF_BUILD_TESTS)
+    set(run_dir ${CMAKE_CURRENT_BINARY_DIR}/example_runs)
+    file(MAKE_DIRECTORY ${run_dir})
+    add_test(NAME example_${name} COMMAND ${name} ${bof_example_TEST_ARGS} WORKING_DIRECTORY ${run_dir})
+    set_tests_properties(example_${name} PROPERTIES TIMEOUT 600)
+  endif()
 endfunction()
 
 bof_add_example(quick_start)
-bof_add_example(laplace_beltrami_eigenbasis)
+bof_add_example(laplace_beltrami_eigenbasis TEST_ARGS --svg synthetic)
 bof_add_example(closed_curves)
-bof_add_example(elastic_curve_distance)
+bof_add_example(elastic_curve_distance TEST_ARGS --svg synthetic)
 bof_add_example(bag_of_features_retrieval)
 bof_add_example(pipeline_polyhedron)
 bof_add_example(partial_queries)
-bof_add_example(keyshape_vocabulary)
+bof_add_example(keyshape_vocabulary TEST_ARGS --svg synthetic)
