@@ -241,3 +241,35 @@ TEST(BagOfClosedCurves, RegressionFloorsOnTheSubsetOfTwentyFiveModels)
   EXPECT_GE(sp.nn, 0.75);
   EXPECT_GE(sp.ft, 0.6);
 }
+
+TEST(Kmeans, SameClustersWhateverTheNumberOfThreadsAndTheBlobsAreFound)
+{
+  // 5 blobs of 2500 points in 6 dimensions (several 2048-point blocks): the partition of the
+  // points, the centres and the inertia must be bit-identical on 1, 2 and 3 threads, with the
+  // restarts run in parallel (restarts % threads == 0) or one after the other (otherwise).
+  const int blobs = 5, per_blob = 2500, d = 6;
+  CGAL_bof::internal::Row_matrix X(blobs * per_blob, d);
+  CGAL_bof::internal::Random rng(7);
+  for(int b = 0; b < blobs; ++b)
+    for(int i = 0; i < per_blob; ++i)
+      for(int j = 0; j < d; ++j) X(b * per_blob + i, j) = 10.0 * ((b >> (j % 3)) & 1) + (j == 5 ? 10.0 * b : 0.0) + rng.uniform();
+  for(int restarts : {3, 4})
+  {
+    const auto r1 = CGAL_bof::internal::kmeans(X, blobs, restarts, 100, 11u, 1);
+    for(std::size_t threads : {std::size_t(2), std::size_t(3)})
+    {
+      const auto rt = CGAL_bof::internal::kmeans(X, blobs, restarts, 100, 11u, threads);
+      EXPECT_EQ(rt.labels, r1.labels) << restarts << " restarts, " << threads << " threads";
+      EXPECT_EQ(rt.centers, r1.centers) << restarts << " restarts, " << threads << " threads";
+      EXPECT_EQ(rt.inertia, r1.inertia) << restarts << " restarts, " << threads << " threads";
+      EXPECT_EQ(rt.restart, r1.restart);
+    }
+    // Each blob is one cluster.
+    for(int b = 0; b < blobs; ++b)
+      for(int i = 1; i < per_blob; ++i) ASSERT_EQ(r1.labels[b * per_blob + i], r1.labels[b * per_blob]) << "blob " << b;
+    std::vector<int> first;
+    for(int b = 0; b < blobs; ++b) first.push_back(r1.labels[b * per_blob]);
+    std::sort(first.begin(), first.end());
+    EXPECT_EQ(std::unique(first.begin(), first.end()) - first.begin(), blobs);
+  }
+}

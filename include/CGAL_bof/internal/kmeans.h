@@ -79,7 +79,22 @@ inline int nearest_center(const Row_matrix& centers, const double* x, Eigen::Ind
   return best;
 }
 
-inline Kmeans_result kmeans_single(const Row_matrix& X, int k, int max_iterations, std::uint64_t seed)
+// Calls f(begin, end) on consecutive blocks of [0, n) on `threads` threads. Every per-point result
+// is written to its own slot and reduced afterwards in point order, so the outcome does not
+// depend on the number of threads.
+template <class F>
+void parallel_blocks(Eigen::Index n, std::size_t threads, const F& f)
+{
+  const Eigen::Index block = 2048;
+  const std::size_t blocks = static_cast<std::size_t>((n + block - 1) / block);
+  parallel_for(blocks, blocks > 1 ? threads : 1, [&](std::size_t b) {
+    const Eigen::Index begin = static_cast<Eigen::Index>(b) * block;
+    f(begin, std::min(n, begin + block));
+  });
+}
+
+inline Kmeans_result kmeans_single(const Row_matrix& X, int k, int max_iterations, std::uint64_t seed,
+                                   std::size_t threads = 1)
 {
   const Eigen::Index n = X.rows(), d = X.cols();
   Kmeans_result r;
@@ -93,17 +108,19 @@ inline Kmeans_result kmeans_single(const Row_matrix& X, int k, int max_iteration
   {
     double total = 0;
     const double* pc = r.centers.data() + (c - 1) * d;
-    for(Eigen::Index i = 0; i < n; ++i)
-    {
-      double s = 0;
-      for(Eigen::Index j = 0; j < d; ++j)
+    parallel_blocks(n, threads, [&](Eigen::Index begin, Eigen::Index end) {
+      for(Eigen::Index i = begin; i < end; ++i)
       {
-        const double t = X(i, j) - pc[j];
-        s += t * t;
+        double s = 0;
+        for(Eigen::Index j = 0; j < d; ++j)
+        {
+          const double t = X(i, j) - pc[j];
+          s += t * t;
+        }
+        dist[static_cast<std::size_t>(i)] = std::min(dist[static_cast<std::size_t>(i)], s);
       }
-      dist[static_cast<std::size_t>(i)] = std::min(dist[static_cast<std::size_t>(i)], s);
-      total += dist[static_cast<std::size_t>(i)];
-    }
+    });
+    for(Eigen::Index i = 0; i < n; ++i) total += dist[static_cast<std::size_t>(i)];
     Eigen::Index pick = n - 1;
     if(total > 0)
     {
@@ -123,14 +140,19 @@ inline Kmeans_result kmeans_single(const Row_matrix& X, int k, int max_iteration
   std::vector<double> sq(static_cast<std::size_t>(n), 0);
   Row_matrix sums(k, d);
   std::vector<int> counts(static_cast<std::size_t>(k));
+  std::vector<char> block_changed;
   for(int it = 0; it < max_iterations; ++it)
   {
-    bool changed = false;
-    for(Eigen::Index i = 0; i < n; ++i)
-    {
-      const int c = nearest_center(r.centers, X.data() + i * d, d, &sq[static_cast<std::size_t>(i)]);
-      if(c != r.labels[static_cast<std::size_t>(i)]) { changed = true; r.labels[static_cast<std::size_t>(i)] = c; }
-    }
+    block_changed.assign(static_cast<std::size_t>(n / 2048 + 1), 0);
+    parallel_blocks(n, threads, [&](Eigen::Index begin, Eigen::Index end) {
+      char& ch = block_changed[static_cast<std::size_t>(begin / 2048)];
+      for(Eigen::Index i = begin; i < end; ++i)
+      {
+        const int c = nearest_center(r.centers, X.data() + i * d, d, &sq[static_cast<std::size_t>(i)]);
+        if(c != r.labels[static_cast<std::size_t>(i)]) { ch = 1; r.labels[static_cast<std::size_t>(i)] = c; }
+      }
+    });
+    const bool changed = std::find(block_changed.begin(), block_changed.end(), char(1)) != block_changed.end();
     r.iterations = it + 1;
     if(!changed && it > 0) break;
     sums.setZero();
@@ -154,13 +176,12 @@ inline Kmeans_result kmeans_single(const Row_matrix& X, int k, int max_iteration
       }
     }
   }
+  parallel_blocks(n, threads, [&](Eigen::Index begin, Eigen::Index end) {
+    for(Eigen::Index i = begin; i < end; ++i)
+      r.labels[static_cast<std::size_t>(i)] = nearest_center(r.centers, X.data() + i * d, d, &sq[static_cast<std::size_t>(i)]);
+  });
   r.inertia = 0;
-  for(Eigen::Index i = 0; i < n; ++i)
-  {
-    double s;
-    r.labels[static_cast<std::size_t>(i)] = nearest_center(r.centers, X.data() + i * d, d, &s);
-    r.inertia += s;
-  }
+  for(Eigen::Index i = 0; i < n; ++i) r.inertia += sq[static_cast<std::size_t>(i)];
   return r;
 }
 
@@ -171,8 +192,13 @@ inline Kmeans_result kmeans(const Row_matrix& X, int k, int restarts, int max_it
   k = std::max(1, std::min<int>(k, static_cast<int>(X.rows())));
   restarts = std::max(1, restarts);
   std::vector<Kmeans_result> runs(static_cast<std::size_t>(restarts));
-  parallel_for(static_cast<std::size_t>(restarts), threads, [&](std::size_t r) {
-    runs[r] = kmeans_single(X, k, max_iterations, Random::derive(seed, r));
+  // Restarts in parallel when they share the threads evenly; otherwise one after the other, each
+  // spread over the threads (3 restarts on 2 threads would leave a thread idle a third of the time).
+  // Either way the result is the same.
+  const std::size_t t = resolve_threads(threads);
+  const bool outer = t <= 1 || static_cast<std::size_t>(restarts) % t == 0;
+  parallel_for(static_cast<std::size_t>(restarts), outer ? t : 1, [&](std::size_t r) {
+    runs[r] = kmeans_single(X, k, max_iterations, Random::derive(seed, r), outer ? 1 : t);
     runs[r].restart = static_cast<int>(r);
   });
   std::size_t best = 0;
