@@ -7,7 +7,8 @@
 // and shared by every method), stages 2-4 (closed curves, when a curve method is asked for).
 // Per method: descriptors, vocabulary (if any), distance matrix, then the scores under the PSB
 // convention and the paper's convention. Outputs in --out: results.json, table.md,
-// <method>.matrix (PSB binary, rows in .cla order), pr_curves.csv, pr_curves.svg.
+// <method>.matrix (PSB binary, rows in .cla order), pr_curves.csv, pr_curves.svg; with --partial
+// partial.svg, with --combined combined.svg.
 #include "bof_benchmark_partial.h"
 
 #include <CGAL_bof/Datasets/make_synthetic_dataset.h>
@@ -45,7 +46,8 @@ const char* usage =
     "                  removed, against the complete models (its own original excluded)\n"
     "  --partial-mode M  how the part is removed: ball (around a feature point, default), plane, grow\n"
     "  --combined      also score combined queries (two models of different classes joined): the rank\n"
-    "                  of the first model of each class\n";
+    "                  of the first model of each class and the first 5 results; combined.svg shows\n"
+    "                  the first 5 queries and their first 5 results by the first method\n";
 
 [[noreturn]] void fail_usage(const std::string& message)
 {
@@ -370,6 +372,24 @@ int main(int argc, char** argv)
           t << "\n";
           ++j;
         }
+        if(!run.results.empty())
+        {
+          const Query_method_result& r = run.results.front();
+          t << "\nFirst 5 results by " << r.method << ":\n\n";
+          j = 0;
+          for(std::size_t k = 0; k < run.set.queries.models.size(); ++k)
+          {
+            if(!run.set.queries.models[k].ok) continue;
+            t << "- " << run.set.queries.models[k].name << ":";
+            for(std::size_t pos = 0; pos < r.combined_top[j].size(); ++pos)
+            {
+              const Model_data& m = collection.models[ok[r.combined_top[j][pos]]];
+              t << (pos ? ", " : " ") << m.name << " (" << dataset.class_names[m.class_index] << ")";
+            }
+            t << "\n";
+            ++j;
+          }
+        }
         continue;
       }
       t << "\n## Partial queries: " << run.set.label << " (removed " << fixed(run.set.mean_removed_fraction) << " of the area on average; "
@@ -395,6 +415,20 @@ int main(int argc, char** argv)
     write_partial_svg((fs::path(opt.out) / "partial.svg").string(),
                       "Partial queries (" + opt.partial_mode + "), " + dataset.name, fractions, opt.methods, curves);
   }
+  for(const Query_run& run : query_runs)
+    if(run.mode == "combined" && !run.results.empty())
+    {
+      try
+      {
+        write_combined_svg((fs::path(opt.out) / "combined.svg").string(),
+                           "Combined queries, " + dataset.name + ": the query and its first 5 results by " + run.results.front().method,
+                           collection, ok, run.set, run.results.front(), dataset.class_names);
+      }
+      catch(const std::exception& e)
+      {
+        std::cerr << "bof_benchmark: combined.svg not written: " << e.what() << "\n";
+      }
+    }
 
   // ---------------------------------------------------------------- outputs
   const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
@@ -485,6 +519,19 @@ int main(int argc, char** argv)
         for(std::size_t r = 0; r < run.results.size(); ++r)
           js << (r ? ", " : "") << json_string(run.results[r].method) << ": [" << run.results[r].combined_ranks[j].first << ", "
              << run.results[r].combined_ranks[j].second << "]";
+        js << "}, \"top5\": {";
+        for(std::size_t r = 0; r < run.results.size(); ++r)
+        {
+          js << (r ? ", " : "") << json_string(run.results[r].method) << ": [";
+          const auto& top = run.results[r].combined_top[j];
+          for(std::size_t pos = 0; pos < top.size(); ++pos)
+          {
+            const Model_data& t = collection.models[ok[top[pos]]];
+            js << (pos ? ", " : "") << "{\"model\": " << json_string(t.name) << ", \"class\": "
+               << json_string(dataset.class_names[t.class_index]) << "}";
+          }
+          js << "]";
+        }
         js << "}}";
         ++j;
       }

@@ -12,7 +12,8 @@
 //
 // --combined: for each class c (in .cla order), one query joins a model of class c and a model of
 // class c+1 (cyclically; the models drawn from --seed) with make_combined_model(); for every method
-// the rank of the first model of each of the two classes is reported (1 = first result).
+// the rank of the first model of each of the two classes is reported (1 = first result), with the
+// first 5 results; combined.svg shows the first 5 queries and their first 5 results (first method).
 #ifndef CGAL_BOF_BENCHMARK_PARTIAL_H
 #define CGAL_BOF_BENCHMARK_PARTIAL_H
 
@@ -20,10 +21,15 @@
 
 #include <CGAL_bof/Datasets/make_combined_model.h>
 #include <CGAL_bof/Datasets/make_partial_model.h>
+#include <CGAL_bof/IO/write_mesh_svg_grid.h>
 #include <CGAL_bof/Preparation/prepare_triangle_mesh.h>
 #include <CGAL_bof/Retrieval/evaluate_retrieval.h>
 #include <CGAL_bof/internal/random.h>
 
+#include <CGAL/Surface_mesh_simplification/edge_collapse.h>
+#include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/Count_stop_predicate.h>
+
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
 
@@ -35,6 +41,7 @@ struct Query_set
   Collection queries;                // the usable queries have ok == true
   std::vector<std::size_t> original; // per query: index into the database order (ok), or none
   std::vector<std::size_t> second;   // combined: the second model (index into ok)
+  std::vector<Mesh> meshes;          // combined: the prepared query meshes (for combined.svg)
   double mean_removed_fraction = 0;
 };
 
@@ -43,6 +50,7 @@ struct Query_method_result
   std::string method;
   CGAL_bof::Retrieval_scores psb, paper;
   std::vector<std::pair<std::size_t, std::size_t>> combined_ranks; // per usable combined query
+  std::vector<std::vector<std::size_t>> combined_top;              // per usable combined query: first 5 (indices into ok)
   double seconds = 0;
 };
 
@@ -65,15 +73,17 @@ inline void describe_prepared_mesh(const Mesh& mesh, Model_data& m, const Option
 }
 
 // A query mesh made by `make` (partial or combined), prepared like any input, through stages 1-4;
-// a failure is recorded in the query (it is then skipped and reported).
+// a failure is recorded in the query (it is then skipped and reported). The prepared mesh is
+// copied to `prepared` if given.
 template <class MakeMesh>
-void describe_query(Model_data& q, const Options& opt, bool with_curves, const MakeMesh& make)
+void describe_query(Model_data& q, const Options& opt, bool with_curves, const MakeMesh& make, Mesh* prepared = nullptr)
 {
   try
   {
     Mesh mesh;
     make(mesh);
     q.preparation = CGAL_bof::prepare_triangle_mesh(mesh);
+    if(prepared) *prepared = mesh;
     describe_prepared_mesh(mesh, q, opt, with_curves);
   }
   catch(const std::exception& e)
@@ -142,6 +152,7 @@ inline Query_set make_combined_queries(const Collection& database, const std::ve
     set.second.push_back(B[static_cast<std::size_t>(rng.below(B.size()))]);
   }
   set.queries.models.resize(set.original.size());
+  set.meshes.resize(set.original.size());
   Progress progress("combined", set.original.size(), opt.quiet);
   CGAL_bof::internal::parallel_for(set.original.size(), opt.threads, [&](std::size_t k) {
     const Model_data& a = database.models[ok[set.original[k]]];
@@ -155,7 +166,7 @@ inline Query_set make_combined_queries(const Collection& database, const std::ve
       CGAL_bof::read_triangle_mesh(a.mesh_file, ma);
       CGAL_bof::read_triangle_mesh(b.mesh_file, mb);
       CGAL_bof::make_combined_model(ma, mb, joined);
-    });
+    }, &set.meshes[k]);
     progress.tick();
   });
   progress.finish();
@@ -224,6 +235,7 @@ inline std::vector<Query_method_result> evaluate_queries(Collection& database, c
             if(!rb && c == cb) rb = rank + 1;
           }
           r.combined_ranks.emplace_back(ra, rb);
+          r.combined_top.emplace_back(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(std::min<std::size_t>(5, n)));
         }
       results.push_back(std::move(r));
     }
@@ -280,6 +292,99 @@ inline void write_partial_svg(const std::string& file, const std::string& title,
       << "</text>\n";
   }
   s << "</svg>\n";
+}
+
+// A mesh as a panel of combined.svg, simplified by edge collapse (Lindstrom-Turk) to about
+// `max_faces` faces (the full mesh if the simplification fails).
+inline CGAL_bof::Svg_grid_panel simplified_panel(Mesh mesh, std::size_t max_faces)
+{
+  namespace SMS = CGAL::Surface_mesh_simplification;
+  if(mesh.number_of_faces() > max_faces && CGAL::is_triangle_mesh(mesh))
+  {
+    Mesh copy = mesh;
+    try
+    {
+      SMS::Count_stop_predicate<Mesh> stop(max_faces * 3 / 2); // edges of a closed triangle mesh of max_faces faces
+      SMS::edge_collapse(copy, stop);
+      copy.collect_garbage();
+      if(copy.number_of_faces() > 0) mesh = std::move(copy);
+    }
+    catch(const std::exception&)
+    {
+    }
+  }
+  CGAL_bof::Svg_grid_panel p;
+  CGAL_bof::internal::mesh_arrays(mesh, p.points, p.triangles);
+  return p;
+}
+
+// combined.svg: the first `max_rows` usable combined queries, one per row: the query (tinted,
+// framed, labelled with its two source models and the first ranks of their classes), then its
+// first 5 results by `r`, each labelled with its rank, name and class (green: the query's first
+// class, blue: its second class, grey: another class). The database meshes are simplified to
+// `max_faces` faces, the queries to 1.5 times that.
+inline void write_combined_svg(const std::string& file, const std::string& title, const Collection& database,
+                               const std::vector<std::size_t>& ok, const Query_set& set, const Query_method_result& r,
+                               const std::vector<std::string>& class_names, std::size_t max_rows, std::size_t max_faces)
+{
+  std::vector<CGAL_bof::Svg_grid_panel> panels;
+  std::map<std::size_t, CGAL_bof::Svg_grid_panel> cache; // database panels by index into ok
+  std::size_t j = 0;
+  for(std::size_t k = 0; k < set.queries.models.size() && j < max_rows && j < r.combined_top.size(); ++k)
+  {
+    if(!set.queries.models[k].ok) continue;
+    const Model_data& a = database.models[ok[set.original[k]]];
+    const Model_data& b = database.models[ok[set.second[k]]];
+    CGAL_bof::Svg_grid_panel q = simplified_panel(set.meshes[k], 3 * max_faces / 2);
+    q.labels = {"query", a.name + " (" + class_names[a.class_index] + ")", "+ " + b.name + " (" + class_names[b.class_index] + ")",
+                "first of each: " + std::to_string(r.combined_ranks[j].first) + ", " + std::to_string(r.combined_ranks[j].second)};
+    q.mesh_color = Eigen::Vector3d(0.95, 0.80, 0.58);
+    q.framed = true;
+    panels.push_back(std::move(q));
+    for(std::size_t pos = 0; pos < 5; ++pos)
+    {
+      if(pos >= r.combined_top[j].size())
+      {
+        panels.emplace_back();
+        continue;
+      }
+      const std::size_t idx = r.combined_top[j][pos];
+      auto it = cache.find(idx);
+      if(it == cache.end())
+      {
+        Mesh mesh;
+        CGAL_bof::read_triangle_mesh(database.models[ok[idx]].mesh_file, mesh);
+        it = cache.emplace(idx, simplified_panel(std::move(mesh), max_faces)).first;
+      }
+      CGAL_bof::Svg_grid_panel p = it->second;
+      const Model_data& m = database.models[ok[idx]];
+      p.labels = {std::to_string(pos + 1) + ". " + m.name, class_names[m.class_index]};
+      p.label_color = m.class_index == a.class_index ? "#1a7f1a" : m.class_index == b.class_index ? "#1f4fbf" : "#666666";
+      panels.push_back(std::move(p));
+    }
+    ++j;
+  }
+  if(panels.empty()) return;
+  CGAL_bof::Svg_rendering_options opt;
+  opt.width = 180;
+  opt.height = 220;
+  CGAL_bof::write_mesh_svg_grid(file, panels, 6, title, opt);
+}
+
+// combined.svg with at most 5 rows, under `max_bytes`: the meshes are simplified further (from 400
+// faces down to 100) until the file fits.
+inline void write_combined_svg(const std::string& file, const std::string& title, const Collection& database,
+                               const std::vector<std::size_t>& ok, const Query_set& set, const Query_method_result& r,
+                               const std::vector<std::string>& class_names, std::uintmax_t max_bytes = 390000)
+{
+  static const std::size_t steps[] = {400, 300, 220, 160, 100};
+  for(std::size_t faces : steps)
+  {
+    write_combined_svg(file, title, database, ok, set, r, class_names, 5, faces);
+    std::error_code ec;
+    const std::uintmax_t size = std::filesystem::file_size(file, ec);
+    if(ec || size <= max_bytes) return;
+  }
 }
 
 } // namespace bof_benchmark

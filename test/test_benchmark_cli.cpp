@@ -14,6 +14,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cctype>
 #include <cmath>
@@ -586,6 +587,67 @@ TEST_F(BenchmarkCli, TinyRunWritesResultsJsonAndMatricesAsInDesign)
     EXPECT_GT(fs::file_size(out / f), 0u) << f;
   }
   EXPECT_FALSE(fs::exists(out / "evaluated.cla")); // nothing was skipped
+}
+
+// --combined: per query, the first 5 results of every method next to the first ranks of the two
+// classes (consistent with them), the table line of the first method, and combined.svg.
+TEST_F(BenchmarkCli, CombinedQueriesReportTheirTop5AndWriteTheFigure)
+{
+  const fs::path d = make_dataset("tiny", procedural_models(3, 3), cla_text({{"twolimbs", ids(1, 3)}, {"fourlimbs", ids(4, 6)}}));
+  const fs::path out = dir_ / "out";
+  const std::vector<std::string> methods = {"bof", "shapedna"};
+  const Run_result r = run("--dataset " + shell_quote(d.string()) + " --methods bof,shapedna --combined --threads 2 --seed 3 --quiet --out " +
+                           shell_quote(out.string()));
+  ASSERT_TRUE(r.exited) << "killed by signal " << r.code << "\n" << r.output;
+  ASSERT_EQ(r.code, 0) << r.output;
+  Json j;
+  ASSERT_NO_THROW(j = Json_parser(read_text(out / "results.json")).parse()) << read_text(out / "results.json");
+  const Json& combined = j["combined"];
+  ASSERT_EQ(combined.type, Json::ARRAY);
+  ASSERT_EQ(combined.items.size(), 2u) << "one query per class";
+  for(const Json& q : combined.items)
+  {
+    SCOPED_TRACE(q["query"].string);
+    ASSERT_EQ(q["classes"].items.size(), 2u);
+    const std::string ca = q["classes"].items[0].string, cb = q["classes"].items[1].string;
+    EXPECT_NE(ca, cb);
+    for(const std::string& m : methods)
+    {
+      SCOPED_TRACE(m);
+      const Json& top = q["top5"][m];
+      ASSERT_EQ(top.type, Json::ARRAY);
+      ASSERT_EQ(top.items.size(), 5u);
+      std::vector<std::string> names, classes;
+      for(const Json& t : top.items)
+      {
+        ASSERT_EQ(t["model"].type, Json::STRING);
+        EXPECT_FALSE(t["model"].string.empty());
+        EXPECT_TRUE(t["class"].string == "twolimbs" || t["class"].string == "fourlimbs") << t["class"].string;
+        EXPECT_EQ(std::count(names.begin(), names.end(), t["model"].string), 0) << "listed twice: " << t["model"].string;
+        names.push_back(t["model"].string);
+        classes.push_back(t["class"].string);
+      }
+      const Json& ranks = q["first_rank"][m];
+      ASSERT_EQ(ranks.items.size(), 2u);
+      for(int c = 0; c < 2; ++c)
+      {
+        const std::string& cls = c == 0 ? ca : cb;
+        const std::size_t rank = static_cast<std::size_t>(ranks.items[static_cast<std::size_t>(c)].number);
+        ASSERT_GE(rank, 1u);
+        if(rank > 5) continue;
+        EXPECT_EQ(classes[rank - 1], cls) << "rank " << rank;
+        for(std::size_t pos = 0; pos + 1 < rank; ++pos) EXPECT_NE(classes[pos], cls) << "position " << pos + 1 << " before rank " << rank;
+      }
+    }
+  }
+  EXPECT_TRUE(contains(read_text(out / "table.md"), "First 5 results by bof")) << read_text(out / "table.md");
+  ASSERT_TRUE(fs::is_regular_file(out / "combined.svg")) << r.output;
+  const std::string svg = read_text(out / "combined.svg");
+  EXPECT_EQ(svg.rfind("<svg", 0), 0u);
+  EXPECT_TRUE(contains(svg, "</svg>"));
+  EXPECT_TRUE(contains(svg, "<path")) << "no triangle drawn";
+  EXPECT_TRUE(contains(svg, ">query<"));
+  EXPECT_LT(svg.size(), 400000u);
 }
 
 // icc is a method of DESIGN.md §5; until the build has it, bof_benchmark says so (then skipped).
