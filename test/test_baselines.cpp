@@ -17,10 +17,12 @@
 
 #include <gtest/gtest.h>
 
+#include "test_errors.h"
 #include "test_meshes.h"
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <numeric>
 #include <random>
@@ -143,6 +145,34 @@ TEST(HksBagOfFeatures, VocabularyIsDeterministicForASeedAndIndependentOfThreads)
   const auto v3 = CGAL_bof::build_hks_vocabulary(bases, bp::number_of_words(16).random_seed(8u).number_of_threads(std::size_t(2)));
   EXPECT_EQ(v1.words, v2.words);
   EXPECT_NE(v1.words, v3.words);
+}
+
+TEST(ShapeDNA, NanEigenvalueIsAnErrorNotADescriptor)
+{
+  const auto basis = basis_of(limbed(1));
+  Eigen::VectorXd values = basis.eigenvalues();
+  values[4] = std::numeric_limits<double>::quiet_NaN();
+  const CGAL_bof::Laplace_beltrami_eigenbasis bad(values, basis.eigenvectors(), basis.mass(), basis.length_scale());
+  bof_test::expect_numerical_error([&] { CGAL_bof::compute_shapedna(bad); }, {"ShapeDNA: an entry of the descriptor is NaN at index 3"});
+  Eigen::VectorXd d = CGAL_bof::compute_shapedna(basis);
+  const Eigen::VectorXd e = d;
+  d[0] = std::numeric_limits<double>::infinity();
+  bof_test::expect_numerical_error([&] { CGAL_bof::Shapedna_distance()(d, e); }, {"ShapeDNA distance", "+inf"});
+}
+
+TEST(HksBagOfFeatures, NanEigenvectorEntryIsAnErrorNotAHistogram)
+{
+  const auto a = basis_of(limbed(0)), b = basis_of(limbed(1));
+  std::vector<const CGAL_bof::Laplace_beltrami_eigenbasis*> db = {&a, &b};
+  const auto voc = CGAL_bof::build_hks_vocabulary(db, bp::number_of_words(8).samples_per_model(300));
+  Eigen::MatrixXd vectors = b.eigenvectors();
+  vectors(17, 3) = std::numeric_limits<double>::quiet_NaN();
+  const CGAL_bof::Laplace_beltrami_eigenbasis bad(b.eigenvalues(), vectors, b.mass(), b.length_scale());
+  // The log of max(signature, 1e-300) would otherwise turn the NaN into a number.
+  bof_test::expect_numerical_error([&] { voc.histogram(bad); }, {"heat kernel signatures", "NaN at (17, 0)"});
+  std::vector<const CGAL_bof::Laplace_beltrami_eigenbasis*> bad_db = {&a, &bad};
+  bof_test::expect_numerical_error([&] { CGAL_bof::build_hks_vocabulary(bad_db, bp::number_of_words(8).samples_per_model(300)); },
+                                   {"heat kernel signatures", "NaN"});
 }
 
 TEST(Baselines, EachMethodRanksAnExactCopyOfTheQueryFirst)
@@ -317,6 +347,21 @@ TEST(IccDistance, HandMadeModelsGiveTheHandComputedValueWithThePenaltyWeightedBy
                                                      bp::curve_distance(Length_difference())
                                                          .icc_distance_mode(CGAL_bof::Icc_distance_mode::TANGENT_APPROXIMATION)),
                CGAL_bof::Invalid_input);
+}
+
+TEST(IccDistance, NanCurveDistanceIsAnErrorNotASkippedCurveOrAStalledAssignment)
+{
+  // A NaN length makes Length_difference NaN for the pairs of that curve: the nearest matching
+  // would skip them, and the assignment, with a row of NaN costs, would never find a free column.
+  const Curves A = {tagged_curve(1, 1.0), tagged_curve(1, 2.0), tagged_curve(2, 2.0)};
+  const Curves B = {tagged_curve(1, std::numeric_limits<double>::quiet_NaN()), tagged_curve(2, 2.5)};
+  for(auto matching : {CGAL_bof::Icc_curve_matching::NEAREST, CGAL_bof::Icc_curve_matching::OPTIMAL_ASSIGNMENT})
+  {
+    const auto np = bp::curve_distance(Length_difference()).curve_matching(matching);
+    bof_test::expect_numerical_error([&] { CGAL_bof::compute_icc_distance(A, B, np); },
+                                     {"ICC: a curve distance of a level", "NaN at (0, 0)"});
+    bof_test::expect_numerical_error([&] { CGAL_bof::compute_icc_distance_matrix(std::vector<Curves>{A, B}, np); }, {"ICC"});
+  }
 }
 
 TEST(IccDistance, LevelsThatNeitherModelHasDoNotCount)

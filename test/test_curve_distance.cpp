@@ -11,6 +11,8 @@
 
 #include <gtest/gtest.h>
 
+#include "test_errors.h"
+
 #include <cmath>
 #include <limits>
 #include <random>
@@ -598,6 +600,32 @@ TEST(ElasticDistance, BadInputThrowsInvalidInputWithTheReason)
             std::string::npos);
   EXPECT_THROW(d(Srv_matrix::Zero(3, 10), Srv_matrix::Ones(3, 10)), CGAL_bof::Invalid_input);
   EXPECT_THROW(CGAL_bof::karcher_mean(std::vector<Srv_matrix>()), CGAL_bof::Invalid_input);
+}
+
+TEST(CurveDistanceInternals, PolylineWhoseLengthOverflowsIsAnErrorNotANanCurve)
+{
+  const double big = 1e308;
+  bof_test::expect_numerical_error([&] { bi::resample_closed_polyline({{-big, 0, 0}, {big, 0, 0}, {0, big, 0}}, 8, "huge.txt"); },
+                                   {"huge.txt: curve resampling: ", "NaN"});
+}
+
+TEST(SquareRootVelocity, ClosureProjectionOfAnSrvWhoseNormOverflowsIsAnErrorNotAZeroSrv)
+{
+  // |q_j|^2 ~ 1e400: the norm is +inf and q / norm would be the zero SRV, "converged".
+  Srv_matrix q = 1e200 * CGAL_bof::srv_of_closed_curve(uniform(bi::ellipse_curve(1.0, 0.6)));
+  bof_test::expect_numerical_error([&] { CGAL_bof::project_to_closed_srv(q); },
+                                   {"srv: closure projection: the norm of the SRV", "+inf"});
+}
+
+TEST(ElasticDistance, SrvWhoseNormOverflowsIsAnErrorNotADistance)
+{
+  const Elastic_closed_curve_distance d;
+  const Srv_matrix a = CGAL_bof::srv_of_closed_curve(uniform(bi::ellipse_curve(1.0, 0.6)));
+  const Srv_matrix b = CGAL_bof::srv_of_closed_curve(uniform(bi::trefoil_curve()));
+  bof_test::expect_numerical_error([&] { d(Srv_matrix(1e200 * a), b); }, {"srv: elastic distance: the norm of an input SRV", "+inf"});
+  bof_test::expect_numerical_error([&] { d.align_to(a, Srv_matrix(1e200 * b)); }, {"elastic distance", "+inf"});
+  bof_test::expect_numerical_error([&] { CGAL_bof::karcher_mean(std::vector<Srv_matrix>{a, Srv_matrix(1e200 * b)}); },
+                                   {"elastic distance", "+inf"});
 }
 
 // ------------------------------------------------------------------ rigid L2 baseline

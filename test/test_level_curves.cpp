@@ -6,9 +6,11 @@
 
 #include <gtest/gtest.h>
 
+#include "test_errors.h"
 #include "test_meshes.h"
 
 #include <cmath>
+#include <limits>
 #include <set>
 
 namespace bp = CGAL_bof::parameters;
@@ -324,6 +326,69 @@ TEST(MappingFunction, ConstantFunctionIsAClearError)
   std::vector<CGAL_bof::Closed_curve_3> curves;
   CGAL_bof::extract_level_curves(tm, g, std::back_inserter(curves));
   EXPECT_TRUE(curves.empty());
+}
+
+namespace {
+
+// `b` with its eigenvector entry (r, c) replaced by x.
+CGAL_bof::Laplace_beltrami_eigenbasis with_eigenvector_entry(const CGAL_bof::Laplace_beltrami_eigenbasis& b, Eigen::Index r,
+                                                             Eigen::Index c, double x)
+{
+  Eigen::MatrixXd vectors = b.eigenvectors();
+  vectors(r, c) = x;
+  return CGAL_bof::Laplace_beltrami_eigenbasis(b.eigenvalues(), vectors, b.mass(), b.length_scale());
+}
+
+} // namespace
+
+TEST(FeaturePoints, NanInTheEigenbasisIsAnErrorNotWrongFeaturePoints)
+{
+  const Mesh tm = bof_test::to_mesh<Mesh>(jack());
+  const auto basis = CGAL_bof::compute_laplace_beltrami_eigenbasis(tm, bp::number_of_eigenpairs(30));
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for(auto rule : {CGAL_bof::Extremum_rule::DIFFUSION_DISTANCE_MAXIMUM, CGAL_bof::Extremum_rule::HEAT_KERNEL_MINIMUM})
+  {
+    std::vector<vertex_descriptor> fp;
+    bof_test::expect_numerical_error(
+        [&] { CGAL_bof::detect_feature_points(tm, with_eigenvector_entry(basis, 40, 5, nan), std::back_inserter(fp),
+                                              bp::extremum_rule(rule)); },
+        {"mesh: feature points: ", "NaN"});
+  }
+  // lambda_2 sets the large time t_L.
+  Eigen::VectorXd values = basis.eigenvalues();
+  values[1] = nan;
+  std::vector<vertex_descriptor> fp;
+  bof_test::expect_numerical_error(
+      [&] { CGAL_bof::detect_feature_points(tm, CGAL_bof::Laplace_beltrami_eigenbasis(values, basis.eigenvectors(), basis.mass()),
+                                            std::back_inserter(fp)); },
+      {"feature points", "NaN"});
+}
+
+TEST(MappingFunction, NanEigenvectorEntryIsAnErrorNamingTheDistanceToAFeaturePoint)
+{
+  const Mesh tm = bof_test::to_mesh<Mesh>(jack());
+  const auto basis = CGAL_bof::compute_laplace_beltrami_eigenbasis(tm, bp::number_of_eigenpairs(30));
+  std::vector<vertex_descriptor> fp;
+  CGAL_bof::detect_feature_points(tm, basis, std::back_inserter(fp));
+  ASSERT_GE(fp.size(), 2u);
+  std::vector<double> f(num_vertices(tm));
+  auto map = boost::make_iterator_property_map(f.begin(), get(CGAL::vertex_index, tm));
+  // With several feature points the minimum would hide the NaN of the row.
+  for(auto aggregation : {CGAL_bof::Mapping_aggregation::MINIMUM, CGAL_bof::Mapping_aggregation::MAXIMUM})
+  {
+    const std::string m = bof_test::expect_numerical_error(
+        [&] { CGAL_bof::compute_mapping_function(tm, with_eigenvector_entry(basis, 40, 5, std::numeric_limits<double>::quiet_NaN()),
+                                                 fp, map, bp::mapping_aggregation(aggregation)); },
+        {"mesh: mapping function: ", "NaN"});
+#ifdef NDEBUG
+    EXPECT_NE(m.find("spectral distance to feature point (vertex row " + std::to_string(fp[0].idx()) + ") is NaN at index 40"),
+              std::string::npos) << m;
+#endif
+  }
+  bof_test::expect_numerical_error(
+      [&] { CGAL_bof::compute_mapping_function(tm, with_eigenvector_entry(basis, 40, 5, std::numeric_limits<double>::infinity()),
+                                               fp, map); },
+      {"mapping function", "inf"});
 }
 
 TEST(ShapeCurves, BoundaryOnlyStripYieldsNoCurveAndSaysWhy)

@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include "test_errors.h"
+
 #include <algorithm>
 #include <atomic>
 #include <cfloat>
@@ -17,6 +19,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <random>
 #include <sstream>
 #include <string>
@@ -290,6 +293,25 @@ TEST(HistogramDistances, RejectHistogramsOfDifferentSizes)
 // Distance matrices
 // =============================================================================================
 
+TEST(HistogramDistances, NanOrInfiniteBinIsAnErrorNotADistance)
+{
+  const double inf = std::numeric_limits<double>::infinity(), nan = std::numeric_limits<double>::quiet_NaN();
+  const std::vector<double> good = {0.5, 0.25, 0.25};
+  for(const std::vector<double>& bad : {std::vector<double>{inf, 0, 0}, std::vector<double>{0.5, nan, 0.5},
+                                        std::vector<double>{-inf, 1, 1}})
+  {
+    // The intersection of {inf, 0, 0} with `good` would be a finite 1 - 0.5/inf = 1.
+    bof_test::expect_numerical_error([&] { CGAL_bof::L1_histogram_distance()(bad, good); }, {"L1 histogram distance", "bin"});
+    bof_test::expect_numerical_error([&] { CGAL_bof::L2_histogram_distance()(good, bad); }, {"L2 histogram distance", "bin"});
+    bof_test::expect_numerical_error([&] { CGAL_bof::Chi_squared_histogram_distance()(bad, good); }, {"chi-squared"});
+    bof_test::expect_numerical_error([&] { CGAL_bof::Histogram_intersection_distance()(good, bad); },
+                                     {"histogram intersection distance: the sum of the bins of the second histogram"});
+  }
+  // Through the distance matrix: the distance's own error reaches the caller.
+  const std::vector<std::vector<double>> h = {good, {inf, 0, 0}, good};
+  bof_test::expect_numerical_error([&] { CGAL_bof::compute_distance_matrix(h, bp::number_of_threads(2)); }, {"L1 histogram distance"});
+}
+
 TEST(DistanceMatrix, IsIdenticalWithOneTwoAndThreeThreads)
 {
   std::mt19937 gen(11);
@@ -353,6 +375,16 @@ TEST(DistanceMatrix, NanDistanceIsAnErrorNamingThePair)
   {
     EXPECT_NE(std::string(e.what()).find("NaN"), std::string::npos) << e.what();
   }
+}
+
+TEST(DistanceMatrix, InfiniteDistanceIsAnErrorNamingThePair)
+{
+  const std::vector<double> x = {0.0, 1.0, 2.0};
+  auto far = [](double a, double b) { return a + b == 3.0 ? std::numeric_limits<double>::infinity() : std::abs(a - b); };
+  bof_test::expect_numerical_error([&] { CGAL_bof::compute_distance_matrix(x, bp::histogram_distance(far).number_of_threads(2)); },
+                                   {"compute_distance_matrix: the distance between descriptors 1 and 2 is +inf"});
+  bof_test::expect_numerical_error([&] { CGAL_bof::compute_cross_distance_matrix(x, x, bp::histogram_distance(far).number_of_threads(1)); },
+                                   {"compute_cross_distance_matrix: the distance between descriptors 1 and 2 is +inf"});
 }
 
 TEST(DistanceMatrix, ReportsProgressOncePerRow)

@@ -9,11 +9,13 @@
 
 #include <gtest/gtest.h>
 
+#include "test_errors.h"
 #include "test_meshes.h"
 
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 namespace bp = CGAL_bof::parameters;
@@ -329,4 +331,51 @@ TEST(Eigenbasis, AgreesWithScipyOnRealMeshes)
   EXPECT_EQ(checked, 25);
   EXPECT_LT(worst, 1e-8);
   std::cout << "largest relative difference to scipy over 25 meshes x 49 eigenvalues: " << worst << std::endl;
+}
+
+// ------------------------------------------------------------------ non-finite values (issue 8)
+
+namespace {
+
+// The basis `b` with eigenvalue `i` replaced by `lambda` (i >= 0), or else the eigenvector entry
+// (r, c) replaced by `x`.
+CGAL_bof::Laplace_beltrami_eigenbasis edited(const CGAL_bof::Laplace_beltrami_eigenbasis& b, Eigen::Index i, double lambda,
+                                             Eigen::Index r = 0, Eigen::Index c = 0, double x = 0)
+{
+  Eigen::VectorXd values = b.eigenvalues();
+  Eigen::MatrixXd vectors = b.eigenvectors();
+  if(i >= 0) values[i] = lambda;
+  else vectors(r, c) = x;
+  return CGAL_bof::Laplace_beltrami_eigenbasis(values, vectors, b.mass(), b.length_scale());
+}
+
+} // namespace
+
+TEST(SpectralDistances, NonFiniteWeightIsAnErrorNamingTheEigenpair)
+{
+  const Mesh tm = bof_test::to_mesh<Mesh>(bof_test::perturbed(bof_test::icosphere(2), 0.05, 3));
+  const auto basis = CGAL_bof::compute_laplace_beltrami_eigenbasis(tm, bp::number_of_eigenpairs(10));
+  // A negative eigenvalue: 1/sqrt(lambda) is NaN.
+  const auto bad = edited(basis, 3, -1e-3);
+  bof_test::expect_numerical_error([&] { CGAL_bof::Spectral_embedding e(bad, CGAL_bof::Commute_time_distance()); },
+                                   {"spectral embedding", "weight of eigenpair 3", "NaN"});
+  // A zero eigenvalue beyond the first: 1/lambda is infinite.
+  bof_test::expect_numerical_error(
+      [&] { CGAL_bof::distances_from_sources(edited(basis, 2, 0.0), CGAL_bof::Biharmonic_distance(), {0, 1}); },
+      {"weight of eigenpair 2", "+inf"});
+}
+
+TEST(SpectralDistances, NanEigenvectorEntryIsAnErrorInSignaturesAndDistances)
+{
+  const Mesh tm = bof_test::to_mesh<Mesh>(bof_test::perturbed(bof_test::icosphere(2), 0.05, 3));
+  const auto basis = CGAL_bof::compute_laplace_beltrami_eigenbasis(tm, bp::number_of_eigenpairs(10));
+  const auto bad = edited(basis, -1, 0, 7, 4, std::numeric_limits<double>::quiet_NaN());
+  const std::vector<double> times = {0.01, 0.1};
+  bof_test::expect_numerical_error([&] { CGAL_bof::heat_kernel_signatures(bad, times); },
+                                   {"heat kernel signatures", "signature", "NaN at (7, 0)"});
+  // (In builds without NDEBUG the embedding itself reports the coordinate first.)
+  bof_test::expect_numerical_error(
+      [&] { CGAL_bof::distances_from_sources(bad, CGAL_bof::Commute_time_distance(), {0, 1}); }, {"spectral", "NaN"});
+  const auto inf = edited(basis, -1, 0, 7, 4, std::numeric_limits<double>::infinity());
+  bof_test::expect_numerical_error([&] { CGAL_bof::heat_kernel_signatures(inf, times, false); }, {"+inf at (7, 0)"});
 }

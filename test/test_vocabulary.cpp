@@ -12,9 +12,11 @@
 
 #include <gtest/gtest.h>
 
+#include "test_errors.h"
 #include "test_meshes.h"
 
 #include <cmath>
+#include <limits>
 
 namespace bp = CGAL_bof::parameters;
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
@@ -190,6 +192,37 @@ TEST(BagOfFeatures, TfIdfZeroesBinsPresentInEveryHistogram)
   EXPECT_NEAR(w[1], std::log(3.0), 1e-15);
   EXPECT_NEAR(w[2], std::log(3.0), 1e-15);
   EXPECT_NEAR(h[1][2], 2 * std::log(3.0), 1e-15);
+}
+
+TEST(Vocabulary, LiteralKmeansOfACurveWithANanSampleIsAnErrorNotAVocabulary)
+{
+  // The literal vectors are the samples as given: no SRV validation on the way to k-means.
+  auto curves = two_families(12, 5);
+  curves[7].samples()(1, 30) = std::numeric_limits<double>::quiet_NaN();
+  bof_test::expect_numerical_error(
+      [&] { CGAL_bof::build_keyshape_vocabulary(curves, bp::number_of_keyshapes(3).clustering_method(CGAL_bof::Clustering_method::LITERAL_KMEANS)); },
+      {"vocabulary: an entry of the vector of a training curve", "NaN at (7, 91)"});
+  curves[7].samples()(1, 30) = 0;
+  const auto voc = CGAL_bof::build_keyshape_vocabulary(
+      curves, bp::number_of_keyshapes(3).clustering_method(CGAL_bof::Clustering_method::LITERAL_KMEANS));
+  Eigen::RowVectorXd y = voc.training_features.row(0);
+  y[0] = std::numeric_limits<double>::infinity();
+  bof_test::expect_numerical_error([&] { voc.squared_word_distances(y); }, {"squared distance of a curve to a word", "+inf"});
+}
+
+TEST(BagOfFeatures, NanWordDistanceIsAnErrorNotAVoteForAWord)
+{
+  CGAL_bof::Keyshape_vocabulary voc;
+  voc.centers = CGAL_bof::internal::Row_matrix::Zero(3, 2);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const std::vector<Eigen::VectorXd> d = {Eigen::Vector3d(0.5, 1, 2), Eigen::Vector3d(nan, 1, 2)};
+  for(bool soft : {false, true})
+  {
+    CGAL_bof::Bag_of_features_options o;
+    o.soft_assignment = soft;
+    bof_test::expect_numerical_error([&] { CGAL_bof::bag_of_features_from_word_distances(d, {1, 2}, voc, o); },
+                                     {"bag of features: the squared distance of curve 1 to a word is NaN at index 0"});
+  }
 }
 
 TEST(BagOfClosedCurves, ConfigurationsParseAndDescribeThemselves)

@@ -13,7 +13,8 @@ A model is passed with the named parameter `histogram_distance` to
 `CGAL_bof::compute_distance_matrix()` and `CGAL_bof::compute_cross_distance_matrix()`, which
 accept in fact any callable `double(const D&, const D&)` on their descriptor type `D`. It is
 copied, and its call operator is called from several threads at once: it must be `const` and
-free of shared mutable state. A NaN result is reported as `CGAL_bof::Numerical_error`.
+free of shared mutable state. A NaN or infinite result is reported as `CGAL_bof::Numerical_error`
+(the models below report a histogram with a NaN or infinite bin so themselves).
 
 Requirements: symmetric, non-negative, 0 for equal histograms. `Histogram` is any random-access
 range of numbers with `size()` and `operator[]` (`std::vector<double>`, `std::vector<float>`,

@@ -23,6 +23,7 @@
 #include <CGAL_bof/Closed_curve_3.h>
 #include <CGAL_bof/Vocabulary/Keyshape_vocabulary.h>
 #include <CGAL_bof/exceptions.h>
+#include <CGAL_bof/internal/check_finite.h>
 #include <CGAL_bof/parameters.h>
 
 #include <Eigen/Core>
@@ -30,6 +31,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 #include <vector>
 
 namespace CGAL_bof {
@@ -90,6 +92,10 @@ inline Eigen::VectorXd bag_of_features_from_word_distances(const std::vector<Eig
   Eigen::VectorXd h = Eigen::VectorXd::Zero(K * static_cast<Eigen::Index>(o.number_of_level_bands));
   for(std::size_t i = 0; i < squared_distances.size(); ++i)
   {
+    // The hard vote (an argmin) would hide a NaN.
+    if(!squared_distances[i].allFinite())
+      internal::check_finite(squared_distances[i], "bag of features",
+                             "the squared distance of curve " + std::to_string(i) + " to a word");
     const Eigen::Index offset = static_cast<Eigen::Index>(o.band(levels[i])) * K;
     if(o.soft_assignment)
       h.segment(offset, K) += vocabulary.soft_weights(squared_distances[i]);
@@ -101,6 +107,7 @@ inline Eigen::VectorXd bag_of_features_from_word_distances(const std::vector<Eig
     }
   }
   if(o.normalization == Histogram_normalization::L1 && !squared_distances.empty()) h /= double(squared_distances.size());
+  internal::check_finite(h, "bag of features", "a bin of the histogram");
   return h;
 }
 

@@ -11,7 +11,9 @@
 /// `double operator()(const Histogram& a, const Histogram& b) const`, symmetric, ≥ 0 and 0 for
 /// `a == b`. `Histogram` is any random-access range of numbers with `size()` and `operator[]`:
 /// `std::vector<double>`, `std::vector<float>`, `Eigen::VectorXd`, `std::array<double, n>`, ...
-/// Both histograms must have the same size (`Invalid_input` otherwise).
+/// Both histograms must have the same size (`Invalid_input` otherwise). A NaN or infinite bin
+/// makes the distance a `Numerical_error` instead of a non-finite (or, for the intersection, a
+/// silently wrong) value.
 ///
 /// With a = (a_1..a_K), b = (b_1..b_K):
 /// | model | d(a, b) | on L1-normalised histograms |
@@ -27,6 +29,7 @@
 /// [0, 1] on raw counts too (`histogram_normalization` off), where it differs from L1.
 
 #include <CGAL_bof/exceptions.h>
+#include <CGAL_bof/internal/check_finite.h>
 
 #include <algorithm>
 #include <cmath>
@@ -54,6 +57,9 @@ std::size_t common_histogram_size(const H1& a, const H2& b, const char* distance
   return n;
 }
 
+// Every bin enters the sum of these distances, so a non-finite bin makes the sum non-finite.
+constexpr const char* non_finite_histogram_distance = "the distance (a histogram has a NaN or infinite bin)";
+
 template <class Histogram>
 double histogram_bin(const Histogram& h, std::size_t i)
 {
@@ -76,6 +82,7 @@ struct L1_histogram_distance
     const std::size_t n = internal::common_histogram_size(a, b, "L1 histogram distance");
     double s = 0;
     for(std::size_t i = 0; i < n; ++i) s += std::abs(internal::histogram_bin(a, i) - internal::histogram_bin(b, i));
+    internal::check_finite(s, "L1 histogram distance", internal::non_finite_histogram_distance);
     return s;
   }
 };
@@ -97,6 +104,7 @@ struct L2_histogram_distance
       const double d = internal::histogram_bin(a, i) - internal::histogram_bin(b, i);
       s += d * d;
     }
+    internal::check_finite(s, "L2 histogram distance", internal::non_finite_histogram_distance);
     return std::sqrt(s);
   }
 };
@@ -121,6 +129,7 @@ struct Chi_squared_histogram_distance
       const double den = x + y;
       if(den != 0) s += (x - y) * (x - y) / den;
     }
+    internal::check_finite(s, "chi-squared histogram distance", internal::non_finite_histogram_distance);
     return 0.5 * s;
   }
 };
@@ -146,6 +155,9 @@ struct Histogram_intersection_distance
       sa += x;
       sb += y;
     }
+    // An infinite bin would give a finite value here.
+    internal::check_finite(sa, "histogram intersection distance", "the sum of the bins of the first histogram");
+    internal::check_finite(sb, "histogram intersection distance", "the sum of the bins of the second histogram");
     const double mass = std::max(sa, sb);
     if(mass == 0) return 0;
     return std::max(0.0, 1.0 - inter / mass);

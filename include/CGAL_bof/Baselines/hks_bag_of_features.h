@@ -22,6 +22,7 @@
 /// - Distance: a `HistogramDistance` (L1 by default, see histogram_distances.h).
 
 #include <CGAL_bof/exceptions.h>
+#include <CGAL_bof/internal/check_finite.h>
 #include <CGAL_bof/internal/kmeans.h>
 #include <CGAL_bof/internal/random.h>
 #include <CGAL_bof/parameters.h>
@@ -93,7 +94,9 @@ public:
       }
       h += (a / sum) * w;
     }
-    return total > 0 ? Eigen::VectorXd(h / total) : h;
+    if(total > 0) h = h / total;
+    internal::check_finite(h, "HKS bag of features", "a bin of the histogram");
+    return h;
   }
 };
 
@@ -148,6 +151,7 @@ Hks_vocabulary build_hks_vocabulary(const BasisPointerRange& bases, const NamedP
   Hks_vocabulary voc;
   voc.soft = soft;
   voc.times = logarithmic_times(4 * std::log(10.0) / median(lmax), 4 * std::log(10.0) / median(l2), m);
+  internal::check_finite(voc.times.begin(), voc.times.end(), "HKS bag of features", "a diffusion time (from the median eigenvalues)");
 
   // Training samples.
   std::vector<Eigen::MatrixXd> per;
@@ -184,6 +188,8 @@ Hks_vocabulary build_hks_vocabulary(const BasisPointerRange& bases, const NamedP
     nearest[static_cast<std::size_t>(i)] = std::sqrt(sq);
   }
   voc.sigma = std::max(1e-12, median(nearest));
+  internal::check_finite(voc.words, "HKS bag of features", "a coordinate of a word (word, time)");
+  internal::check_finite(voc.sigma, "HKS bag of features", "the soft-assignment bandwidth");
   return voc;
 }
 

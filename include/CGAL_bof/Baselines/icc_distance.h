@@ -71,6 +71,7 @@
 #include <CGAL_bof/Retrieval/distance_matrix.h>
 #include <CGAL_bof/Vocabulary/Curve_tangent_embedding.h>
 #include <CGAL_bof/exceptions.h>
+#include <CGAL_bof/internal/check_finite.h>
 #include <CGAL_bof/parameters.h>
 
 #include <Eigen/Core>
@@ -265,6 +266,8 @@ double icc_model_dissimilarity(const Icc_model_levels& A, const Icc_model_levels
     C.resize(Eigen::Index(na), Eigen::Index(nb));
     for(std::size_t r = 0; r < na; ++r)
       for(std::size_t c = 0; c < nb; ++c) C(Eigen::Index(r), Eigen::Index(c)) = cost(A.curves[a0 + r], B.curves[b0 + c]);
+    // The assignment needs finite costs (a NaN stalls its search), the nearest matching would skip a NaN.
+    check_finite(C, "ICC", "a curve distance of a level (curve of A, curve of B)");
     sum += icc_level_dissimilarity(C, matching, penalty);
     ++i;
     ++j;

@@ -17,6 +17,7 @@
 /// `../shared/reference/shapedna_shrec10_nonrigid.matrix` (the project's external fixture).
 
 #include <CGAL_bof/exceptions.h>
+#include <CGAL_bof/internal/check_finite.h>
 #include <CGAL_bof/parameters.h>
 #include <CGAL_bof/Spectral/Laplace_beltrami_eigenbasis.h>
 
@@ -65,6 +66,7 @@ Eigen::VectorXd compute_shapedna(const Laplace_beltrami_eigenbasis& basis,
                                                                           : 1.0;
   for(std::size_t i = 0; i < m; ++i)
     d[static_cast<Eigen::Index>(i)] = factor * basis.eigenvalue(i + 1) / (reweight ? double(i + 2) : 1.0);
+  internal::check_finite(d, "ShapeDNA", "an entry of the descriptor");
   return d;
 }
 
@@ -73,7 +75,12 @@ Eigen::VectorXd compute_shapedna(const Laplace_beltrami_eigenbasis& basis,
 struct Shapedna_distance
 {
   /// `‖a − b‖₂`.
-  double operator()(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const { return (a - b).norm(); }
+  double operator()(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const
+  {
+    const double d = (a - b).norm();
+    internal::check_finite(d, "ShapeDNA distance", "the distance (a descriptor has a NaN or infinite entry)");
+    return d;
+  }
 };
 
 } // namespace CGAL_bof

@@ -89,6 +89,7 @@
 #include <CGAL_bof/Curve_distance/internal/periodic_polygon.h>
 #include <CGAL_bof/Curve_distance/internal/warp_refinement.h>
 #include <CGAL_bof/exceptions.h>
+#include <CGAL_bof/internal/check_finite.h>
 #include <CGAL_bof/parameters.h>
 
 #include <Eigen/Core>
@@ -420,6 +421,8 @@ public:
         ws.best_aligned = ws.aligned;
       }
     }
+    if(best == -2) // v > best is false for a NaN only
+      throw Numerical_error("elastic distance: the inner product of every seed candidate is NaN");
     if(!polish_each && m_options.use_reparametrization && m_options.warp_refinement_iterations > 0)
     {
       internal::refine_warp(ws.q1, ws.polygon, ws.best_g, best_R, m_options.allow_reflection,
@@ -439,6 +442,10 @@ public:
     for(std::size_t j = 0; j <= std::size_t(T); ++j) out.gamma[j] = (ws.best_g[j] - g0) / double(T);
     out.gamma.front() = 0;
     out.gamma.back() = 1;
+    internal::check_finite(out.distance, "elastic distance", "the distance", "srv");
+    internal::check_finite(out.aligned_srv, "elastic distance", "an entry of the aligned SRV (coordinate, sample)", "srv");
+    internal::check_finite(out.gamma.begin(), out.gamma.end(), "elastic distance", "the reparametrization", "srv");
+    internal::check_finite(out.start, "elastic distance", "the start point", "srv");
   }
 
 private:
@@ -473,7 +480,8 @@ private:
   void prepare(const Srv_matrix& in, Srv_matrix& out) const
   {
     out = in;
-    normalize_srv(out);
+    internal::check_finite(normalize_srv(out), "elastic distance",
+                           "the norm of an input SRV (entries too large for double precision)", "srv");
     if(m_options.use_closure_projection && srv_closure_residual(out) > m_options.closure_tolerance)
       project_to_closed_srv(out, m_options.closure_tolerance, m_options.closure_max_iterations);
   }

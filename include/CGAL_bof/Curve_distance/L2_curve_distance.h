@@ -22,6 +22,7 @@
 #include <CGAL_bof/Curve_distance/Square_root_velocity.h>
 #include <CGAL_bof/Curve_distance/internal/kabsch.h>
 #include <CGAL_bof/exceptions.h>
+#include <CGAL_bof/internal/check_finite.h>
 #include <CGAL_bof/parameters.h>
 
 #include <Eigen/Core>
@@ -119,6 +120,7 @@ private:
     a.rotation = internal::best_rotation(internal::shifted_correlation(buf, T, k), m_allow_reflection);
     const Srv_matrix aligned = a.rotation * circular_shift(x2, k);
     a.distance = std::sqrt((x1 - aligned).squaredNorm() / double(T));
+    internal::check_finite(a.distance, "L2 curve distance", "the distance", "curves");
     return a;
   }
 

@@ -50,6 +50,7 @@
 #include <CGAL_bof/Closed_curve_3.h>
 #include <CGAL_bof/Curve_distance/internal/periodic_polygon.h>
 #include <CGAL_bof/exceptions.h>
+#include <CGAL_bof/internal/check_finite.h>
 #include <CGAL_bof/parameters.h>
 
 #include <Eigen/Core>
@@ -156,6 +157,7 @@ inline Srv_matrix srv_of_closed_curve(const Closed_curve_3& c, const std::string
   Srv_matrix q;
   curve_to_srv(c.samples(), q);
   normalize_srv(q);
+  internal::check_finite(q, "SRV", "an SRV entry (coordinate, sample)", source);
   return q;
 }
 
@@ -253,7 +255,9 @@ inline Closure_projection_report project_to_closed_srv(Srv_matrix& q, double tol
 {
   Closure_projection_report report;
   if(!q.allFinite()) throw Invalid_input("srv", "the SRV has non-finite entries");
-  if(normalize_srv(q) == 0) throw Invalid_input("srv", "the SRV is zero (a curve of zero length)");
+  const double norm = normalize_srv(q);
+  if(norm == 0) throw Invalid_input("srv", "the SRV is zero (a curve of zero length)");
+  internal::check_finite(norm, "closure projection", "the norm of the SRV (entries too large for double precision)", "srv");
   const Eigen::Index T = q.cols();
   Eigen::Vector3d G = srv_closure(q);
   double residual = G.norm();
@@ -287,6 +291,7 @@ inline Closure_projection_report project_to_closed_srv(Srv_matrix& q, double tol
     }
     if(!accepted) break; // no decrease along the Newton direction at machine precision
   }
+  internal::check_finite(q, "closure projection", "an entry of the projected SRV (coordinate, sample)", "srv");
   report.residual = residual;
   report.converged = residual <= tolerance;
   return report;

@@ -31,6 +31,7 @@
 #include <CGAL_bof/Curve_distance/Elastic_closed_curve_distance.h>
 #include <CGAL_bof/Curve_distance/Square_root_velocity.h>
 #include <CGAL_bof/exceptions.h>
+#include <CGAL_bof/internal/check_finite.h>
 #include <CGAL_bof/parameters.h>
 
 #include <Eigen/Core>
@@ -40,6 +41,7 @@
 #include <cmath>
 #include <exception>
 #include <mutex>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -90,6 +92,8 @@ void align_all_to_mean(const std::vector<Srv_matrix>& qs, const Srv_matrix& mu, 
         aligned[i] = a.aligned_srv;
         theta[i] = a.distance;
         tangent[i] = srv_log_map(mu, a.aligned_srv);
+        if(!tangent[i].allFinite())
+          check_finite(tangent[i], "Karcher mean", "the shooting vector of curve " + std::to_string(i) + " (coordinate, sample)");
       }
       catch(...)
       {
@@ -211,6 +215,8 @@ Karcher_mean_result karcher_mean(const std::vector<Srv_matrix>& srvs,
     current = false;
   }
   if(!current) internal::align_all_to_mean(srvs, mu, distance, threads, aligned, theta, tangent);
+  internal::check_finite(mu, "Karcher mean", "an entry of the mean (coordinate, sample)");
+  internal::check_finite(theta.begin(), theta.end(), "Karcher mean", "the distance of a curve to the mean");
   result.mean = mu;
   result.distances = theta;
   if(aligned_out != nullptr) *aligned_out = std::move(aligned);

@@ -30,6 +30,7 @@
 /// limit): `t_S` is clamped to it.
 
 #include <CGAL_bof/exceptions.h>
+#include <CGAL_bof/internal/check_finite.h>
 #include <CGAL_bof/internal/mesh_topology.h>
 #include <CGAL_bof/parameters.h>
 #include <CGAL_bof/Spectral/Laplace_beltrami_eigenbasis.h>
@@ -104,9 +105,14 @@ public:
       throw Invalid_input("mesh", "the eigenbasis has " + std::to_string(n) + " rows but the mesh has " +
                                       std::to_string(topology.number_of_vertices()) + " vertices");
     if(basis.size() < 3) throw Invalid_input("mesh", "feature points need an eigenbasis of at least 3 eigenpairs");
+    internal::debug_check_finite(basis.eigenvalues(), "feature points", "an eigenvalue of the eigenbasis", "mesh");
+    internal::debug_check_finite(basis.eigenvectors(), "feature points", "an eigenvector entry of the eigenbasis", "mesh");
+    const double tl = large_time(basis), ts = small_time(basis);
+    internal::check_finite(tl, "feature points", "the large diffusion time t_L", "mesh");
+    internal::check_finite(ts, "feature points", "the small diffusion time t_S", "mesh");
 
     // 1. farthest pair at the large time, double sweep until stable.
-    const Spectral_embedding large(basis, Diffusion_distance(large_time(basis)));
+    const Spectral_embedding large(basis, Diffusion_distance(tl));
     std::size_t v1 = large.farthest_from(0), v2 = large.farthest_from(v1);
     for(int it = 0; it < 8; ++it)
     {
@@ -119,7 +125,6 @@ public:
     if(v1 == v2) throw Invalid_input("mesh", "all vertices coincide in the diffusion embedding (degenerate mesh)");
 
     // 2. the two small-time functions.
-    const double ts = small_time(basis);
     std::vector<Eigen::VectorXd> f(2);
     const std::size_t src[2] = {v1, v2};
     Eigen::VectorXd score = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n));
@@ -142,6 +147,9 @@ public:
         score += f[static_cast<std::size_t>(j)];
       }
     }
+    // A NaN would silently lose its extrema (comparisons with NaN are false).
+    internal::check_finite(f[0], "feature points", "the small-time function of v1 (vertex row)", "mesh");
+    internal::check_finite(f[1], "feature points", "the small-time function of v2 (vertex row)", "mesh");
     const bool want_max = m_rule == Extremum_rule::DIFFUSION_DISTANCE_MAXIMUM;
 
     // 3. strict 1-ring extrema, ties broken by row.

@@ -34,6 +34,7 @@
 
 #include <CGAL_bof/Closed_curve_3.h>
 #include <CGAL_bof/exceptions.h>
+#include <CGAL_bof/internal/check_finite.h>
 #include <CGAL_bof/internal/mesh_topology.h>
 #include <CGAL_bof/Level_curves/internal/resample_closed_polyline.h>
 #include <CGAL_bof/parameters.h>
@@ -241,11 +242,15 @@ public:
         const Eigen::Vector3d mean = S.rowwise().mean();
         S.colwise() -= mean;
         const double resampled_length = internal::closed_polyline_length(S);
+        internal::check_finite(resampled_length, "level curves", "the length of a resampled curve", "mesh");
         if(!(resampled_length > 0)) { ++st.tiny_loops_dropped; continue; }
         S /= resampled_length;
         curve.normalization_scale = resampled_length;
         curve.normalization_offset = {mean[0], mean[1], mean[2]};
         curve.samples() = std::move(S);
+        internal::check_finite(curve.samples(), "level curves", "a sample of a curve (coordinate, sample)", "mesh");
+        internal::check_finite(curve.relative_length, "level curves", "the relative length of a curve", "mesh");
+        internal::check_finite(centroid, "level curves", "the centroid of a curve", "mesh");
         *out++ = std::move(curve);
         ++st.curves;
         ++st.curves_per_level[level];

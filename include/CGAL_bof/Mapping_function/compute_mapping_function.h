@@ -27,6 +27,7 @@
 /// are unaffected.
 
 #include <CGAL_bof/exceptions.h>
+#include <CGAL_bof/internal/check_finite.h>
 #include <CGAL_bof/parameters.h>
 #include <CGAL_bof/Spectral/Laplace_beltrami_eigenbasis.h>
 #include <CGAL_bof/Spectral/spectral_distances.h>
@@ -37,6 +38,7 @@
 #include <cmath>
 #include <limits>
 #include <set>
+#include <string>
 #include <vector>
 
 namespace CGAL_bof {
@@ -75,6 +77,8 @@ public:
   {
     const Eigen::Index n = static_cast<Eigen::Index>(basis.number_of_vertices());
     if(features.empty()) throw Invalid_input("mesh", "the mapping function needs at least one feature point");
+    internal::debug_check_finite(basis.eigenvalues(), "mapping function", "an eigenvalue of the eigenbasis", "mesh");
+    internal::debug_check_finite(basis.eigenvectors(), "mapping function", "an eigenvector entry of the eigenbasis", "mesh");
     const Spectral_embedding e(basis, m_distance);
     const bool minimum = m_aggregation == Mapping_aggregation::MINIMUM;
     values.setConstant(n, minimum ? std::numeric_limits<double>::infinity() : 0.0);
@@ -83,6 +87,10 @@ public:
     {
       if(f >= static_cast<std::size_t>(n)) throw Invalid_input("mesh", "a feature point is not a vertex row of the basis");
       e.distances_from(f, d);
+      // Checked before the min/max, which would hide a NaN.
+      if(!d.allFinite())
+        internal::check_finite(d, "mapping function",
+                               "the spectral distance to feature point (vertex row " + std::to_string(f) + ")", "mesh");
       if(minimum) values = values.cwiseMin(d);
       else values = values.cwiseMax(d);
     }

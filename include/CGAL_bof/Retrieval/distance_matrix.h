@@ -19,11 +19,13 @@
 ///   the result is bit-identical for any `number_of_threads`.
 /// - The distance is called from several threads at once: its `operator() const` must be safe to
 ///   call concurrently (the models of histogram_distances.h are).
-/// - A NaN distance is an error (`Numerical_error` naming the pair); an exception thrown by the
-///   distance in a worker thread stops the other threads and is rethrown to the caller.
+/// - A NaN or infinite distance is an error (`Numerical_error` naming the pair); an exception
+///   thrown by the distance in a worker thread stops the other threads and is rethrown to the
+///   caller.
 
 #include <CGAL_bof/Bag_of_features/histogram_distances.h>
 #include <CGAL_bof/exceptions.h>
+#include <CGAL_bof/internal/check_finite.h>
 #include <CGAL_bof/parameters.h>
 
 #include <Eigen/Core>
@@ -118,9 +120,8 @@ double checked_distance(const Distance& distance, const A& a, const B& b, std::s
                         const char* function)
 {
   const double d = static_cast<double>(distance(a, b));
-  if(std::isnan(d))
-    throw Numerical_error(std::string(function) + ": the distance between descriptors " + std::to_string(i) + " and " +
-                          std::to_string(j) + " is NaN");
+  if(!std::isfinite(d))
+    check_finite(d, function, "the distance between descriptors " + std::to_string(i) + " and " + std::to_string(j));
   return d;
 }
 
@@ -140,7 +141,7 @@ double checked_distance(const Distance& distance, const A& a, const B& b, std::s
 /// | `histogram_distance` | the distance d(x_i, x_j) | a model of `HistogramDistance`, or any callable `double(const D&, const D&)` | `L1_histogram_distance()` |
 /// | `number_of_threads` | worker threads; `0` means `std::thread::hardware_concurrency()` | `int` | `0` |
 /// | `progress_callback` | called as `f(rows_done, rows_total)` after each row, serialised by a mutex, from a worker thread | callable `void(std::size_t, std::size_t)` | none |
-/// \throws Numerical_error when the distance of a pair is NaN; any exception of the distance
+/// \throws Numerical_error when the distance of a pair is NaN or infinite; any exception of the distance
 template <class DescriptorRange, class NamedParameters = CGAL::parameters::Default_named_parameters>
 Eigen::MatrixXd compute_distance_matrix(const DescriptorRange& descriptors,
                                         const NamedParameters& np = CGAL::parameters::default_values())
@@ -175,7 +176,7 @@ Eigen::MatrixXd compute_distance_matrix(const DescriptorRange& descriptors,
 /// \param queries the Q query descriptors (rows)
 /// \param database the N database descriptors (columns)
 /// \param np the named parameters of `compute_distance_matrix()`
-/// \throws Numerical_error when the distance of a pair is NaN; any exception of the distance
+/// \throws Numerical_error when the distance of a pair is NaN or infinite; any exception of the distance
 template <class QueryRange, class DatabaseRange, class NamedParameters = CGAL::parameters::Default_named_parameters>
 Eigen::MatrixXd compute_cross_distance_matrix(const QueryRange& queries, const DatabaseRange& database,
                                               const NamedParameters& np = CGAL::parameters::default_values())

@@ -22,11 +22,13 @@
 /// compare shapes only with the same k.
 
 #include <CGAL_bof/Spectral/Laplace_beltrami_eigenbasis.h>
+#include <CGAL_bof/internal/check_finite.h>
 
 #include <Eigen/Core>
 
 #include <cmath>
 #include <limits>
+#include <string>
 #include <vector>
 
 namespace CGAL_bof {
@@ -86,8 +88,12 @@ public:
     for(Eigen::Index i = 1; i < k; ++i)
     {
       const double w = distance.weight(basis.eigenvalue(static_cast<std::size_t>(i)));
+      if(!std::isfinite(w))
+        internal::check_finite(w, "spectral embedding", "the weight of eigenpair " + std::to_string(i) + " (0-based;" +
+                                                            " eigenvalue " + std::to_string(basis.eigenvalue(static_cast<std::size_t>(i))) + ")");
       m_coordinates.col(i - 1) = w * basis.eigenvectors().col(i);
     }
+    internal::debug_check_finite(m_coordinates, "spectral embedding", "a coordinate (vertex row, eigenpair)");
   }
 
   /// Number of vertices.
@@ -141,6 +147,7 @@ Eigen::MatrixXd distances_from_sources(const Laplace_beltrami_eigenbasis& basis,
     e.distances_from(sources[j], col);
     d.col(static_cast<Eigen::Index>(j)) = col;
   }
+  internal::check_finite(d, "spectral distances", "the distance (vertex row, source)");
   return d;
 }
 
@@ -182,6 +189,7 @@ inline Eigen::MatrixXd heat_kernel_signatures(const Laplace_beltrami_eigenbasis&
     out.col(static_cast<Eigen::Index>(j)) = sq * w;
     if(normalize_by_trace) out.col(static_cast<Eigen::Index>(j)) /= w.sum();
   }
+  internal::check_finite(out, "heat kernel signatures", "the signature (vertex row, time)");
   return out;
 }
 

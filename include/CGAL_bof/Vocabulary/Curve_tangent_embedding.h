@@ -25,6 +25,7 @@
 #include <CGAL_bof/Curve_distance/Square_root_velocity.h>
 #include <CGAL_bof/Curve_distance/karcher_mean.h>
 #include <CGAL_bof/exceptions.h>
+#include <CGAL_bof/internal/check_finite.h>
 #include <CGAL_bof/internal/kmeans.h>
 #include <CGAL_bof/internal/random.h>
 #include <CGAL_bof/parameters.h>
@@ -92,6 +93,7 @@ public:
     Curve_alignment a;
     distance.align_to(mean, q, a, ws);
     const Srv_matrix v = srv_log_map(mean, a.aligned_srv);
+    internal::check_finite(v, "tangent embedding", "an entry of the tangent vector of a curve (coordinate, sample)", "curve");
     for(Eigen::Index j = 0; j < v.cols(); ++j)
       for(int k = 0; k < 3; ++k) out[3 * j + k] = v(k, j);
     if(distance_out) *distance_out = a.distance;

@@ -37,6 +37,7 @@
 #include <CGAL_bof/Curve_distance/Square_root_velocity.h>
 #include <CGAL_bof/Vocabulary/Curve_tangent_embedding.h>
 #include <CGAL_bof/exceptions.h>
+#include <CGAL_bof/internal/check_finite.h>
 #include <CGAL_bof/internal/kmeans.h>
 
 #include <Eigen/Core>
@@ -135,7 +136,9 @@ public:
       raw.resize(static_cast<Eigen::Index>(cs.size()), 3 * static_cast<Eigen::Index>(cs.empty() ? 0 : cs[0]->size()));
       for(std::size_t i = 0; i < cs.size(); ++i) raw.row(static_cast<Eigen::Index>(i)) = literal_vector(*cs[i]).transpose();
     }
-    return project_rows(raw, cs);
+    internal::Row_matrix y = project_rows(raw, cs);
+    internal::check_finite(y, "vocabulary", "a word-space coordinate (curve, coordinate)");
+    return y;
   }
 
   /// Squared distances of a curve to every word: Euclidean in word space, or squared elastic
@@ -151,6 +154,7 @@ public:
         const double x = embedding.distance.distance(medoids[k], q, ws);
         d[static_cast<Eigen::Index>(k)] = x * x;
       }
+      internal::check_finite(d, "vocabulary", "the squared distance of a curve to a word", "curve");
       return d;
     }
     return squared_word_distances(features(c, ws));
@@ -159,7 +163,9 @@ public:
   /// Squared distances of word-space coordinates `y` to every word.
   Eigen::VectorXd squared_word_distances(const Eigen::RowVectorXd& y) const
   {
-    return (centers.rowwise() - y).rowwise().squaredNorm();
+    Eigen::VectorXd d = (centers.rowwise() - y).rowwise().squaredNorm();
+    internal::check_finite(d, "vocabulary", "the squared distance of a curve to a word", "curve");
+    return d;
   }
 
   /// The nearest word of a curve.

@@ -15,6 +15,7 @@
 #include <CGAL_bof/Vocabulary/Curve_tangent_embedding.h>
 #include <CGAL_bof/Vocabulary/Keyshape_vocabulary.h>
 #include <CGAL_bof/exceptions.h>
+#include <CGAL_bof/internal/check_finite.h>
 #include <CGAL_bof/internal/kmeans.h>
 #include <CGAL_bof/internal/random.h>
 #include <CGAL_bof/parameters.h>
@@ -125,6 +126,7 @@ Keyshape_vocabulary build_keyshape_vocabulary(const CurveRange& curves, const Cu
         D(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = embedding.distance.distance(q[i], q[j], ws);
     });
     D = D.triangularView<Eigen::StrictlyUpper>().toDenseMatrix() + D.triangularView<Eigen::StrictlyUpper>().transpose().toDenseMatrix();
+    internal::check_finite(D, "vocabulary", "an elastic distance between sample curves (curve, curve)");
     const int k = std::min<int>(K, static_cast<int>(m));
     std::vector<int> best_medoids;
     double best_cost = std::numeric_limits<double>::infinity();
@@ -218,6 +220,8 @@ Keyshape_vocabulary build_keyshape_vocabulary(const CurveRange& curves, const Cu
       raw.row(static_cast<Eigen::Index>(i)) = Keyshape_vocabulary::literal_vector(*cs[i]).transpose();
     }
   }
+  // Before the PCA, which would spread one NaN to every curve.
+  internal::check_finite(raw, "vocabulary", "an entry of the vector of a training curve (curve, entry)");
   if(pca > 0 && pca < raw.cols()) internal::principal_axes(raw, pca, voc.pca_mean, voc.pca_axes);
   {
     internal::Row_matrix shape = voc.pca_axes.cols() > 0 ? internal::Row_matrix((raw.rowwise() - voc.pca_mean.transpose()) * voc.pca_axes)
@@ -242,6 +246,8 @@ Keyshape_vocabulary build_keyshape_vocabulary(const CurveRange& curves, const Cu
     voc.level_std = std::sqrt(std::max(1e-24, l2 / n - voc.level_mean * voc.level_mean));
   }
   voc.training_features = voc.project_rows(raw, cs);
+  // k-means assigns a NaN row to word 0 without a trace.
+  internal::check_finite(voc.training_features, "vocabulary", "a word-space coordinate of the training curves (curve, coordinate)");
   internal::Kmeans_result km = internal::kmeans(voc.training_features, K, restarts, iterations, seed, threads);
   voc.centers = std::move(km.centers);
   voc.training_words = std::move(km.labels);
@@ -251,6 +257,8 @@ Keyshape_vocabulary build_keyshape_vocabulary(const CurveRange& curves, const Cu
     nearest[static_cast<std::size_t>(i)] =
         std::sqrt((voc.training_features.row(i) - voc.centers.row(voc.training_words[static_cast<std::size_t>(i)])).squaredNorm());
   voc.soft_bandwidth = std::max(1e-9, internal::median_of(nearest));
+  internal::check_finite(voc.centers, "vocabulary", "a coordinate of the word centres (word, coordinate)");
+  internal::check_finite(voc.soft_bandwidth, "vocabulary", "the soft-assignment bandwidth");
 
   // Keyshapes as curves.
   const Eigen::Index d = voc.pca_axes.cols() > 0 ? voc.pca_axes.cols() : raw.cols();
@@ -262,6 +270,7 @@ Keyshape_vocabulary build_keyshape_vocabulary(const CurveRange& curves, const Cu
       voc.keyshapes.push_back(internal::normalized_curve(srv_to_curve(srv_exp_map(embedding.mean, internal::unflatten(v)))));
     else
       voc.keyshapes.push_back(internal::normalized_curve(internal::unflatten(v)));
+    internal::check_finite(voc.keyshapes.back().samples(), "vocabulary", "a sample of a keyshape (coordinate, sample)");
   }
   return voc;
 }

@@ -9,6 +9,7 @@
 
 #include <CGAL_bof/Closed_curve_3.h>
 #include <CGAL_bof/exceptions.h>
+#include <CGAL_bof/internal/check_finite.h>
 
 #include <Eigen/Core>
 
@@ -55,6 +56,7 @@ inline Closed_curve_3 resample_closed_polyline(const std::vector<Eigen::Vector3d
   double length = 0;
   for(Eigen::Index j = 0; j < x.cols(); ++j) length += (x.col((j + 1) % x.cols()) - x.col(j)).norm();
   x /= length;
+  check_finite(x, "curve resampling", "a sample (coordinate, sample)", source);
   Closed_curve_3 c(x);
   c.length = L;
   c.centroid = {{centroid[0], centroid[1], centroid[2]}};
