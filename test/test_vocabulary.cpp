@@ -270,7 +270,7 @@ TEST(BagOfClosedCurves, RegressionFloorsOnTheSubsetOfTwentyFiveModels)
                                                                    bp::number_of_threads(std::size_t(2)), &shared);
   const auto sp = CGAL_bof::evaluate_retrieval(Dp, labels, bp::include_query(true));
   std::cout << "bof-paper (paper convention): NN " << sp.nn << " FT " << sp.ft << " ST " << sp.st << std::endl;
-  // A regression floor for the reproduction (measured 0.84 / 0.68 / 0.864 with seed 0).
+  // A regression floor for the reproduction (measured 0.84 / 0.728 / 0.856 with seed 0).
   EXPECT_GE(sp.nn, 0.75);
   EXPECT_GE(sp.ft, 0.6);
 }

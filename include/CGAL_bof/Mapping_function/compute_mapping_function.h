@@ -24,7 +24,9 @@
 /// parallel to it, as they are near any extremity, instead of arcs that reach the boundary and
 /// are dropped, and the source point stays away from the cut. Shorter loops (a missing triangle
 /// or two, as in scanned or simplified meshes) are holes, not cuts, and are ignored. Closed meshes
-/// are unaffected.
+/// are unaffected. When every vertex lies on such a loop (a strip that is all boundary) there is
+/// nothing left to measure from the cuts, and the boundaries are ignored: the level sets are then
+/// arcs that reach the boundary, dropped and counted in `Level_curve_statistics`.
 
 #include <CGAL_bof/exceptions.h>
 #include <CGAL_bof/internal/check_finite.h>
@@ -133,14 +135,15 @@ public:
   }
 
 private:
-  // Appends the rows of the vertices of every boundary loop of at least `min_edges` edges.
+  // Appends the rows of the vertices of every boundary loop of at least `min_edges` edges, unless
+  // these loops hold every vertex of the mesh.
   template <class TriangleMesh, class VertexIndexMap>
   static void append_cut_boundary_rows(const TriangleMesh& tm, const VertexIndexMap& vim, std::size_t min_edges,
                                        std::vector<std::size_t>& rows)
   {
     typedef typename boost::graph_traits<TriangleMesh>::halfedge_descriptor halfedge_descriptor;
     std::set<halfedge_descriptor> visited;
-    std::vector<std::size_t> loop;
+    std::vector<std::size_t> loop, cut;
     for(halfedge_descriptor h : halfedges(tm))
     {
       if(!CGAL::is_border(h, tm) || visited.count(h)) continue;
@@ -152,8 +155,10 @@ private:
         loop.push_back(static_cast<std::size_t>(get(vim, target(g, tm))));
         g = next(g, tm);
       } while(g != h && loop.size() <= num_halfedges(tm));
-      if(loop.size() >= min_edges) rows.insert(rows.end(), loop.begin(), loop.end());
+      if(loop.size() >= min_edges) cut.insert(cut.end(), loop.begin(), loop.end());
     }
+    if(std::set<std::size_t>(cut.begin(), cut.end()).size() < static_cast<std::size_t>(num_vertices(tm)))
+      rows.insert(rows.end(), cut.begin(), cut.end());
   }
 
   Spectral_distance m_distance;
