@@ -1,14 +1,17 @@
 // bof_benchmark: the SHREC-style retrieval benchmark of CGAL_bof (DESIGN.md §5).
 //
 //   bof_benchmark [--dataset DIR] [--cla FILE] [--methods bof,bof-paper,icc,shapedna,hks-bof]
-//                 [--threads N] [--seed S] [--out DIR] [--quiet]
+//                 [--threads N] [--seed S] [--out DIR] [--quiet] [--resume] [--cache DIR]
+//                 [--no-cache] [--partial F,...] [--partial-mode M] [--combined]
 //
 // Per model (one model per thread): stage 0 (read + prepare), stage 1 (eigenbasis, computed once
 // and shared by every method), stages 2-4 (closed curves, when a curve method is asked for).
 // Per method: descriptors, vocabulary (if any), distance matrix, then the scores under the PSB
 // convention and the paper's convention. Outputs in --out: results.json, table.md,
 // <method>.matrix (PSB binary, rows in .cla order), pr_curves.csv, pr_curves.svg; with --partial
-// partial.svg, with --combined combined.svg.
+// partial.svg, with --combined combined.svg. What is computed (eigenbases, curves, the matrices
+// of the methods) is written to the run cache as it goes (bof_benchmark_cache.h); --resume reads
+// it back, so an interrupted run recomputes only what is missing (and any corrupt entry).
 #include "bof_benchmark_partial.h"
 
 #include <CGAL_bof/Datasets/make_synthetic_dataset.h>
@@ -22,6 +25,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -33,7 +37,8 @@ namespace {
 
 const char* usage =
     "usage: bof_benchmark [--dataset DIR] [--cla FILE] [--methods LIST] [--threads N] [--seed S]\n"
-    "                     [--out DIR] [--quiet] [--partial F,...] [--partial-mode M] [--combined]\n"
+    "                     [--out DIR] [--quiet] [--resume] [--cache DIR] [--no-cache]\n"
+    "                     [--partial F,...] [--partial-mode M] [--combined]\n"
     "  --dataset DIR   a dataset folder: meshes/ + a .cla or classes.csv (default: generate the\n"
     "                  synthetic default dataset into OUT/synthetic and run on it)\n"
     "  --cla FILE      the classification file to use (default: see DESIGN.md / read_dataset.h)\n"
@@ -42,6 +47,11 @@ const char* usage =
     "  --seed S        seed of every random choice (default: 0)\n"
     "  --out DIR       output folder (default: bof_results)\n"
     "  --quiet         no progress on stderr\n"
+    "  --resume        reuse what an earlier (e.g. interrupted) run with the same cache wrote:\n"
+    "                  eigenbases, curves and distance matrices; only what is missing or corrupt\n"
+    "                  is computed, and the results are identical to an uninterrupted run\n"
+    "  --cache DIR     the run cache, written as the run goes (default: OUT/cache)\n"
+    "  --no-cache      write no cache (a run then cannot be resumed)\n"
     "  --partial F[,F...]  also score partial queries: every model with the fraction F of its area\n"
     "                  removed, against the complete models (its own original excluded)\n"
     "  --partial-mode M  how the part is removed: ball (around a feature point, default), plane, grow\n"
@@ -87,6 +97,11 @@ Options parse(int argc, char** argv)
     else if(a == "--out") o.out = value("--out");
     else if(a == "--quiet") o.quiet = true;
     else if(a == "--combined") o.combined = true;
+    else if(a == "--resume") o.resume = true;
+    else if(a == "--no-cache") o.use_cache = false;
+    else if(a == "--cache") o.cache = value("--cache");
+    else if(a == "--simulate-interrupt") // tests of --resume: exit (status 3) after N cache entries
+      o.simulate_interrupt = static_cast<std::size_t>(number("--simulate-interrupt"));
     else if(a == "--partial-mode")
     {
       o.partial_mode = value("--partial-mode");
@@ -114,6 +129,7 @@ Options parse(int argc, char** argv)
     else fail_usage("unknown argument '" + a + "'");
   }
   if(o.methods.empty()) fail_usage("--methods is empty");
+  if(o.resume && !o.use_cache) fail_usage("--resume needs the cache: do not combine it with --no-cache");
   for(const std::string& m : o.methods)
     if(!is_known_method(m)) fail_usage("unknown method '" + m + "' (known: " BOF_BENCHMARK_METHOD_LIST ")");
   if(o.threads == 0) o.threads = CGAL_bof::internal::resolve_threads(0);
@@ -249,12 +265,28 @@ int main(int argc, char** argv)
   for(const auto& m : opt.methods) if(!opt.quiet) std::cerr << ' ' << m;
   if(!opt.quiet) std::cerr << "; " << opt.threads << " threads\n";
 
+  // ---------------------------------------------------------------- the run cache
+  std::unique_ptr<Run_cache> cache;
+  try
+  {
+    if(opt.use_cache)
+      cache = std::make_unique<Run_cache>(opt.cache.empty() ? (fs::path(opt.out) / "cache").string() : opt.cache, opt.resume,
+                                          opt.simulate_interrupt, "/proc/self/exe");
+    else
+      cache = std::make_unique<Run_cache>();
+  }
+  catch(const std::exception& e)
+  {
+    std::cerr << "bof_benchmark: " << e.what() << "\n";
+    return 1;
+  }
+
   // ---------------------------------------------------------------- per-model stages
   Collection collection;
   Stage_seconds stage_seconds;
   try
   {
-    collection = describe_models(dataset, opt, stage_seconds);
+    collection = describe_models(dataset, opt, stage_seconds, *cache);
   }
   catch(const std::exception& e)
   {
@@ -281,7 +313,7 @@ int main(int argc, char** argv)
     em.name = name;
     try
     {
-      em.output = run_method(name, collection, ok, opt, shared);
+      em.output = run_method_cached(name, collection, ok, opt, shared, *cache);
       em.psb = CGAL_bof::evaluate_retrieval(em.output.distances, labels);
       em.paper = CGAL_bof::evaluate_retrieval(em.output.distances, labels, CGAL_bof::parameters::include_query(true));
       CGAL_bof::write_psb_matrix((fs::path(opt.out) / (name + ".matrix")).string(), em.output.distances);
@@ -323,16 +355,16 @@ int main(int argc, char** argv)
       Query_run run;
       run.mode = opt.partial_mode;
       run.fraction = f;
-      run.set = make_partial_queries(collection, ok, CGAL_bof::partial_mode_from_name(opt.partial_mode), f, opt);
-      run.results = evaluate_queries(collection, ok, run.set, dataset.class_names, opt);
+      run.set = make_partial_queries(collection, ok, CGAL_bof::partial_mode_from_name(opt.partial_mode), f, opt, *cache);
+      run.results = evaluate_queries(collection, ok, run.set, dataset.class_names, opt, *cache);
       query_runs.push_back(std::move(run));
     }
     if(opt.combined)
     {
       Query_run run;
       run.mode = "combined";
-      run.set = make_combined_queries(collection, ok, dataset.number_of_classes(), opt);
-      run.results = evaluate_queries(collection, ok, run.set, dataset.class_names, opt);
+      run.set = make_combined_queries(collection, ok, dataset.number_of_classes(), opt, *cache);
+      run.results = evaluate_queries(collection, ok, run.set, dataset.class_names, opt, *cache);
       query_runs.push_back(std::move(run));
     }
   }
@@ -429,6 +461,20 @@ int main(int argc, char** argv)
         std::cerr << "bof_benchmark: combined.svg not written: " << e.what() << "\n";
       }
     }
+
+  // ---------------------------------------------------------------- what the cache did
+  const std::vector<std::string> bad_entries = cache->bad_entries();
+  for(const std::string& b : bad_entries) std::cerr << "cache entry " << b << ": recomputed\n";
+  for(const std::string& f : cache->unwritable_entries()) std::cerr << "bof_benchmark: could not write the cache entry " << f << "\n";
+  std::string cache_summary;
+  {
+    std::ostringstream c;
+    c << "eigenbases " << cache->eigenbases_loaded << " read, " << cache->eigenbases_computed << " computed; curves "
+      << cache->curves_loaded << " read, " << cache->curves_computed << " computed; methods " << cache->methods_loaded
+      << " read, " << cache->methods_computed << " computed; " << bad_entries.size() << " corrupt or stale entries";
+    cache_summary = c.str();
+  }
+  if(cache->resuming() && !opt.quiet) std::cerr << "resumed from " << cache->directory() << ": " << cache_summary << "\n";
 
   // ---------------------------------------------------------------- outputs
   const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
@@ -541,6 +587,11 @@ int main(int argc, char** argv)
        << ", \"eigenbasis\": " << json_number(stage_seconds.eigenbasis) << ", \"curves\": " << json_number(stage_seconds.curves)
        << ", \"total\": " << json_number(total) << "},\n";
     js << "  \"curves_per_model\": " << collection.curve_statistics_json() << ",\n";
+    js << "  \"cache\": {\"directory\": " << (cache->enabled() ? json_string(cache->directory()) : std::string("null"))
+       << ", \"resumed\": " << (cache->resuming() ? "true" : "false") << ", \"eigenbases_read\": " << cache->eigenbases_loaded
+       << ", \"eigenbases_computed\": " << cache->eigenbases_computed << ", \"curves_read\": " << cache->curves_loaded
+       << ", \"curves_computed\": " << cache->curves_computed << ", \"methods_read\": " << cache->methods_loaded
+       << ", \"methods_computed\": " << cache->methods_computed << ", \"corrupt_entries\": " << bad_entries.size() << "},\n";
     js << "  \"peak_rss_mb\": " << json_number(std::round(peak_rss_mb())) << "\n}\n";
     std::ofstream f(fs::path(opt.out) / "results.json");
     f << js.str();

@@ -3,6 +3,8 @@
 #ifndef CGAL_BOF_BENCHMARK_METHODS_H
 #define CGAL_BOF_BENCHMARK_METHODS_H
 
+#include "bof_benchmark_cache.h"
+
 #include <CGAL_bof/Baselines/hks_bag_of_features.h>
 #include <CGAL_bof/Baselines/icc_distance.h>
 #include <CGAL_bof/Baselines/shapedna.h>
@@ -48,6 +50,10 @@ struct Options
   std::vector<double> partial_fractions; // --partial
   std::string partial_mode = "ball";    // --partial-mode
   bool combined = false;                 // --combined
+  bool resume = false;                   // --resume
+  bool use_cache = true;                 // --no-cache turns it off
+  std::string cache;                     // --cache (default: OUT/cache)
+  std::size_t simulate_interrupt = 0;    // --simulate-interrupt (tests)
 };
 
 inline std::vector<std::string> split_list(const std::string& s)
@@ -213,6 +219,7 @@ struct Model_data
   std::vector<CGAL_bof::Closed_curve_3> curves;
   CGAL_bof::Level_curve_statistics curve_statistics;
   std::size_t feature_points = 0;
+  std::uint64_t eigenbasis_key = 0, curves_key = 0; // keys of the run cache
 };
 
 struct Collection
@@ -263,10 +270,57 @@ inline double seconds_between(std::chrono::steady_clock::time_point a, std::chro
   return std::chrono::duration<double>(b - a).count();
 }
 
-// Stages 0-4 for every model, one model per thread; a model that fails is kept with its error.
-inline Collection describe_models(const CGAL_bof::Dataset& dataset, const Options& opt, Stage_seconds& seconds)
+// Stage 1 on a prepared mesh: the eigenbasis, from the run cache when resuming and valid.
+inline void eigenbasis_stage(const Mesh& mesh, Model_data& m, const Options& opt, Run_cache& cache)
 {
   namespace bp = CGAL_bof::parameters;
+  const auto np = bp::number_of_eigenpairs(opt.eigenpairs);
+  m.eigenbasis_key = CGAL_bof::eigenbasis_fingerprint(mesh, np);
+  m.curves_key = cache.curves_key(m.eigenbasis_key);
+  if(cache.load_eigenbasis(m.eigenbasis_key, m.basis) == Run_cache::Status::LOADED &&
+     m.basis.number_of_vertices() == mesh.number_of_vertices() && m.basis.size() == opt.eigenpairs)
+    return;
+  m.basis = CGAL_bof::compute_laplace_beltrami_eigenbasis(mesh, np);
+  cache.store_eigenbasis(m.eigenbasis_key, m.basis);
+}
+
+// Stages 2-4 on a prepared mesh whose eigenbasis is in `m`: the closed curves, from the run cache
+// when resuming and valid. A mesh without any closed curve is marked unusable, with the reason.
+inline void curves_stage(const Mesh& mesh, Model_data& m, Run_cache& cache)
+{
+  namespace bp = CGAL_bof::parameters;
+  Cached_curves c;
+  if(cache.load_curves(m.curves_key, c) != Run_cache::Status::LOADED)
+  {
+    std::vector<Mesh::Vertex_index> fp;
+    CGAL_bof::extract_shape_curves(mesh, m.basis, std::back_inserter(c.curves),
+                                   bp::feature_points_output(std::back_inserter(fp)).curve_statistics(&c.statistics));
+    c.feature_points = fp.size();
+    cache.store_curves(m.curves_key, c);
+  }
+  m.curves = std::move(c.curves);
+  m.curve_statistics = std::move(c.statistics);
+  m.feature_points = c.feature_points;
+  if(m.curves.empty())
+  {
+    m.ok = false;
+    m.error = "no closed curve could be extracted (" + std::to_string(m.curve_statistics.open_loops_dropped) +
+              " open and " + std::to_string(m.curve_statistics.tiny_loops_dropped) + " tiny loops dropped)";
+  }
+}
+
+// Records an exception of a per-model stage in the model (it is then skipped and reported).
+inline void record_failure(Model_data& m, const std::exception& e)
+{
+  m.ok = false;
+  const auto* invalid = dynamic_cast<const CGAL_bof::Invalid_input*>(&e);
+  m.error = invalid ? invalid->reason() : e.what();
+}
+
+// Stages 0-4 for every model, one model per thread; a model that fails is kept with its error.
+inline Collection describe_models(const CGAL_bof::Dataset& dataset, const Options& opt, Stage_seconds& seconds,
+                                  Run_cache& cache)
+{
   Collection col;
   col.models.resize(dataset.number_of_models());
   for(const std::string& m : opt.methods) col.with_curves = col.with_curves || method_needs_curves(m);
@@ -285,19 +339,15 @@ inline Collection describe_models(const CGAL_bof::Dataset& dataset, const Option
         const auto a = std::chrono::steady_clock::now();
         m.preparation = CGAL_bof::read_triangle_mesh(m.mesh_file, meshes[i]);
         const auto b = std::chrono::steady_clock::now();
-        m.basis = CGAL_bof::compute_laplace_beltrami_eigenbasis(meshes[i], bp::number_of_eigenpairs(opt.eigenpairs));
+        eigenbasis_stage(meshes[i], m, opt, cache);
         const auto c = std::chrono::steady_clock::now();
         prep_seconds[i] = seconds_between(a, b);
         eigen_seconds[i] = seconds_between(b, c);
         m.ok = true;
       }
-      catch(const CGAL_bof::Invalid_input& e)
-      {
-        m.error = e.reason();
-      }
       catch(const std::exception& e)
       {
-        m.error = e.what();
+        record_failure(m, e);
       }
       progress.tick();
     });
@@ -318,26 +368,11 @@ inline Collection describe_models(const CGAL_bof::Dataset& dataset, const Option
       if(!m.ok) { progress.tick(); return; }
       try
       {
-        std::vector<Mesh::Vertex_index> fp;
-        CGAL_bof::extract_shape_curves(meshes[i], m.basis, std::back_inserter(m.curves),
-                                       bp::feature_points_output(std::back_inserter(fp)).curve_statistics(&m.curve_statistics));
-        m.feature_points = fp.size();
-        if(m.curves.empty())
-        {
-          m.ok = false;
-          m.error = "no closed curve could be extracted (" + std::to_string(m.curve_statistics.open_loops_dropped) +
-                    " open and " + std::to_string(m.curve_statistics.tiny_loops_dropped) + " tiny loops dropped)";
-        }
-      }
-      catch(const CGAL_bof::Invalid_input& e)
-      {
-        m.ok = false;
-        m.error = e.reason();
+        curves_stage(meshes[i], m, cache);
       }
       catch(const std::exception& e)
       {
-        m.ok = false;
-        m.error = e.what();
+        record_failure(m, e);
       }
       progress.tick();
     });
@@ -510,6 +545,37 @@ inline Method_output run_method(const std::string& name, const Collection& col, 
   if(is_bof_spec(name)) return run_bof(name, col, ok, opt, shared);
   if(is_icc_spec(name)) return run_icc(name, col, ok, opt, shared);
   throw std::runtime_error("method '" + name + "' is not available in this build yet");
+}
+
+// run_method() through the run cache: the distance matrix of `name` on the models `ok` of `col`
+// is read from the cache when resuming and an entry for exactly these models (by their cache
+// keys, in this order), this seed and this build is valid; otherwise it is computed and stored.
+inline Method_output run_method_cached(const std::string& name, const Collection& col, const std::vector<std::size_t>& ok,
+                                       const Options& opt, CGAL_bof::Bof_shared_work& shared, Run_cache& cache)
+{
+  std::vector<std::uint64_t> keys;
+  for(std::size_t i : ok) keys.push_back(method_needs_curves(name) ? col.models[i].curves_key : col.models[i].eigenbasis_key);
+  const std::uint64_t key = cache.method_key(name, opt.seed, opt.eigenpairs, keys);
+  Cached_method c;
+  if(cache.load_method(key, ok.size(), c) == Run_cache::Status::LOADED)
+  {
+    Method_output out;
+    out.distances = std::move(c.distances);
+    out.seconds.descriptors = c.seconds[0];
+    out.seconds.vocabulary = c.seconds[1];
+    out.seconds.matching = c.seconds[2];
+    out.notes = c.notes + " (distances read from the run cache; times of the run that computed them)";
+    if(name == "hks-bof" && shared.hks_distances.size() == 0) shared.hks_distances = out.distances;
+    return out;
+  }
+  Method_output out = run_method(name, col, ok, opt, shared);
+  c.distances = out.distances;
+  c.seconds[0] = out.seconds.descriptors;
+  c.seconds[1] = out.seconds.vocabulary;
+  c.seconds[2] = out.seconds.matching;
+  c.notes = out.notes;
+  cache.store_method(key, c);
+  return out;
 }
 
 } // namespace bof_benchmark

@@ -54,29 +54,12 @@ struct Query_method_result
   double seconds = 0;
 };
 
-// Stages 1-4 on a prepared mesh.
-inline void describe_prepared_mesh(const Mesh& mesh, Model_data& m, const Options& opt, bool with_curves)
-{
-  namespace bp = CGAL_bof::parameters;
-  m.basis = CGAL_bof::compute_laplace_beltrami_eigenbasis(mesh, bp::number_of_eigenpairs(opt.eigenpairs));
-  m.ok = true;
-  if(!with_curves) return;
-  std::vector<Mesh::Vertex_index> fp;
-  CGAL_bof::extract_shape_curves(mesh, m.basis, std::back_inserter(m.curves),
-                                 bp::feature_points_output(std::back_inserter(fp)).curve_statistics(&m.curve_statistics));
-  m.feature_points = fp.size();
-  if(m.curves.empty())
-  {
-    m.ok = false;
-    m.error = "no closed curve could be extracted";
-  }
-}
-
-// A query mesh made by `make` (partial or combined), prepared like any input, through stages 1-4;
-// a failure is recorded in the query (it is then skipped and reported). The prepared mesh is
-// copied to `prepared` if given.
+// A query mesh made by `make` (partial or combined), prepared like any input, through stages 1-4
+// (through the run cache); a failure is recorded in the query (it is then skipped and reported).
+// The prepared mesh is copied to `prepared` if given.
 template <class MakeMesh>
-void describe_query(Model_data& q, const Options& opt, bool with_curves, const MakeMesh& make, Mesh* prepared = nullptr)
+void describe_query(Model_data& q, const Options& opt, bool with_curves, Run_cache& cache, const MakeMesh& make,
+                    Mesh* prepared = nullptr)
 {
   try
   {
@@ -84,18 +67,19 @@ void describe_query(Model_data& q, const Options& opt, bool with_curves, const M
     make(mesh);
     q.preparation = CGAL_bof::prepare_triangle_mesh(mesh);
     if(prepared) *prepared = mesh;
-    describe_prepared_mesh(mesh, q, opt, with_curves);
+    eigenbasis_stage(mesh, q, opt, cache);
+    q.ok = true;
+    if(with_curves) curves_stage(mesh, q, cache);
   }
   catch(const std::exception& e)
   {
-    q.ok = false;
-    q.error = e.what();
+    record_failure(q, e);
   }
 }
 
 // The partial queries of one mode and fraction.
 inline Query_set make_partial_queries(const Collection& database, const std::vector<std::size_t>& ok,
-                                      CGAL_bof::Partial_mode mode, double fraction, const Options& opt)
+                                      CGAL_bof::Partial_mode mode, double fraction, const Options& opt, Run_cache& cache)
 {
   namespace bp = CGAL_bof::parameters;
   Query_set set;
@@ -112,7 +96,7 @@ inline Query_set make_partial_queries(const Collection& database, const std::vec
     q.mesh_file = src.mesh_file;
     q.class_index = src.class_index;
     set.original[k] = k;
-    describe_query(q, opt, set.queries.with_curves, [&](Mesh& part) {
+    describe_query(q, opt, set.queries.with_curves, cache, [&](Mesh& part) {
       Mesh mesh;
       CGAL_bof::read_triangle_mesh(src.mesh_file, mesh);
       removed[k] = CGAL_bof::make_partial_model(
@@ -132,7 +116,7 @@ inline Query_set make_partial_queries(const Collection& database, const std::vec
 
 // One combined query per class: a model of class c joined with a model of class c+1.
 inline Query_set make_combined_queries(const Collection& database, const std::vector<std::size_t>& ok,
-                                       std::size_t number_of_classes, const Options& opt)
+                                       std::size_t number_of_classes, const Options& opt, Run_cache& cache)
 {
   Query_set set;
   set.label = "combined";
@@ -161,7 +145,7 @@ inline Query_set make_combined_queries(const Collection& database, const std::ve
     q.name = a.name + "+" + b.name;
     q.mesh_file = a.mesh_file + " + " + b.mesh_file;
     q.class_index = a.class_index;
-    describe_query(q, opt, set.queries.with_curves, [&](Mesh& joined) {
+    describe_query(q, opt, set.queries.with_curves, cache, [&](Mesh& joined) {
       Mesh ma, mb;
       CGAL_bof::read_triangle_mesh(a.mesh_file, ma);
       CGAL_bof::read_triangle_mesh(b.mesh_file, mb);
@@ -177,7 +161,7 @@ inline Query_set make_combined_queries(const Collection& database, const std::ve
 // The database's models are moved into the joint collection and moved back.
 inline std::vector<Query_method_result> evaluate_queries(Collection& database, const std::vector<std::size_t>& ok,
                                                          Query_set& set, const std::vector<std::string>& class_names,
-                                                         const Options& opt)
+                                                         const Options& opt, Run_cache& cache)
 {
   std::vector<std::size_t> usable;
   for(std::size_t k = 0; k < set.queries.models.size(); ++k)
@@ -210,7 +194,7 @@ inline std::vector<Query_method_result> evaluate_queries(Collection& database, c
       r.method = name;
       CGAL_bof::Bof_shared_work shared;
       const auto t0 = std::chrono::steady_clock::now();
-      const Eigen::MatrixXd D = run_method(name, joint, all, opt, shared).distances;
+      const Eigen::MatrixXd D = run_method_cached(name, joint, all, opt, shared, cache).distances;
       r.seconds = seconds_between(t0, std::chrono::steady_clock::now());
       const Eigen::MatrixXd cross = D.bottomLeftCorner(static_cast<Eigen::Index>(q), static_cast<Eigen::Index>(n));
       if(set.second.empty())

@@ -703,3 +703,94 @@ TEST_F(BenchmarkCli, ClassesCsvOverSharedDataMeshesRuns)
   expect_scores(j["methods"]["shapedna"]["psb"], {"nn", "ft", "st", "e", "dcg"}, "shapedna.psb");
   expect_psb_matrix(out / "shapedna.matrix", 6);
 }
+
+// ------------------------------------------------------------------ --resume
+
+// Issue #8: a run interrupted after a few cache entries (--simulate-interrupt exits at once, as a
+// kill would, possibly with a half-written temporary file), with one entry then damaged, resumed
+// with --resume, gives the matrices and scores of an uninterrupted run bit for bit (partial
+// queries included), recomputes the damaged entry and says so; a second --resume reads everything.
+TEST_F(BenchmarkCli, ResumedRunGivesResultsIdenticalToAnUninterruptedOne)
+{
+  const fs::path d = make_dataset("tiny", procedural_models(3, 3), cla_text({{"twolimbs", ids(1, 3)}, {"fourlimbs", ids(4, 6)}}));
+  const std::vector<std::string> methods = {"bof", "shapedna", "hks-bof"};
+  const std::string common = "--dataset " + shell_quote(d.string()) + " --methods bof,shapedna,hks-bof --partial 0.2 --seed 3 --quiet";
+  const fs::path a = dir_ / "uninterrupted", b = dir_ / "resumed";
+  const Run_result ra = run(common + " --threads 2 --out " + shell_quote(a.string()));
+  ASSERT_TRUE(ra.exited && ra.code == 0) << ra.output;
+
+  // Interrupted after 9 entries: the 6 eigenbases and the curves of 3 models (one thread: exactly
+  // 9 entries), no results. The resumed runs use 2 threads (results do not depend on it).
+  const Run_result rb = run(common + " --threads 1 --out " + shell_quote(b.string()) + " --simulate-interrupt 9");
+  ASSERT_TRUE(rb.exited) << rb.output;
+  ASSERT_EQ(rb.code, 3) << rb.output;
+  EXPECT_FALSE(fs::exists(b / "results.json"));
+  std::vector<fs::path> entries;
+  for(const auto& e : fs::directory_iterator(b / "cache"))
+    if(e.path().extension() == ".bin") entries.push_back(e.path());
+  std::sort(entries.begin(), entries.end());
+  ASSERT_EQ(entries.size(), 9u) << rb.output;
+  ASSERT_EQ(entries[2].filename().string().rfind("curves_", 0), 0u) << entries[2];
+  {
+    // damage one curves entry: one byte in the middle (the other two are read back and used)
+    std::fstream f(entries[2], std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(static_cast<std::streamoff>(fs::file_size(entries[2]) / 2));
+    f.put('\x5a');
+  }
+
+  auto expect_same_results = [&](const std::string& when) {
+    SCOPED_TRACE(when);
+    for(const std::string& m : methods)
+      EXPECT_EQ(read_text(a / (m + ".matrix")), read_text(b / (m + ".matrix"))) << m << ".matrix differs";
+    const Json ja = Json_parser(read_text(a / "results.json")).parse();
+    const Json jb = Json_parser(read_text(b / "results.json")).parse();
+    for(const std::string& m : methods)
+      for(const char* k : {"nn", "ft", "st", "e", "dcg"})
+      {
+        EXPECT_EQ(ja["methods"][m]["psb"][k].number, jb["methods"][m]["psb"][k].number) << m << " " << k;
+        EXPECT_EQ(ja["partial"]["ball"]["0.20"]["methods"][m]["psb"][k].number,
+                  jb["partial"]["ball"]["0.20"]["methods"][m]["psb"][k].number) << "partial " << m << " " << k;
+      }
+    EXPECT_EQ(ja["partial"]["ball"]["0.20"]["queries"].number, jb["partial"]["ball"]["0.20"]["queries"].number);
+    return jb;
+  };
+
+  const Run_result rc = run(common + " --threads 2 --out " + shell_quote(b.string()) + " --resume");
+  ASSERT_TRUE(rc.exited && rc.code == 0) << rc.output;
+  EXPECT_TRUE(contains(rc.output, entries[2].filename().string())) << "the damaged entry is not named:\n" << rc.output;
+  EXPECT_TRUE(contains(rc.output, "checksum")) << rc.output;
+  const Json jc = expect_same_results("after the interruption");
+  const Json& cc = jc["cache"];
+  EXPECT_TRUE(cc["resumed"].boolean);
+  EXPECT_EQ(cc["corrupt_entries"].number, 1);
+  EXPECT_EQ(cc["eigenbases_read"].number, 6);
+  EXPECT_EQ(cc["curves_read"].number, 2);     // the 2 intact ones
+  EXPECT_GE(cc["curves_computed"].number, 4); // the damaged one, the 3 missing ones (and the queries')
+  EXPECT_EQ(cc["methods_read"].number, 0);
+
+  const Run_result rd = run(common + " --threads 2 --out " + shell_quote(b.string()) + " --resume");
+  ASSERT_TRUE(rd.exited && rd.code == 0) << rd.output;
+  const Json jd = expect_same_results("after a complete run");
+  const Json& cd = jd["cache"];
+  EXPECT_EQ(cd["corrupt_entries"].number, 0);
+  EXPECT_EQ(cd["eigenbases_computed"].number, 0);
+  EXPECT_EQ(cd["curves_computed"].number, 0);
+  EXPECT_EQ(cd["methods_computed"].number, 0);
+  EXPECT_EQ(cd["methods_read"].number, 6); // 3 methods on the database, 3 on database + partial queries
+
+  // Without --resume the cache is rewritten, never read.
+  const Run_result re = run(common + " --threads 2 --out " + shell_quote(b.string()));
+  ASSERT_TRUE(re.exited && re.code == 0) << re.output;
+  const Json je = expect_same_results("without --resume");
+  EXPECT_FALSE(je["cache"]["resumed"].boolean);
+  EXPECT_EQ(je["cache"]["eigenbases_read"].number, 0);
+  EXPECT_GE(je["cache"]["eigenbases_computed"].number, 6);
+}
+
+TEST_F(BenchmarkCli, ResumeWithoutCacheIsAUsageError)
+{
+  const Run_result r = run("--resume --no-cache --quiet --out " + shell_quote((dir_ / "out").string()));
+  ASSERT_TRUE(r.exited) << r.output;
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_TRUE(contains(r.output, "--no-cache")) << r.output;
+}

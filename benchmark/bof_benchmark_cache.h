@@ -1,0 +1,459 @@
+// The run cache of bof_benchmark (included by bof_benchmark_methods.h): what a run has computed,
+// written as it goes, so that an interrupted run can be resumed with --resume.
+//
+// Layout of the cache folder (default OUT/cache):
+//   eigenbasis_<key>.bin  one per mesh: the library's Eigenbasis_cache format; key = the
+//                         library's eigenbasis_fingerprint() (mesh + spectral parameters), so
+//                         these entries are reused by any build of the library;
+//   curves_<key>.bin      one per mesh: the closed curves of stages 2-4, their statistics and the
+//                         number of feature points; key = eigenbasis key + this build;
+//   method_<key>.bin      one per method: its distance matrix (float64), times and notes; key =
+//                         method spec + seed + number of eigenpairs + the curve keys of the
+//                         evaluated models in order + this build.
+// "This build" is a hash of the bof_benchmark executable itself: curves and method results
+// written by another build (other code) are not trusted and are recomputed.
+//
+// Every entry is written to a temporary name and renamed, and ends with an FNV-1a checksum of its
+// bytes; an entry is used only if its magic, version, key, sizes (checked against the file size
+// before any allocation), checksum and values (all finite) are right. Anything else is reported
+// (file and reason) and recomputed. Results read from the cache are bit-identical to recomputed
+// ones: the per-model stages and the methods are deterministic for a seed, whatever the number of
+// threads.
+#ifndef CGAL_BOF_BENCHMARK_CACHE_H
+#define CGAL_BOF_BENCHMARK_CACHE_H
+
+#include <CGAL_bof/Closed_curve_3.h>
+#include <CGAL_bof/Level_curves/Marching_triangles_extractor.h>
+#include <CGAL_bof/Spectral/Eigenbasis_cache.h>
+
+#include <Eigen/Core>
+
+#include <atomic>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <mutex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace bof_benchmark {
+
+namespace cache_format {
+
+constexpr std::uint32_t curves_version = 1;
+constexpr std::uint32_t method_version = 1;
+
+// Appends plain values to a byte string.
+class Writer
+{
+public:
+  template <class T>
+  void put(const T& v) { m_bytes.append(reinterpret_cast<const char*>(&v), sizeof(T)); }
+  void put_bytes(const void* p, std::size_t n) { m_bytes.append(static_cast<const char*>(p), n); }
+  // The bytes followed by their FNV-1a checksum.
+  std::string finish() const
+  {
+    CGAL_bof::internal::Fnv1a h;
+    h.add(m_bytes.data(), m_bytes.size());
+    const std::uint64_t c = h.value();
+    std::string out = m_bytes;
+    out.append(reinterpret_cast<const char*>(&c), 8);
+    return out;
+  }
+
+private:
+  std::string m_bytes;
+};
+
+// Reads plain values from a byte string, never past its end (get() returns false instead).
+class Reader
+{
+public:
+  Reader(const char* data, std::size_t size) : m_p(data), m_end(data + size) {}
+  template <class T>
+  bool get(T& v)
+  {
+    if(remaining() < sizeof(T)) return false;
+    std::memcpy(&v, m_p, sizeof(T));
+    m_p += sizeof(T);
+    return true;
+  }
+  bool get_bytes(void* out, std::size_t n)
+  {
+    if(remaining() < n) return false;
+    std::memcpy(out, m_p, n);
+    m_p += n;
+    return true;
+  }
+  std::size_t remaining() const { return static_cast<std::size_t>(m_end - m_p); }
+
+private:
+  const char* m_p;
+  const char* m_end;
+};
+
+// Checks the trailing checksum of `bytes`; on success `payload` is the size without it.
+inline bool checksum_ok(const std::string& bytes, std::size_t& payload)
+{
+  if(bytes.size() < 8) return false;
+  payload = bytes.size() - 8;
+  CGAL_bof::internal::Fnv1a h;
+  h.add(bytes.data(), payload);
+  std::uint64_t c;
+  std::memcpy(&c, bytes.data() + payload, 8);
+  return c == h.value();
+}
+
+} // namespace cache_format
+
+// What one model's stages 2-4 produced.
+struct Cached_curves
+{
+  std::vector<CGAL_bof::Closed_curve_3> curves;
+  CGAL_bof::Level_curve_statistics statistics;
+  std::size_t feature_points = 0;
+};
+
+// What one method produced.
+struct Cached_method
+{
+  Eigen::MatrixXd distances;
+  double seconds[3] = {0, 0, 0}; // descriptors, vocabulary, matching
+  std::string notes;
+};
+
+class Run_cache
+{
+public:
+  enum class Status { LOADED, MISSING, CORRUPT };
+
+  // A disabled cache (nothing read or written).
+  Run_cache() = default;
+
+  // A cache in `directory` (created if needed); entries are read only when `resume`. After the
+  // `interrupt_after`-th entry written (0: never), the process exits with status 3 at once, as
+  // if it had been killed (--simulate-interrupt, for the tests of --resume).
+  Run_cache(const std::string& directory, bool resume, std::size_t interrupt_after, const std::string& executable)
+    : m_directory(directory), m_enabled(true), m_resume(resume), m_interrupt_after(interrupt_after),
+      m_eigen(directory)
+  {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    fs::create_directories(directory, ec);
+    if(ec || !fs::is_directory(directory))
+      throw std::runtime_error("cannot create the cache folder '" + directory + "'");
+    // Temporary files of an interrupted run are never valid entries: remove them.
+    for(const auto& e : fs::directory_iterator(directory, ec))
+      if(e.path().filename().string().find(".tmp") != std::string::npos) fs::remove(e.path(), ec);
+    m_build = hash_file(executable);
+  }
+
+  bool enabled() const { return m_enabled; }
+  bool resuming() const { return m_enabled && m_resume; }
+  const std::string& directory() const { return m_directory; }
+
+  // ------------------------------------------------------------ eigenbases
+  Status load_eigenbasis(std::uint64_t key, CGAL_bof::Laplace_beltrami_eigenbasis& basis)
+  {
+    if(!resuming()) return Status::MISSING;
+    std::string why;
+    const auto s = m_eigen.load(key, basis, &why);
+    if(s == CGAL_bof::Eigenbasis_cache_status::LOADED) { ++eigenbases_loaded; return Status::LOADED; }
+    if(s == CGAL_bof::Eigenbasis_cache_status::MISSING) return Status::MISSING;
+    report_bad(m_eigen.path(key), why);
+    return Status::CORRUPT;
+  }
+  void store_eigenbasis(std::uint64_t key, const CGAL_bof::Laplace_beltrami_eigenbasis& basis)
+  {
+    ++eigenbases_computed;
+    if(!m_enabled) return;
+    if(!m_eigen.store(key, basis)) report_unwritable(m_eigen.path(key));
+    written();
+  }
+
+  // ------------------------------------------------------------ curves
+  std::uint64_t curves_key(std::uint64_t eigenbasis_key) const
+  {
+    CGAL_bof::internal::Fnv1a h;
+    h.add_value(cache_format::curves_version);
+    h.add_value(eigenbasis_key);
+    h.add_value(m_build);
+    return h.value();
+  }
+  std::string curves_path(std::uint64_t key) const { return path("curves", key); }
+
+  Status load_curves(std::uint64_t key, Cached_curves& out)
+  {
+    if(!resuming()) return Status::MISSING;
+    std::string bytes;
+    if(!read_file(curves_path(key), bytes)) return Status::MISSING;
+    std::string why;
+    if(parse_curves(bytes, key, out, why)) { ++curves_loaded; return Status::LOADED; }
+    out = Cached_curves();
+    report_bad(curves_path(key), why);
+    return Status::CORRUPT;
+  }
+  void store_curves(std::uint64_t key, const Cached_curves& c)
+  {
+    ++curves_computed;
+    if(!m_enabled) return;
+    cache_format::Writer w;
+    w.put_bytes("CGALBOFC", 8);
+    w.put(cache_format::curves_version);
+    w.put(std::uint32_t(0));
+    w.put(key);
+    w.put(std::uint64_t(c.feature_points));
+    const auto& s = c.statistics;
+    for(std::size_t v : {s.levels, s.curves, s.open_loops_dropped, s.tiny_loops_dropped, s.empty_levels}) w.put(std::uint64_t(v));
+    w.put(std::uint64_t(s.curves_per_level.size()));
+    for(std::size_t v : s.curves_per_level) w.put(std::uint64_t(v));
+    w.put(std::uint64_t(c.curves.size()));
+    for(const CGAL_bof::Closed_curve_3& k : c.curves)
+    {
+      w.put(std::int32_t(k.level));
+      w.put(std::int32_t(k.loop));
+      for(double x : {k.level_value, k.length, k.relative_length, k.centroid[0], k.centroid[1], k.centroid[2],
+                      k.normalization_scale, k.normalization_offset[0], k.normalization_offset[1], k.normalization_offset[2]})
+        w.put(x);
+      w.put(std::uint64_t(k.original_size));
+      w.put(std::uint64_t(k.size()));
+      w.put_bytes(k.samples().data(), sizeof(double) * 3 * k.size());
+    }
+    write_entry(curves_path(key), w.finish());
+  }
+
+  // ------------------------------------------------------------ methods
+  std::uint64_t method_key(const std::string& spec, std::uint64_t seed, std::size_t eigenpairs,
+                           const std::vector<std::uint64_t>& model_keys) const
+  {
+    CGAL_bof::internal::Fnv1a h;
+    h.add_value(cache_format::method_version);
+    h.add(spec.data(), spec.size());
+    h.add_value(seed);
+    h.add_value(std::uint64_t(eigenpairs));
+    h.add_value(std::uint64_t(model_keys.size()));
+    for(std::uint64_t k : model_keys) h.add_value(k);
+    h.add_value(m_build);
+    return h.value();
+  }
+  std::string method_path(std::uint64_t key) const { return path("method", key); }
+
+  Status load_method(std::uint64_t key, std::size_t n, Cached_method& out)
+  {
+    if(!resuming()) return Status::MISSING;
+    std::string bytes;
+    if(!read_file(method_path(key), bytes)) return Status::MISSING;
+    std::string why;
+    if(parse_method(bytes, key, n, out, why)) { ++methods_loaded; return Status::LOADED; }
+    out = Cached_method();
+    report_bad(method_path(key), why);
+    return Status::CORRUPT;
+  }
+  void store_method(std::uint64_t key, const Cached_method& m)
+  {
+    ++methods_computed;
+    if(!m_enabled) return;
+    cache_format::Writer w;
+    w.put_bytes("CGALBOFM", 8);
+    w.put(cache_format::method_version);
+    w.put(std::uint32_t(0));
+    w.put(key);
+    w.put(std::uint64_t(m.distances.rows()));
+    for(double s : m.seconds) w.put(s);
+    w.put(std::uint64_t(m.notes.size()));
+    w.put_bytes(m.notes.data(), m.notes.size());
+    w.put_bytes(m.distances.data(), sizeof(double) * static_cast<std::size_t>(m.distances.size()));
+    write_entry(method_path(key), w.finish());
+  }
+
+  // ------------------------------------------------------------ what happened
+  std::atomic<std::size_t> eigenbases_loaded{0}, eigenbases_computed{0}, curves_loaded{0}, curves_computed{0},
+      methods_loaded{0}, methods_computed{0};
+
+  // The entries found corrupt or stale ("file: reason"), in the order they were found.
+  std::vector<std::string> bad_entries() const
+  {
+    std::lock_guard<std::mutex> lock(m_mutex);
+    return m_bad;
+  }
+  std::vector<std::string> unwritable_entries() const
+  {
+    std::lock_guard<std::mutex> lock(m_mutex);
+    return m_unwritable;
+  }
+
+  // Parses a curves entry (exposed for the tests of the format).
+  static bool parse_curves(const std::string& bytes, std::uint64_t key, Cached_curves& out, std::string& why)
+  {
+    std::size_t payload = 0;
+    if(bytes.size() < 8 + 4 + 4 + 8 + 8) return (why = "file too short for the header"), false;
+    if(std::memcmp(bytes.data(), "CGALBOFC", 8) != 0) return (why = "bad magic"), false;
+    if(!cache_format::checksum_ok(bytes, payload)) return (why = "checksum mismatch (truncated or damaged)"), false;
+    cache_format::Reader r(bytes.data() + 8, payload - 8);
+    std::uint32_t version = 0, zero = 0;
+    std::uint64_t k = 0, fp = 0, nlevels = 0, ncurves = 0;
+    std::uint64_t st[5];
+    if(!r.get(version) || !r.get(zero) || !r.get(k)) return (why = "truncated header"), false;
+    if(version != cache_format::curves_version) return (why = "other format version"), false;
+    if(k != key) return (why = "key differs (mesh, parameters or build changed)"), false;
+    if(!r.get(fp)) return (why = "truncated header"), false;
+    for(auto& v : st)
+      if(!r.get(v)) return (why = "truncated statistics"), false;
+    if(!r.get(nlevels) || nlevels > r.remaining() / 8) return (why = "bad number of levels"), false;
+    Cached_curves c;
+    c.feature_points = static_cast<std::size_t>(fp);
+    c.statistics.levels = st[0];
+    c.statistics.curves = st[1];
+    c.statistics.open_loops_dropped = st[2];
+    c.statistics.tiny_loops_dropped = st[3];
+    c.statistics.empty_levels = st[4];
+    c.statistics.curves_per_level.resize(static_cast<std::size_t>(nlevels));
+    for(auto& v : c.statistics.curves_per_level)
+    {
+      std::uint64_t x;
+      r.get(x);
+      v = static_cast<std::size_t>(x);
+    }
+    const std::size_t fixed_part = 4 + 4 + 10 * 8 + 8 + 8;
+    if(!r.get(ncurves) || ncurves > r.remaining() / fixed_part) return (why = "bad number of curves"), false;
+    c.curves.resize(static_cast<std::size_t>(ncurves));
+    for(CGAL_bof::Closed_curve_3& curve : c.curves)
+    {
+      std::int32_t level = 0, loop = 0;
+      double x[10];
+      std::uint64_t original = 0, T = 0;
+      if(!r.get(level) || !r.get(loop)) return (why = "truncated curve"), false;
+      for(double& v : x)
+        if(!r.get(v) || !std::isfinite(v)) return (why = "truncated curve or non-finite value"), false;
+      if(!r.get(original) || !r.get(T) || T == 0 || T > r.remaining() / 24) return (why = "bad number of samples"), false;
+      CGAL_bof::Closed_curve_3::Samples s(3, static_cast<Eigen::Index>(T));
+      r.get_bytes(s.data(), 24 * static_cast<std::size_t>(T));
+      if(!s.allFinite()) return (why = "non-finite sample"), false;
+      curve = CGAL_bof::Closed_curve_3(std::move(s));
+      curve.level = level;
+      curve.loop = loop;
+      curve.level_value = x[0];
+      curve.length = x[1];
+      curve.relative_length = x[2];
+      curve.centroid = {{x[3], x[4], x[5]}};
+      curve.normalization_scale = x[6];
+      curve.normalization_offset = {{x[7], x[8], x[9]}};
+      curve.original_size = static_cast<std::size_t>(original);
+    }
+    if(r.remaining() != 0) return (why = "trailing bytes"), false;
+    out = std::move(c);
+    return true;
+  }
+
+  // Parses a method entry of an n × n matrix (exposed for the tests of the format).
+  static bool parse_method(const std::string& bytes, std::uint64_t key, std::size_t n, Cached_method& out, std::string& why)
+  {
+    std::size_t payload = 0;
+    if(bytes.size() < 8 + 4 + 4 + 8 + 8) return (why = "file too short for the header"), false;
+    if(std::memcmp(bytes.data(), "CGALBOFM", 8) != 0) return (why = "bad magic"), false;
+    if(!cache_format::checksum_ok(bytes, payload)) return (why = "checksum mismatch (truncated or damaged)"), false;
+    cache_format::Reader r(bytes.data() + 8, payload - 8);
+    std::uint32_t version = 0, zero = 0;
+    std::uint64_t k = 0, rows = 0, nnotes = 0;
+    Cached_method m;
+    if(!r.get(version) || !r.get(zero) || !r.get(k)) return (why = "truncated header"), false;
+    if(version != cache_format::method_version) return (why = "other format version"), false;
+    if(k != key) return (why = "key differs (models, method, seed or build changed)"), false;
+    if(!r.get(rows) || rows != n) return (why = "matrix size differs from the number of models"), false;
+    for(double& s : m.seconds)
+      if(!r.get(s)) return (why = "truncated header"), false;
+    if(!r.get(nnotes) || nnotes > r.remaining()) return (why = "bad notes length"), false;
+    m.notes.resize(static_cast<std::size_t>(nnotes));
+    r.get_bytes(&m.notes[0], m.notes.size());
+    if(r.remaining() != 8 * n * n) return (why = "matrix size does not match the file length"), false;
+    m.distances.resize(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
+    r.get_bytes(m.distances.data(), 8 * n * n);
+    if(!m.distances.allFinite()) return (why = "non-finite distance"), false;
+    out = std::move(m);
+    return true;
+  }
+
+private:
+  std::string path(const char* kind, std::uint64_t key) const
+  {
+    std::ostringstream s;
+    s << m_directory << "/" << kind << "_" << std::hex << std::setw(16) << std::setfill('0') << key << ".bin";
+    return s.str();
+  }
+
+  static bool read_file(const std::string& file, std::string& bytes)
+  {
+    std::ifstream in(file, std::ios::binary);
+    if(!in) return false;
+    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    return true;
+  }
+
+  // FNV-1a of a file's bytes (0 if unreadable).
+  static std::uint64_t hash_file(const std::string& file)
+  {
+    std::string bytes;
+    if(!read_file(file, bytes)) return 0;
+    CGAL_bof::internal::Fnv1a h;
+    h.add(bytes.data(), bytes.size());
+    return h.value();
+  }
+
+  void write_entry(const std::string& file, const std::string& bytes)
+  {
+    std::ostringstream tmp;
+    tmp << file << ".tmp" << std::hex << reinterpret_cast<std::uintptr_t>(&bytes);
+    bool ok = false;
+    {
+      std::ofstream out(tmp.str(), std::ios::binary | std::ios::trunc);
+      ok = out && out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    }
+    ok = ok && std::rename(tmp.str().c_str(), file.c_str()) == 0;
+    if(!ok)
+    {
+      std::remove(tmp.str().c_str());
+      report_unwritable(file);
+    }
+    written();
+  }
+
+  void written()
+  {
+    const std::size_t n = ++m_written;
+    if(m_interrupt_after != 0 && n >= m_interrupt_after)
+    {
+      std::cerr << "bof_benchmark: simulated interruption after " << n << " cache entries\n" << std::flush;
+      std::_Exit(3);
+    }
+  }
+
+  void report_bad(const std::string& file, const std::string& why)
+  {
+    std::lock_guard<std::mutex> lock(m_mutex);
+    m_bad.push_back(file + ": " + why);
+  }
+  void report_unwritable(const std::string& file)
+  {
+    std::lock_guard<std::mutex> lock(m_mutex);
+    m_unwritable.push_back(file);
+  }
+
+  std::string m_directory;
+  bool m_enabled = false, m_resume = false;
+  std::size_t m_interrupt_after = 0;
+  std::atomic<std::size_t> m_written{0};
+  std::uint64_t m_build = 0;
+  CGAL_bof::Eigenbasis_cache m_eigen{""};
+  mutable std::mutex m_mutex;
+  std::vector<std::string> m_bad, m_unwritable;
+};
+
+} // namespace bof_benchmark
+
+#endif // CGAL_BOF_BENCHMARK_CACHE_H
