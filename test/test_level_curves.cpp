@@ -227,6 +227,25 @@ TEST(LevelCurves, SphereWithACapRemovedDropsTheOpenLoopsOnly)
   EXPECT_EQ(curves[0].level, 2);
 }
 
+// Finite coordinates of size 1e200: the area overflows, and without a check every loop would be
+// dropped as "tiny" (its length below inf) — an empty result that looks valid. It is an error
+// naming the stage and the quantity instead. (With a finite area no curve length can overflow,
+// which is why the checks of the lengths and samples cannot be reached from a finite input.)
+TEST(LevelCurves, MeshWhoseAreaOverflowsIsAnErrorNotAnEmptyResult)
+{
+  bof_test::Soup s = bof_test::icosphere(3);
+  for(auto& p : s.points)
+    for(double& x : p) x *= 1e200;
+  Mesh tm = bof_test::to_mesh<Mesh>(s);
+  auto f = tm.add_property_map<vertex_descriptor, double>("v:h", 0).first;
+  for(auto v : vertices(tm)) f[v] = tm.point(v).z() / 1e200;
+  std::vector<CGAL_bof::Closed_curve_3> curves;
+  bof_test::expect_numerical_error(
+      [&] { CGAL_bof::Marching_triangles_extractor()(tm, f, std::vector<double>{0.0, 0.5}, std::back_inserter(curves)); },
+      {"level curves", "area of the mesh", "+inf"});
+  EXPECT_TRUE(curves.empty());
+}
+
 TEST(FeaturePoints, LandOnTheLimbTipsOfAJack)
 {
   const bof_test::Soup s = jack();

@@ -121,6 +121,9 @@ public:
       area += 0.5 * (b - a).cross(c - a).norm();
       sum_len += (b - a).norm();
     }
+    // Finite coordinates whose area overflows would make every loop "tiny" (min_length = inf):
+    // an error, not an empty result. With a finite area, no curve length can overflow.
+    internal::check_finite(area, "level curves", "the area of the mesh (coordinates too large)", "mesh");
     const double min_length = m_min_length * std::sqrt(area);
     const double merge_tol = 1e-14 * (nf > 0 ? sum_len / double(nf) : 1.0);
 
