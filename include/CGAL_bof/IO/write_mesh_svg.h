@@ -90,12 +90,16 @@ struct Svg_mesh_panel
 namespace internal {
 
 // Writes the elements of one rendering (opt.width x opt.height) inside a group translated by
-// (offset_x, offset_y); the caller writes the <svg> element around it.
+// (offset_x, offset_y); the caller writes the <svg> element around it. Without values, a triangle
+// has its colour of face_colors if given (one per triangle), else opt.mesh_color.
 inline void render_mesh_svg(std::ostream& out, double offset_x, double offset_y, const std::vector<Eigen::Vector3d>& points,
                             const std::vector<std::array<std::size_t, 3>>& triangles, const std::vector<double>& values,
                             const std::vector<Closed_curve_3>& curves, const std::vector<Eigen::Vector3d>& marks,
-                            const Svg_rendering_options& opt, const std::string& file)
+                            const Svg_rendering_options& opt, const std::string& file,
+                            const std::vector<Eigen::Vector3d>& face_colors = {})
 {
+  if(!face_colors.empty() && face_colors.size() != triangles.size())
+    throw Invalid_input(file, "the face colours are not one per triangle");
   if(points.empty() || triangles.empty()) throw Invalid_input(file, "nothing to render (empty mesh)");
   // View frame.
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
@@ -149,7 +153,7 @@ inline void render_mesh_svg(std::ostream& out, double offset_x, double offset_y,
     const Eigen::Vector3d &a = q[t[0]], &b = q[t[1]], &c = q[t[2]];
     const Eigen::Vector3d n = (points[t[1]] - points[t[0]]).cross(points[t[2]] - points[t[0]]);
     const double shade = n.norm() > 0 ? 0.35 + 0.65 * std::abs(n.normalized().dot(view)) : 0.35;
-    Eigen::Vector3d base = opt.mesh_color;
+    Eigen::Vector3d base = face_colors.empty() ? opt.mesh_color : face_colors[ti];
     if(!values.empty())
     {
       const double v = (values[t[0]] + values[t[1]] + values[t[2]]) / 3.0;

@@ -39,6 +39,16 @@ struct Svg_grid_panel
   std::string label_color = "#000000";
   /// Colour of the mesh (RGB in [0, 1]); none: `Svg_rendering_options::mesh_color`.
   std::optional<Eigen::Vector3d> mesh_color;
+  /// Colour of each triangle (RGB in [0, 1], one per triangle), to highlight faces; empty: the
+  /// mesh colour for all.
+  std::vector<Eigen::Vector3d> face_colors;
+  /// Points drawn as dots (dimmed where hidden), as the marks of `write_mesh_svg()`.
+  std::vector<Eigen::Vector3d> marks;
+  /// View and up directions of this cell; none: those of the options (by default the principal
+  /// axes of the panel's points), for example to show two meshes in one frame.
+  std::optional<Eigen::Vector3d> view_direction, up_direction;
+  /** \var up_direction
+      Up direction of this cell; none: that of the options. */
   /// Draw a frame around the cell.
   bool framed = false;
 };
@@ -46,9 +56,9 @@ struct Svg_grid_panel
 /// \ingroup PkgCGAL_bofIO
 /// Writes `panels` as a grid of cells (see the file documentation) to the SVG file `file`, with
 /// `title` (if not empty) above the grid. Of `opt`, the cell size, view and up directions, mesh
-/// colour and `drop_hidden_triangles` are used; values, curves and marks are not drawn.
-/// \throws Invalid_input if `panels` is empty, a panel's triangles refer to no point, or the file
-/// cannot be written.
+/// colour, point radius and `drop_hidden_triangles` are used; no vertex values or curves are drawn.
+/// \throws Invalid_input if `panels` is empty, a panel's triangles refer to no point, its face
+/// colours are not one per triangle, or the file cannot be written.
 inline void write_mesh_svg_grid(const std::string& file, const std::vector<Svg_grid_panel>& panels, std::size_t columns = 0,
                                 const std::string& title = std::string(),
                                 const Svg_rendering_options& opt = Svg_rendering_options())
@@ -75,7 +85,9 @@ inline void write_mesh_svg_grid(const std::string& file, const std::vector<Svg_g
       o.title.clear();
       o.height = std::max(1, int(opt.height - text_height));
       if(p.mesh_color) o.mesh_color = *p.mesh_color;
-      internal::render_mesh_svg(body, x, y, p.points, p.triangles, {}, {}, {}, o, file);
+      if(p.view_direction) o.view_direction = *p.view_direction;
+      if(p.up_direction) o.up_direction = *p.up_direction;
+      internal::render_mesh_svg(body, x, y, p.points, p.triangles, {}, {}, p.marks, o, file, p.face_colors);
     }
     for(std::size_t k = 0; k < p.labels.size(); ++k)
       body << "<text x=\"" << x + 0.5 * opt.width << "\" y=\"" << y + opt.height - text_height + line * double(k + 1)

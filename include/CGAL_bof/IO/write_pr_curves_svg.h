@@ -65,13 +65,6 @@ inline std::string shortest(double v)
   return std::string(buffer, r.ptr);
 }
 
-inline std::string fixed(double v, int digits = 2)
-{
-  std::ostringstream s;
-  s << std::fixed << std::setprecision(digits) << v;
-  return s.str();
-}
-
 } // namespace internal
 /// \endcond
 

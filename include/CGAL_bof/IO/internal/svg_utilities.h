@@ -3,11 +3,13 @@
 #ifndef CGAL_BOF_IO_INTERNAL_SVG_UTILITIES_H
 #define CGAL_BOF_IO_INTERNAL_SVG_UTILITIES_H
 
-// Shared by the SVG writers of IO/: text escaping and colours. Colour channels are in [0, 1]
-// (clamped) and written as 8-bit hex triplets.
+// Shared by the SVG writers of IO/: text escaping, colours and numbers. Colour channels are in
+// [0, 1] (clamped) and written as 8-bit hex triplets.
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
+#include <sstream>
 #include <string>
 
 namespace CGAL_bof {
@@ -42,6 +44,14 @@ inline std::string svg_hex_color(double r, double g, double b)
     s += digits[v % 16];
   }
   return s;
+}
+
+// A number with `digits` digits after the decimal point (SVG coordinates, tick labels).
+inline std::string fixed(double v, int digits = 2)
+{
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(digits) << v;
+  return s.str();
 }
 
 } // namespace internal
