@@ -188,11 +188,11 @@ inline std::vector<Query_method_result> evaluate_queries(Collection& database, c
     for(std::size_t k : usable) excluded.push_back(set.original[k]);
   try
   {
+    CGAL_bof::Bof_shared_work shared; // the tangent embedding and HKS distances of the joint collection, once
     for(const std::string& name : opt.methods)
     {
       Query_method_result r;
       r.method = name;
-      CGAL_bof::Bof_shared_work shared;
       const auto t0 = std::chrono::steady_clock::now();
       const Eigen::MatrixXd D = run_method_cached(name, joint, all, opt, shared, cache).distances;
       r.seconds = seconds_between(t0, std::chrono::steady_clock::now());

@@ -345,6 +345,11 @@ protected:
     for(int i = 1; i <= n2 + n4; ++i) m["T" + std::to_string(i)] = limbed_sphere_off(i <= n2 ? 2 : 4, 17u * i + 3u);
     return m;
   }
+  // The dataset of the normal runs: "tiny", twolimbs T1..T3 + fourlimbs T4..T6.
+  fs::path make_two_class_dataset()
+  {
+    return make_dataset("tiny", procedural_models(3, 3), cla_text({{"twolimbs", ids(1, 3)}, {"fourlimbs", ids(4, 6)}}));
+  }
   static std::vector<std::string> ids(int first, int last)
   {
     std::vector<std::string> v;
@@ -530,7 +535,7 @@ TEST_F(BenchmarkCli, GarbageMeshesAreReportedWithTheirReasonAndSkipped)
 // Every method of DESIGN.md §5 that is available, on 6 small procedural models (3 + 3).
 TEST_F(BenchmarkCli, TinyRunWritesResultsJsonAndMatricesAsInDesign)
 {
-  const fs::path d = make_dataset("tiny", procedural_models(3, 3), cla_text({{"twolimbs", ids(1, 3)}, {"fourlimbs", ids(4, 6)}}));
+  const fs::path d = make_two_class_dataset();
   const fs::path out = dir_ / "out";
   const std::vector<std::string> methods = {"bof", "bof-paper", "shapedna", "hks-bof"};
   std::string list;
@@ -593,7 +598,7 @@ TEST_F(BenchmarkCli, TinyRunWritesResultsJsonAndMatricesAsInDesign)
 // classes (consistent with them), the table line of the first method, and combined.svg.
 TEST_F(BenchmarkCli, CombinedQueriesReportTheirTop5AndWriteTheFigure)
 {
-  const fs::path d = make_dataset("tiny", procedural_models(3, 3), cla_text({{"twolimbs", ids(1, 3)}, {"fourlimbs", ids(4, 6)}}));
+  const fs::path d = make_two_class_dataset();
   const fs::path out = dir_ / "out";
   const std::vector<std::string> methods = {"bof", "shapedna"};
   const Run_result r = run("--dataset " + shell_quote(d.string()) + " --methods bof,shapedna --combined --threads 2 --seed 3 --quiet --out " +
@@ -653,7 +658,7 @@ TEST_F(BenchmarkCli, CombinedQueriesReportTheirTop5AndWriteTheFigure)
 // icc is a method of DESIGN.md §5; until the build has it, bof_benchmark says so (then skipped).
 TEST_F(BenchmarkCli, IccRunWritesItsScoresAndMatrix)
 {
-  const fs::path d = make_dataset("tiny", procedural_models(3, 3), cla_text({{"twolimbs", ids(1, 3)}, {"fourlimbs", ids(4, 6)}}));
+  const fs::path d = make_two_class_dataset();
   const fs::path out = dir_ / "out";
   const Run_result r = run("--dataset " + shell_quote(d.string()) + " --methods icc --quiet --out " + shell_quote(out.string()));
   ASSERT_TRUE(r.exited) << "killed by signal " << r.code << "\n" << r.output;
@@ -712,7 +717,7 @@ TEST_F(BenchmarkCli, ClassesCsvOverSharedDataMeshesRuns)
 // queries included), recomputes the damaged entry and says so; a second --resume reads everything.
 TEST_F(BenchmarkCli, ResumedRunGivesResultsIdenticalToAnUninterruptedOne)
 {
-  const fs::path d = make_dataset("tiny", procedural_models(3, 3), cla_text({{"twolimbs", ids(1, 3)}, {"fourlimbs", ids(4, 6)}}));
+  const fs::path d = make_two_class_dataset();
   const std::vector<std::string> methods = {"bof", "shapedna", "hks-bof"};
   const std::string common = "--dataset " + shell_quote(d.string()) + " --methods bof,shapedna,hks-bof --partial 0.2 --seed 3 --quiet";
   const fs::path a = dir_ / "uninterrupted", b = dir_ / "resumed";

@@ -301,7 +301,7 @@ TEST(CurveDistanceInternals, ArcLengthResamplingGivesUniformUnitLengthCentredSam
   EXPECT_NEAR(c.length, 8.0, 1e-12);
   EXPECT_LT(c.samples().rowwise().mean().norm(), 1e-14);
   for(Eigen::Index j = 0; j < 8; ++j) EXPECT_NEAR((c.samples().col((j + 1) % 8) - c.samples().col(j)).norm(), 1.0 / 8, 1e-12);
-  EXPECT_THROW(bi::resample_closed_polyline({{0, 0, 0}, {1, 0, 0}}, 8), CGAL_bof::Invalid_input);
+  EXPECT_THROW(bi::resample_closed_polyline(std::vector<Eigen::Vector3d>{{0, 0, 0}, {1, 0, 0}}, 8), CGAL_bof::Invalid_input);
 }
 
 // ------------------------------------------------------------------ elastic distance, both modes
@@ -605,7 +605,7 @@ TEST(ElasticDistance, BadInputThrowsInvalidInputWithTheReason)
 TEST(CurveDistanceInternals, PolylineWhoseLengthOverflowsIsAnErrorNotANanCurve)
 {
   const double big = 1e308;
-  bof_test::expect_numerical_error([&] { bi::resample_closed_polyline({{-big, 0, 0}, {big, 0, 0}, {0, big, 0}}, 8, "huge.txt"); },
+  bof_test::expect_numerical_error([&] { bi::resample_closed_polyline(std::vector<Eigen::Vector3d>{{-big, 0, 0}, {big, 0, 0}, {0, big, 0}}, 8, "huge.txt"); },
                                    {"huge.txt: curve resampling: ", "NaN"});
 }
 

@@ -39,25 +39,6 @@ std::vector<CGAL_bof::Closed_curve_3> height_curves(Mesh& tm, const std::array<d
   return curves;
 }
 
-// A sphere with six thin limbs of different lengths along +-x, +-y, +-z.
-bof_test::Soup jack()
-{
-  bof_test::Soup s = bof_test::icosphere(4);
-  const double dirs[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
-  const double len[6] = {1.6, 1.2, 1.4, 1.0, 1.8, 1.3};
-  for(auto& p : s.points)
-  {
-    double r = 1;
-    for(int k = 0; k < 6; ++k)
-    {
-      const double c = p[0] * dirs[k][0] + p[1] * dirs[k][1] + p[2] * dirs[k][2];
-      if(c > 0.94) r += 1.6 * len[k] * std::pow((c - 0.94) / 0.06, 0.5);
-    }
-    for(double& x : p) x *= r;
-  }
-  return s;
-}
-
 } // namespace
 
 TEST(LevelCurves, HeightLevelsOfASphereAreCircles)
@@ -248,7 +229,7 @@ TEST(LevelCurves, MeshWhoseAreaOverflowsIsAnErrorNotAnEmptyResult)
 
 TEST(FeaturePoints, LandOnTheLimbTipsOfAJack)
 {
-  const bof_test::Soup s = jack();
+  const bof_test::Soup s = bof_test::jack();
   const Mesh tm = bof_test::to_mesh<Mesh>(s);
   const auto basis = CGAL_bof::compute_laplace_beltrami_eigenbasis(tm);
   std::vector<vertex_descriptor> fp;
@@ -280,7 +261,7 @@ TEST(FeaturePoints, LandOnTheLimbTipsOfAJack)
 
 TEST(MappingFunction, IsZeroAtFeaturePointsOneAtTheSourceAndInvariantToRigidMotionAndScale)
 {
-  const bof_test::Soup s = jack();
+  const bof_test::Soup s = bof_test::jack();
   const Mesh a = bof_test::to_mesh<Mesh>(s);
   const Mesh b = bof_test::to_mesh<Mesh>(bof_test::transformed(s, 2.0, {1, -1, 0.5}, 13.0, {-4, 2, 9}));
   std::vector<double> fa(num_vertices(a)), fb(num_vertices(b));
@@ -312,7 +293,7 @@ TEST(MappingFunction, IsZeroAtFeaturePointsOneAtTheSourceAndInvariantToRigidMoti
 
 TEST(MappingFunction, LiteralMaximumPutsTheSourceOnAnExtremity)
 {
-  const Mesh tm = bof_test::to_mesh<Mesh>(jack());
+  const Mesh tm = bof_test::to_mesh<Mesh>(bof_test::jack());
   const auto basis = CGAL_bof::compute_laplace_beltrami_eigenbasis(tm);
   std::vector<vertex_descriptor> fp;
   CGAL_bof::detect_feature_points(tm, basis, std::back_inserter(fp));
@@ -362,7 +343,7 @@ CGAL_bof::Laplace_beltrami_eigenbasis with_eigenvector_entry(const CGAL_bof::Lap
 
 TEST(FeaturePoints, NanInTheEigenbasisIsAnErrorNotWrongFeaturePoints)
 {
-  const Mesh tm = bof_test::to_mesh<Mesh>(jack());
+  const Mesh tm = bof_test::to_mesh<Mesh>(bof_test::jack());
   const auto basis = CGAL_bof::compute_laplace_beltrami_eigenbasis(tm, bp::number_of_eigenpairs(30));
   const double nan = std::numeric_limits<double>::quiet_NaN();
   for(auto rule : {CGAL_bof::Extremum_rule::DIFFUSION_DISTANCE_MAXIMUM, CGAL_bof::Extremum_rule::HEAT_KERNEL_MINIMUM})
@@ -385,7 +366,7 @@ TEST(FeaturePoints, NanInTheEigenbasisIsAnErrorNotWrongFeaturePoints)
 
 TEST(MappingFunction, NanEigenvectorEntryIsAnErrorNamingTheDistanceToAFeaturePoint)
 {
-  const Mesh tm = bof_test::to_mesh<Mesh>(jack());
+  const Mesh tm = bof_test::to_mesh<Mesh>(bof_test::jack());
   const auto basis = CGAL_bof::compute_laplace_beltrami_eigenbasis(tm, bp::number_of_eigenpairs(30));
   std::vector<vertex_descriptor> fp;
   CGAL_bof::detect_feature_points(tm, basis, std::back_inserter(fp));

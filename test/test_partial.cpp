@@ -43,25 +43,6 @@ namespace {
 const Partial_mode all_modes[] = {Partial_mode::BALL, Partial_mode::PLANE, Partial_mode::GROW};
 const double fractions[] = {0.1, 0.2, 0.3};
 
-// A sphere with six limbs of different lengths along +-x, +-y, +-z (2562 vertices).
-bof_test::Soup jack()
-{
-  bof_test::Soup s = bof_test::icosphere(4);
-  const double dirs[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
-  const double len[6] = {1.6, 1.2, 1.4, 1.0, 1.8, 1.3};
-  for(auto& p : s.points)
-  {
-    double r = 1;
-    for(int k = 0; k < 6; ++k)
-    {
-      const double c = p[0] * dirs[k][0] + p[1] * dirs[k][1] + p[2] * dirs[k][2];
-      if(c > 0.94) r += 1.6 * len[k] * std::pow((c - 0.94) / 0.06, 0.5);
-    }
-    for(double& x : p) x *= r;
-  }
-  return s;
-}
-
 std::string shrec_file(const std::string& id) { return bof_test::data_dir() + "/shrec10_nonrigid/meshes/" + id + ".off"; }
 bool have_shrec() { return bof_test::file_exists(shrec_file("T0")); }
 
@@ -184,7 +165,7 @@ const std::vector<std::unique_ptr<Model>>& partial_models()
   static std::vector<std::unique_ptr<Model>> models;
   if(models.empty())
   {
-    models.emplace_back(new Model{"jack", bof_test::to_mesh<Mesh>(jack()), {}});
+    models.emplace_back(new Model{"jack", bof_test::to_mesh<Mesh>(bof_test::jack()), {}});
     make_cases(*models.back(), true);
     if(have_shrec())
       for(const char* id : shrec_models)
@@ -354,7 +335,7 @@ TEST(PartialModel, TheBallIsCentredOnAFeaturePointAndTheCleaningLeavesNoEar)
 
 TEST(PartialModel, SameSeedGivesTheSameMeshAnotherSeedAnotherOne)
 {
-  const Mesh tm = bof_test::to_mesh<Mesh>(jack());
+  const Mesh tm = bof_test::to_mesh<Mesh>(bof_test::jack());
   const auto basis = CGAL_bof::compute_laplace_beltrami_eigenbasis(tm);
   for(Partial_mode mode : all_modes)
   {
@@ -391,7 +372,7 @@ TEST(PartialModel, SameSeedGivesTheSameMeshAnotherSeedAnotherOne)
 TEST(PartialModel, SurfaceMeshAndPolyhedronGiveTheSameMesh)
 {
   // The default path (the eigenbasis and the feature points computed inside) on both types.
-  const bof_test::Soup s = jack();
+  const bof_test::Soup s = bof_test::jack();
   const Mesh sm = bof_test::to_mesh<Mesh>(s);
   const Polyhedron ph = bof_test::to_mesh<Polyhedron>(s);
   for(Partial_mode mode : all_modes)
@@ -418,7 +399,7 @@ TEST(PartialModel, SurfaceMeshAndPolyhedronGiveTheSameMesh)
 
 TEST(PartialModel, TooLargeFractionOrTooSmallRemainderIsAClearError)
 {
-  const Mesh tm = bof_test::to_mesh<Mesh>(jack());
+  const Mesh tm = bof_test::to_mesh<Mesh>(bof_test::jack());
   Mesh out;
   auto message = [&](Partial_mode mode, double f, const auto& np) -> std::string {
     try
@@ -566,7 +547,7 @@ TEST(PartialModel, AHoleOfOneMissingTriangleIsNotACut)
 {
   // A closed mesh with one face removed has a 3-edge boundary loop: a hole, below the default
   // threshold of 6 edges, so the mapping function is exactly the one with boundaries ignored.
-  Mesh tm = bof_test::to_mesh<Mesh>(jack());
+  Mesh tm = bof_test::to_mesh<Mesh>(bof_test::jack());
   CGAL::Euler::remove_face(halfedge(*faces(tm).begin(), tm), tm);
   tm.collect_garbage();
   ASSERT_FALSE(CGAL::is_closed(tm));
@@ -670,7 +651,7 @@ TEST(CombinedModel, InwardOrientedPartIsReversed)
 {
   bof_test::Soup s = bof_test::icosphere(3);
   for(auto& t : s.triangles) std::swap(t[1], t[2]);
-  const Mesh a = bof_test::to_mesh<Mesh>(jack());
+  const Mesh a = bof_test::to_mesh<Mesh>(bof_test::jack());
   const Mesh b = bof_test::to_mesh<Mesh>(s);
   Mesh c;
   const auto r = CGAL_bof::make_combined_model(a, b, c, bp::combination_axis(K::Vector_3(0, 2, 0))); // any vector type
@@ -681,9 +662,9 @@ TEST(CombinedModel, InwardOrientedPartIsReversed)
 
 TEST(CombinedModel, SurfaceMeshAndPolyhedronGiveTheSameMesh)
 {
-  const Mesh sa = bof_test::to_mesh<Mesh>(jack());
+  const Mesh sa = bof_test::to_mesh<Mesh>(bof_test::jack());
   const Mesh sb = bof_test::to_mesh<Mesh>(bof_test::icosphere(3));
-  const Polyhedron pa = bof_test::to_mesh<Polyhedron>(jack());
+  const Polyhedron pa = bof_test::to_mesh<Polyhedron>(bof_test::jack());
   const Polyhedron pb = bof_test::to_mesh<Polyhedron>(bof_test::icosphere(3));
   Mesh c1;
   Polyhedron c2;
@@ -715,9 +696,9 @@ TEST(CombinedModel, RealModelsOfDifferentClassesGiveOneClosedManifold)
 TEST(CombinedModel, PipelineFindsCurvesOnBothParts)
 {
   const bool real = have_shrec();
-  const Mesh a = real ? read_model<Mesh>("T0") : bof_test::to_mesh<Mesh>(jack());
+  const Mesh a = real ? read_model<Mesh>("T0") : bof_test::to_mesh<Mesh>(bof_test::jack());
   const Mesh b = real ? read_model<Mesh>("T1")
-                      : bof_test::to_mesh<Mesh>(bof_test::transformed(jack(), 0.7, {1, 2, 3}, 1.0, {0, 0, 0}));
+                      : bof_test::to_mesh<Mesh>(bof_test::transformed(bof_test::jack(), 0.7, {1, 2, 3}, 1.0, {0, 0, 0}));
   Mesh c;
   const auto r = CGAL_bof::make_combined_model(a, b, c);
   std::vector<CGAL_bof::Closed_curve_3> curves;
@@ -766,7 +747,7 @@ TEST(CombinedModel, BadInputIsAClearError)
   EXPECT_NE(message(a, a, bp::bridge_hole_area(0.5)).find("bridge_hole_area"), std::string::npos);
   EXPECT_NE(message(a, a, bp::bridge_neck(-1.0)).find("bridge_neck"), std::string::npos);
   Mesh open;
-  CGAL_bof::make_partial_model(bof_test::to_mesh<Mesh>(jack()), Partial_mode::PLANE, 0.2, open, bp::random_seed(2u));
+  CGAL_bof::make_partial_model(bof_test::to_mesh<Mesh>(bof_test::jack()), Partial_mode::PLANE, 0.2, open, bp::random_seed(2u));
   const std::string m = message(open, a, bp::bridge_length(0.1));
   EXPECT_NE(m.find("mesh a"), std::string::npos) << m;
   EXPECT_NE(m.find("not closed"), std::string::npos) << m;

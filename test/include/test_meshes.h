@@ -83,6 +83,26 @@ inline Soup icosphere(int levels, double radius = 1.0)
   return s;
 }
 
+// A sphere with six thin limbs of different lengths along +-x, +-y, +-z (2562 vertices): six
+// extremities, the source at the centre.
+inline Soup jack()
+{
+  Soup s = icosphere(4);
+  const double dirs[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+  const double len[6] = {1.6, 1.2, 1.4, 1.0, 1.8, 1.3};
+  for(auto& p : s.points)
+  {
+    double r = 1;
+    for(int k = 0; k < 6; ++k)
+    {
+      const double c = p[0] * dirs[k][0] + p[1] * dirs[k][1] + p[2] * dirs[k][2];
+      if(c > 0.94) r += 1.6 * len[k] * std::pow((c - 0.94) / 0.06, 0.5);
+    }
+    for(double& x : p) x *= r;
+  }
+  return s;
+}
+
 // Torus of radii R > r around the z axis, nu x nv quads split in triangles.
 inline Soup torus(double R, double r, std::size_t nu, std::size_t nv)
 {

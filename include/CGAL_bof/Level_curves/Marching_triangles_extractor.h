@@ -36,7 +36,7 @@
 #include <CGAL_bof/exceptions.h>
 #include <CGAL_bof/internal/check_finite.h>
 #include <CGAL_bof/internal/mesh_topology.h>
-#include <CGAL_bof/Level_curves/internal/resample_closed_polyline.h>
+#include <CGAL_bof/internal/resample_closed_polygon.h>
 #include <CGAL_bof/parameters.h>
 #include <CGAL_bof/Spectral/internal/mesh_arrays.h>
 

@@ -4,12 +4,14 @@
 #define CGAL_BOF_CURVE_DISTANCE_INTERNAL_RESAMPLE_CLOSED_POLYLINE_H
 
 // Resampling of a closed polyline to T points uniformly spaced in arc length, centred and scaled
-// to unit length (the Closed_curve_3 convention). Used by the curve-distance example and tests;
-// the level-curve stage has its own resampler.
+// to unit length (the Closed_curve_3 convention), for polylines given by a user (validated here).
+// Used by the curve-distance example, benchmarks and tests; the arc-length resampling itself is
+// the library's one resampler (internal/resample_closed_polygon.h, shared with the level curves).
 
 #include <CGAL_bof/Closed_curve_3.h>
 #include <CGAL_bof/exceptions.h>
 #include <CGAL_bof/internal/check_finite.h>
+#include <CGAL_bof/internal/resample_closed_polygon.h>
 
 #include <Eigen/Core>
 
@@ -37,25 +39,14 @@ inline Closed_curve_3 resample_closed_polyline(const std::vector<Eigen::Vector3d
   while(p.size() > 1 && (p.back() - p.front()).norm() == 0) p.pop_back();
   if(p.size() < 3) throw Invalid_input(source, "a closed polyline needs at least 3 distinct points");
   const std::size_t n = p.size();
-  std::vector<double> cum(n + 1, 0.0);
-  for(std::size_t i = 0; i < n; ++i) cum[i + 1] = cum[i] + (p[(i + 1) % n] - p[i]).norm();
-  const double L = cum[n];
+  Eigen::Matrix<double, 3, Eigen::Dynamic> P(3, Eigen::Index(n));
+  for(std::size_t i = 0; i < n; ++i) P.col(Eigen::Index(i)) = p[i];
+  const double L = closed_polyline_length(P);
   if(!(L > 0)) throw Invalid_input(source, "the polyline has zero length");
-  Closed_curve_3::Samples x(3, Eigen::Index(T));
-  std::size_t e = 0;
-  for(std::size_t j = 0; j < T; ++j)
-  {
-    const double s = L * double(j) / double(T);
-    while(e + 1 < n && cum[e + 1] <= s) ++e;
-    const double len = cum[e + 1] - cum[e];
-    const double f = len > 0 ? (s - cum[e]) / len : 0.0;
-    x.col(Eigen::Index(j)) = (1 - f) * p[e] + f * p[(e + 1) % n];
-  }
+  Closed_curve_3::Samples x = resample_closed_polyline(P, T);
   const Eigen::Vector3d centroid = x.rowwise().mean();
   x.colwise() -= centroid;
-  double length = 0;
-  for(Eigen::Index j = 0; j < x.cols(); ++j) length += (x.col((j + 1) % x.cols()) - x.col(j)).norm();
-  x /= length;
+  x /= closed_polyline_length(x);
   check_finite(x, "curve resampling", "a sample (coordinate, sample)", source);
   Closed_curve_3 c(x);
   c.length = L;

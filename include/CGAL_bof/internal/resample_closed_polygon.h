@@ -1,10 +1,12 @@
 // Copyright (c) 2026 CGAL_bof contributors.
 // SPDX-License-Identifier: LGPL-3.0-or-later
-#ifndef CGAL_BOF_LEVEL_CURVES_INTERNAL_RESAMPLE_CLOSED_POLYLINE_H
-#define CGAL_BOF_LEVEL_CURVES_INTERNAL_RESAMPLE_CLOSED_POLYLINE_H
+#ifndef CGAL_BOF_INTERNAL_RESAMPLE_CLOSED_POLYGON_H
+#define CGAL_BOF_INTERNAL_RESAMPLE_CLOSED_POLYGON_H
 
 // Uniform arc-length resampling of a closed polygon (periodic linear interpolation), starting at
-// its first vertex; optionally carries a per-vertex payload interpolated the same way.
+// its first vertex, and its length: the one resampler of the library, used by the level-curve
+// extractor (which also keeps where each sample lies) and by resample_closed_polyline() of
+// Curve_distance/internal (which validates a user polyline and normalises the result).
 
 #include <Eigen/Core>
 
@@ -55,4 +57,4 @@ inline double closed_polyline_length(const Eigen::Matrix<double, 3, Eigen::Dynam
 } // namespace internal
 } // namespace CGAL_bof
 
-#endif // CGAL_BOF_LEVEL_CURVES_INTERNAL_RESAMPLE_CLOSED_POLYLINE_H
+#endif // CGAL_BOF_INTERNAL_RESAMPLE_CLOSED_POLYGON_H
