@@ -18,7 +18,8 @@
 // before any allocation), checksum and values (all finite) are right. Anything else is reported
 // (file and reason) and recomputed. Results read from the cache are bit-identical to recomputed
 // ones: the per-model stages and the methods are deterministic for a seed, whatever the number of
-// threads.
+// threads. Several runs may share a cache one after the other (--cache DIR --resume), not at the
+// same time: a run removes the temporary files it finds when it starts.
 #ifndef CGAL_BOF_BENCHMARK_CACHE_H
 #define CGAL_BOF_BENCHMARK_CACHE_H
 
