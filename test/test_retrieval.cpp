@@ -831,6 +831,23 @@ TEST(PsbMatrix, WrongFileSizeIsAClearError)
   EXPECT_THROW(CGAL_bof::read_psb_matrix(file), CGAL_bof::Invalid_input);
   EXPECT_THROW(CGAL_bof::read_psb_matrix(scratch("does_not_exist.matrix"), 3), CGAL_bof::Invalid_input);
   EXPECT_THROW(CGAL_bof::write_psb_matrix(file, Eigen::MatrixXd::Zero(2, 3)), CGAL_bof::Invalid_input);
+  // Beyond float32: a finite 1e300 became +inf silently; +inf is rejected too (in the file an
+  // overflow could not be told from a meant +inf). An error naming the entry.
+  for(double bad : {1e300, std::numeric_limits<double>::infinity()})
+  {
+    Eigen::MatrixXd D = Eigen::MatrixXd::Zero(3, 3);
+    D(2, 1) = bad;
+    try
+    {
+      CGAL_bof::write_psb_matrix(file, D);
+      ADD_FAILURE() << "no error for " << bad;
+    }
+    catch(const CGAL_bof::Invalid_input& e)
+    {
+      EXPECT_NE(std::string(e.what()).find("entry (2, 1)"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("float32"), std::string::npos) << e.what();
+    }
+  }
 }
 
 // =============================================================================================

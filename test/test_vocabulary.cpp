@@ -194,6 +194,35 @@ TEST(BagOfFeatures, TfIdfZeroesBinsPresentInEveryHistogram)
   EXPECT_NEAR(h[1][2], 2 * std::log(3.0), 1e-15);
 }
 
+// Histograms of different sizes were read out of bounds; an infinite bin made every weight
+// meaningless (mean inf: no bin "present"). Both are errors naming the histogram, and nothing is
+// reweighted.
+TEST(BagOfFeatures, TfIdfOfMismatchedOrNonFiniteHistogramsIsAnErrorNamingTheHistogram)
+{
+  std::vector<Eigen::VectorXd> h = {Eigen::Vector3d(1, 1, 0), Eigen::Vector2d(1, 0), Eigen::Vector3d(2, 0, 0)};
+  try
+  {
+    CGAL_bof::apply_tf_idf(h);
+    ADD_FAILURE() << "no error for histograms of 3 and 2 bins";
+  }
+  catch(const CGAL_bof::Invalid_input& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("histogram 1 has 2 bins"), std::string::npos) << e.what();
+  }
+  h[1] = Eigen::Vector3d(1, std::numeric_limits<double>::infinity(), 0);
+  const std::vector<Eigen::VectorXd> before = h;
+  try
+  {
+    CGAL_bof::apply_tf_idf(h);
+    ADD_FAILURE() << "no error for an infinite bin";
+  }
+  catch(const CGAL_bof::Invalid_input& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("histogram 1 has a NaN or infinite bin"), std::string::npos) << e.what();
+  }
+  for(std::size_t i = 0; i < h.size(); ++i) EXPECT_EQ(h[i], before[i]) << i;
+}
+
 TEST(Vocabulary, LiteralKmeansOfACurveWithANanSampleIsAnErrorNotAVocabulary)
 {
   // The literal vectors are the samples as given: no SRV validation on the way to k-means.

@@ -158,10 +158,20 @@ Eigen::VectorXd compute_bag_of_features(const CurveRange& curves, const Keyshape
 /// than 20 per bin on average: any vote; with soft votes, the tails of the Gaussian weights do not
 /// count), N the number of histograms; a bin present everywhere gets weight 0.
 /// Returns the weights, to apply the same reweighting to queries.
+/// \throws Invalid_input if the histograms have different sizes or a NaN or infinite bin (the
+///         histograms are then left unchanged)
 inline Eigen::VectorXd apply_tf_idf(std::vector<Eigen::VectorXd>& histograms)
 {
   if(histograms.empty()) return Eigen::VectorXd();
   const Eigen::Index n = histograms.front().size();
+  for(std::size_t i = 0; i < histograms.size(); ++i)
+  {
+    if(histograms[i].size() != n)
+      throw Invalid_input("tf-idf", "histogram " + std::to_string(i) + " has " + std::to_string(histograms[i].size()) +
+                                        " bins, histogram 0 has " + std::to_string(n));
+    if(!histograms[i].allFinite())
+      throw Invalid_input("tf-idf", "histogram " + std::to_string(i) + " has a NaN or infinite bin");
+  }
   Eigen::VectorXd df = Eigen::VectorXd::Zero(n);
   for(const auto& h : histograms)
   {

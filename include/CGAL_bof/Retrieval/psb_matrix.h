@@ -26,6 +26,7 @@
 #include <cstdint>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -65,12 +66,12 @@ inline std::uintmax_t file_size_or_throw(const std::string& file)
 /// Writes `distance_matrix` (N × N) to `file` in the PSB binary format: float32, row-major,
 /// little-endian. **Rows and columns must be in the order of the models in the `.cla` file, class
 /// by class** (the order psbTable and psbPlot assume; `Dataset::models` is in that order) — see
-/// the file documentation. Values are rounded to float32 (a value beyond the float range becomes
-/// ±infinity).
+/// the file documentation. Values are rounded to float32.
 ///
 /// \tparam Matrix an Eigen dense matrix or expression (`rows()`, `cols()`, `m(i, j)`)
-/// \throws Invalid_input if the matrix is not square, has a NaN entry (psbTable cannot rank it),
-///         or the file cannot be written
+/// \throws Invalid_input if the matrix is not square, has a NaN entry (psbTable cannot rank it)
+///         or an entry beyond the float32 range (infinite included), or the file cannot be
+///         written; nothing is written then
 template <class Matrix>
 void write_psb_matrix(const std::string& file, const Matrix& distance_matrix)
 {
@@ -87,6 +88,9 @@ void write_psb_matrix(const std::string& file, const Matrix& distance_matrix)
       if(std::isnan(v))
         throw Invalid_input(file, "entry (" + std::to_string(i) + ", " + std::to_string(j) +
                                       ") of the distance matrix is NaN; psbTable cannot rank it");
+      if(!(std::abs(v) <= double(std::numeric_limits<float>::max())))
+        throw Invalid_input(file, "entry (" + std::to_string(i) + ", " + std::to_string(j) + ") of the distance matrix (" +
+                                      std::to_string(v) + ") does not fit the float32 entries of the PSB format");
       const float f = static_cast<float>(v);
       unsigned char* p = bytes.data() + 4 * (i * n + j);
       std::memcpy(p, &f, 4);
