@@ -56,7 +56,10 @@ class Writer
 public:
   template <class T>
   void put(const T& v) { m_bytes.append(reinterpret_cast<const char*>(&v), sizeof(T)); }
-  void put_bytes(const void* p, std::size_t n) { m_bytes.append(static_cast<const char*>(p), n); }
+  void put_bytes(const void* p, std::size_t n)
+  {
+    if(n != 0) m_bytes.append(static_cast<const char*>(p), n); // p may be null when n == 0
+  }
   // The bytes followed by their FNV-1a checksum.
   std::string finish() const
   {
@@ -87,6 +90,7 @@ public:
   }
   bool get_bytes(void* out, std::size_t n)
   {
+    if(n == 0) return true; // out may be null (an empty matrix or string)
     if(remaining() < n) return false;
     std::memcpy(out, m_p, n);
     m_p += n;
@@ -204,29 +208,7 @@ public:
   {
     ++curves_computed;
     if(!m_enabled) return;
-    cache_format::Writer w;
-    w.put_bytes("CGALBOFC", 8);
-    w.put(cache_format::curves_version);
-    w.put(std::uint32_t(0));
-    w.put(key);
-    w.put(std::uint64_t(c.feature_points));
-    const auto& s = c.statistics;
-    for(std::size_t v : {s.levels, s.curves, s.open_loops_dropped, s.tiny_loops_dropped, s.empty_levels}) w.put(std::uint64_t(v));
-    w.put(std::uint64_t(s.curves_per_level.size()));
-    for(std::size_t v : s.curves_per_level) w.put(std::uint64_t(v));
-    w.put(std::uint64_t(c.curves.size()));
-    for(const CGAL_bof::Closed_curve_3& k : c.curves)
-    {
-      w.put(std::int32_t(k.level));
-      w.put(std::int32_t(k.loop));
-      for(double x : {k.level_value, k.length, k.relative_length, k.centroid[0], k.centroid[1], k.centroid[2],
-                      k.normalization_scale, k.normalization_offset[0], k.normalization_offset[1], k.normalization_offset[2]})
-        w.put(x);
-      w.put(std::uint64_t(k.original_size));
-      w.put(std::uint64_t(k.size()));
-      w.put_bytes(k.samples().data(), sizeof(double) * 3 * k.size());
-    }
-    write_entry(curves_path(key), w.finish());
+    write_entry(curves_path(key), serialize_curves(key, c));
   }
 
   // ------------------------------------------------------------ methods
@@ -260,17 +242,7 @@ public:
   {
     ++methods_computed;
     if(!m_enabled) return;
-    cache_format::Writer w;
-    w.put_bytes("CGALBOFM", 8);
-    w.put(cache_format::method_version);
-    w.put(std::uint32_t(0));
-    w.put(key);
-    w.put(std::uint64_t(m.distances.rows()));
-    for(double s : m.seconds) w.put(s);
-    w.put(std::uint64_t(m.notes.size()));
-    w.put_bytes(m.notes.data(), m.notes.size());
-    w.put_bytes(m.distances.data(), sizeof(double) * static_cast<std::size_t>(m.distances.size()));
-    write_entry(method_path(key), w.finish());
+    write_entry(method_path(key), serialize_method(key, m));
   }
 
   // ------------------------------------------------------------ what happened
@@ -289,7 +261,51 @@ public:
     return m_unwritable;
   }
 
-  // Parses a curves entry (exposed for the tests of the format).
+  // The bytes of a curves entry (see parse_curves()).
+  static std::string serialize_curves(std::uint64_t key, const Cached_curves& c)
+  {
+    cache_format::Writer w;
+    w.put_bytes("CGALBOFC", 8);
+    w.put(cache_format::curves_version);
+    w.put(std::uint32_t(0));
+    w.put(key);
+    w.put(std::uint64_t(c.feature_points));
+    const auto& s = c.statistics;
+    for(std::size_t v : {s.levels, s.curves, s.open_loops_dropped, s.tiny_loops_dropped, s.empty_levels}) w.put(std::uint64_t(v));
+    w.put(std::uint64_t(s.curves_per_level.size()));
+    for(std::size_t v : s.curves_per_level) w.put(std::uint64_t(v));
+    w.put(std::uint64_t(c.curves.size()));
+    for(const CGAL_bof::Closed_curve_3& k : c.curves)
+    {
+      w.put(std::int32_t(k.level));
+      w.put(std::int32_t(k.loop));
+      for(double x : {k.level_value, k.length, k.relative_length, k.centroid[0], k.centroid[1], k.centroid[2],
+                      k.normalization_scale, k.normalization_offset[0], k.normalization_offset[1], k.normalization_offset[2]})
+        w.put(x);
+      w.put(std::uint64_t(k.original_size));
+      w.put(std::uint64_t(k.size()));
+      w.put_bytes(k.samples().data(), sizeof(double) * 3 * k.size());
+    }
+    return w.finish();
+  }
+
+  // The bytes of a method entry (see parse_method()).
+  static std::string serialize_method(std::uint64_t key, const Cached_method& m)
+  {
+    cache_format::Writer w;
+    w.put_bytes("CGALBOFM", 8);
+    w.put(cache_format::method_version);
+    w.put(std::uint32_t(0));
+    w.put(key);
+    w.put(std::uint64_t(m.distances.rows()));
+    for(double s : m.seconds) w.put(s);
+    w.put(std::uint64_t(m.notes.size()));
+    w.put_bytes(m.notes.data(), m.notes.size());
+    w.put_bytes(m.distances.data(), sizeof(double) * static_cast<std::size_t>(m.distances.size()));
+    return w.finish();
+  }
+
+  // Parses a curves entry whose key must be `key` (also used by fuzz/fuzz_run_cache.cpp).
   static bool parse_curves(const std::string& bytes, std::uint64_t key, Cached_curves& out, std::string& why)
   {
     std::size_t payload = 0;
@@ -352,7 +368,7 @@ public:
     return true;
   }
 
-  // Parses a method entry of an n × n matrix (exposed for the tests of the format).
+  // Parses a method entry of an n × n matrix whose key must be `key` (also used by the fuzzer).
   static bool parse_method(const std::string& bytes, std::uint64_t key, std::size_t n, Cached_method& out, std::string& why)
   {
     std::size_t payload = 0;
@@ -372,7 +388,8 @@ public:
     if(!r.get(nnotes) || nnotes > r.remaining()) return (why = "bad notes length"), false;
     m.notes.resize(static_cast<std::size_t>(nnotes));
     r.get_bytes(&m.notes[0], m.notes.size());
-    if(r.remaining() != 8 * n * n) return (why = "matrix size does not match the file length"), false;
+    if(n > r.remaining() / 8 || (n != 0 && n > r.remaining() / 8 / n) || r.remaining() != 8 * n * n)
+      return (why = "matrix size does not match the file length"), false;
     m.distances.resize(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
     r.get_bytes(m.distances.data(), 8 * n * n);
     if(!m.distances.allFinite()) return (why = "non-finite distance"), false;

@@ -5,6 +5,7 @@
 #   fuzz_mesh_off, fuzz_mesh_ply, fuzz_mesh_obj, fuzz_mesh_stl   read_triangle_mesh -> Laplacian -> eigenbasis
 #   fuzz_classification                                          read_cla / read_classes_csv / read_dataset
 #   fuzz_eigenbasis_cache                                        read_eigenbasis / Eigenbasis_cache
+#   fuzz_run_cache                                               bof_benchmark run cache: curves and method entries
 #   make_seed_corpus                                             writes the seed corpora and dictionaries
 # CGAL and Eigen assertions stay ON (no NDEBUG, no CGAL_NDEBUG): they signal bugs.
 cmake_minimum_required(VERSION 3.16)
@@ -54,7 +55,7 @@ foreach(format off ply obj stl)
   bof_fuzz_link(fuzz_mesh_${format})
 endforeach()
 
-foreach(target fuzz_classification fuzz_eigenbasis_cache)
+foreach(target fuzz_classification fuzz_eigenbasis_cache fuzz_run_cache)
   add_executable(${target} ${target}.cpp)
   target_compile_options(${target} PRIVATE ${bof_common_options} ${bof_sanitize_compile} -fsanitize=fuzzer)
   target_link_options(${target} PRIVATE ${bof_sanitize_link} -fsanitize=fuzzer)

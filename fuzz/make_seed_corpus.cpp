@@ -7,6 +7,8 @@
 //   OUT/corpus/fuzz_mesh_stl/   OUT/corpus/fuzz_classification/   OUT/corpus/fuzz_eigenbasis_cache/
 //   OUT/dict/<target>.dict
 // Seeds are named seed_<what>; existing files of a corpus folder (inputs the fuzzer added) are kept.
+#include "../benchmark/bof_benchmark_cache.h"
+
 #include <CGAL_bof/Spectral/Eigenbasis_cache.h>
 #include <CGAL_bof/Spectral/compute_laplace_beltrami_eigenbasis.h>
 
@@ -645,6 +647,49 @@ void eigenbasis_seeds(Writer& w)
              std::string("\x03\x00\x00\x00\x00\x00\x00\x00", 8), std::string("\xef\xcd\xab\x89\x67\x45\x23\x01", 8)});
 }
 
+void run_cache_seeds(Writer& w)
+{
+  const std::string t = "fuzz_run_cache";
+  using bof_benchmark::Run_cache;
+  auto with_mode = [](std::uint8_t mode, const std::string& bytes) { return std::string(1, static_cast<char>(mode)) + bytes; };
+  bof_benchmark::Cached_curves c;
+  c.feature_points = 3;
+  c.statistics.levels = 2;
+  c.statistics.curves = 2;
+  c.statistics.curves_per_level = {1, 1};
+  for(int level = 1; level <= 2; ++level)
+  {
+    CGAL_bof::Closed_curve_3::Samples x(3, 8);
+    for(int j = 0; j < 8; ++j) x.col(j) = Eigen::Vector3d(std::cos(0.785 * j), std::sin(0.785 * j), 0.0) / 6.0;
+    CGAL_bof::Closed_curve_3 curve(x);
+    curve.level = level;
+    curve.level_value = 0.04 * level;
+    curve.length = 2.0 * level;
+    curve.relative_length = 0.5 * level;
+    curve.original_size = 12;
+    c.curves.push_back(curve);
+  }
+  const std::string curves = Run_cache::serialize_curves(0x1234, c);
+  w.seed(t, "curves_valid", with_mode(0, curves));
+  w.seed(t, "curves_truncated", with_mode(1, truncated(curves, 0.6)));
+  std::string many = curves;
+  const std::uint64_t huge = 0x4000000000000001ULL;
+  std::memcpy(&many[many.size() - 8 - 2 * (4 + 4 + 80 + 16 + 24 * 8) - 8], &huge, 8);
+  w.seed(t, "curves_huge_count", with_mode(1, many));
+  bof_benchmark::Cached_method m;
+  m.distances = Eigen::MatrixXd::Zero(3, 3);
+  m.distances(0, 1) = m.distances(1, 0) = 0.5;
+  m.notes = "L1 distance";
+  const std::string method = Run_cache::serialize_method(0x5678, m);
+  w.seed(t, "method_valid", with_mode(2, method));
+  std::string rows = method;
+  std::memcpy(&rows[24], &huge, 8);
+  w.seed(t, "method_huge_rows", with_mode(3, rows));
+  w.seed(t, "empty", std::string(1, '\0'));
+  w.dict(t, {"CGALBOFC", "CGALBOFM", std::string("\x01\x00\x00\x00", 4), std::string("\x00\x00\x00\x00\x00\x00\xf8\x7f", 8),
+             std::string("\xff\xff\xff\xff\xff\xff\xff\xff", 8), std::string("\x08\x00\x00\x00\x00\x00\x00\x00", 8)});
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -660,6 +705,7 @@ int main(int argc, char** argv)
     mesh_seeds(w);
     classification_seeds(w);
     eigenbasis_seeds(w);
+    run_cache_seeds(w);
     std::cout << "make_seed_corpus: " << w.files << " seeds in " << (w.root / "corpus").string() << "\n";
   }
   catch(const std::exception& e)

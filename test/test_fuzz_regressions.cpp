@@ -7,6 +7,8 @@
 // an assertion must not fire on any input (CGAL_NDEBUG would skip it into undefined behaviour).
 #undef NDEBUG
 
+#include "../benchmark/bof_benchmark_cache.h"
+
 #include <CGAL_bof/Datasets/read_classification.h>
 #include <CGAL_bof/Preparation/read_triangle_mesh.h>
 #include <CGAL_bof/Spectral/Eigenbasis_cache.h>
@@ -555,4 +557,35 @@ TEST(FuzzRegressions, CorruptCacheEntryIsRecomputedAndRewritten)
   EXPECT_TRUE(b.eigenvalues().allFinite() && b.eigenvectors().allFinite());
   CGAL_bof::Laplace_beltrami_eigenbasis again;
   EXPECT_EQ(cache.load(key, again), CGAL_bof::Eigenbasis_cache_status::LOADED);
+}
+
+// fuzz_run_cache (crash-4b82d393...): a method entry of a 0 x 0 matrix with empty notes made the
+// reader memcpy 0 bytes to a null pointer (UBSan: "null pointer passed as argument 1"). It loads,
+// and round-trips; a row count whose square overflows is a size error, not an allocation.
+TEST(FuzzRegressions, RunCacheEntriesOfEmptyOrHugeMatricesAreHandledWithoutUndefinedBehaviour)
+{
+  using bof_benchmark::Run_cache;
+  bof_benchmark::Cached_method empty;
+  const std::string bytes = Run_cache::serialize_method(42, empty);
+  bof_benchmark::Cached_method m;
+  std::string why;
+  ASSERT_TRUE(Run_cache::parse_method(bytes, 42, 0, m, why)) << why;
+  EXPECT_EQ(m.distances.size(), 0);
+  EXPECT_EQ(Run_cache::serialize_method(42, m), bytes);
+  // rows = 2^32 + 1: 8·n² wraps around; the reader must see that the file cannot hold it
+  std::string huge = bytes;
+  const std::uint64_t rows = (std::uint64_t(1) << 32) + 1;
+  std::memcpy(&huge[24], &rows, 8);
+  CGAL_bof::internal::Fnv1a h;
+  h.add(huge.data(), huge.size() - 8);
+  const std::uint64_t c = h.value();
+  std::memcpy(&huge[huge.size() - 8], &c, 8);
+  EXPECT_FALSE(Run_cache::parse_method(huge, 42, static_cast<std::size_t>(rows), m, why));
+  EXPECT_NE(why.find("matrix size"), std::string::npos) << why;
+  // an empty curves entry (no curve, no level) loads too
+  bof_benchmark::Cached_curves none;
+  const std::string cb = Run_cache::serialize_curves(7, none);
+  bof_benchmark::Cached_curves back;
+  ASSERT_TRUE(Run_cache::parse_curves(cb, 7, back, why)) << why;
+  EXPECT_TRUE(back.curves.empty());
 }
