@@ -466,15 +466,11 @@ int main(int argc, char** argv)
   const std::vector<std::string> bad_entries = cache->bad_entries();
   for(const std::string& b : bad_entries) std::cerr << "cache entry " << b << ": recomputed\n";
   for(const std::string& f : cache->unwritable_entries()) std::cerr << "bof_benchmark: could not write the cache entry " << f << "\n";
-  std::string cache_summary;
-  {
-    std::ostringstream c;
-    c << "eigenbases " << cache->eigenbases_loaded << " read, " << cache->eigenbases_computed << " computed; curves "
-      << cache->curves_loaded << " read, " << cache->curves_computed << " computed; methods " << cache->methods_loaded
-      << " read, " << cache->methods_computed << " computed; " << bad_entries.size() << " corrupt or stale entries";
-    cache_summary = c.str();
-  }
-  if(cache->resuming() && !opt.quiet) std::cerr << "resumed from " << cache->directory() << ": " << cache_summary << "\n";
+  if(cache->resuming() && !opt.quiet)
+    std::cerr << "resumed from " << cache->directory() << ": eigenbases " << cache->eigenbases_loaded << " read, "
+              << cache->eigenbases_computed << " computed; curves " << cache->curves_loaded << " read, " << cache->curves_computed
+              << " computed; methods " << cache->methods_loaded << " read, " << cache->methods_computed << " computed; "
+              << bad_entries.size() << " corrupt or stale entries\n";
 
   // ---------------------------------------------------------------- outputs
   const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();

@@ -8,8 +8,9 @@
 //   curves_<key>.bin      one per mesh: the closed curves of stages 2-4, their statistics and the
 //                         number of feature points; key = eigenbasis key + this build;
 //   method_<key>.bin      one per method: its distance matrix (float64), times and notes; key =
-//                         method spec + seed + number of eigenpairs + the curve keys of the
-//                         evaluated models in order + this build.
+//                         method spec + seed + number of eigenpairs + the eigenbasis keys of the
+//                         evaluated models in order + this build (their curves are a function of
+//                         these two).
 // "This build" is a hash of the bof_benchmark executable itself: curves and method results
 // written by another build (other code) are not trusted and are recomputed.
 //
@@ -195,20 +196,12 @@ public:
 
   Status load_curves(std::uint64_t key, Cached_curves& out)
   {
-    if(!resuming()) return Status::MISSING;
-    std::string bytes;
-    if(!read_file(curves_path(key), bytes)) return Status::MISSING;
-    std::string why;
-    if(parse_curves(bytes, key, out, why)) { ++curves_loaded; return Status::LOADED; }
-    out = Cached_curves();
-    report_bad(curves_path(key), why);
-    return Status::CORRUPT;
+    return load_entry(curves_path(key), curves_loaded,
+                      [&](const std::string& bytes, std::string& why) { return parse_curves(bytes, key, out, why); });
   }
   void store_curves(std::uint64_t key, const Cached_curves& c)
   {
-    ++curves_computed;
-    if(!m_enabled) return;
-    write_entry(curves_path(key), serialize_curves(key, c));
+    store_entry(curves_path(key), curves_computed, [&] { return serialize_curves(key, c); });
   }
 
   // ------------------------------------------------------------ methods
@@ -229,20 +222,12 @@ public:
 
   Status load_method(std::uint64_t key, std::size_t n, Cached_method& out)
   {
-    if(!resuming()) return Status::MISSING;
-    std::string bytes;
-    if(!read_file(method_path(key), bytes)) return Status::MISSING;
-    std::string why;
-    if(parse_method(bytes, key, n, out, why)) { ++methods_loaded; return Status::LOADED; }
-    out = Cached_method();
-    report_bad(method_path(key), why);
-    return Status::CORRUPT;
+    return load_entry(method_path(key), methods_loaded,
+                      [&](const std::string& bytes, std::string& why) { return parse_method(bytes, key, n, out, why); });
   }
   void store_method(std::uint64_t key, const Cached_method& m)
   {
-    ++methods_computed;
-    if(!m_enabled) return;
-    write_entry(method_path(key), serialize_method(key, m));
+    store_entry(method_path(key), methods_computed, [&] { return serialize_method(key, m); });
   }
 
   // ------------------------------------------------------------ what happened
@@ -403,6 +388,27 @@ private:
     std::ostringstream s;
     s << m_directory << "/" << kind << "_" << std::hex << std::setw(16) << std::setfill('0') << key << ".bin";
     return s.str();
+  }
+
+  // Reads `file` when resuming and parses it with `parse(bytes, why)` (which leaves its output
+  // untouched on failure); counts a load, reports a bad entry.
+  template <class Parse>
+  Status load_entry(const std::string& file, std::atomic<std::size_t>& loaded, const Parse& parse)
+  {
+    if(!resuming()) return Status::MISSING;
+    std::string bytes, why;
+    if(!read_file(file, bytes)) return Status::MISSING;
+    if(parse(bytes, why)) { ++loaded; return Status::LOADED; }
+    report_bad(file, why);
+    return Status::CORRUPT;
+  }
+
+  // Counts a computed entry and writes the bytes `serialize()` gives (when the cache is enabled).
+  template <class Serialize>
+  void store_entry(const std::string& file, std::atomic<std::size_t>& computed, const Serialize& serialize)
+  {
+    ++computed;
+    if(m_enabled) write_entry(file, serialize());
   }
 
   static bool read_file(const std::string& file, std::string& bytes)

@@ -219,7 +219,7 @@ struct Model_data
   std::vector<CGAL_bof::Closed_curve_3> curves;
   CGAL_bof::Level_curve_statistics curve_statistics;
   std::size_t feature_points = 0;
-  std::uint64_t eigenbasis_key = 0, curves_key = 0; // keys of the run cache
+  std::uint64_t eigenbasis_key = 0; // key of the mesh in the run cache
 };
 
 struct Collection
@@ -276,7 +276,6 @@ inline void eigenbasis_stage(const Mesh& mesh, Model_data& m, const Options& opt
   namespace bp = CGAL_bof::parameters;
   const auto np = bp::number_of_eigenpairs(opt.eigenpairs);
   m.eigenbasis_key = CGAL_bof::eigenbasis_fingerprint(mesh, np);
-  m.curves_key = cache.curves_key(m.eigenbasis_key);
   if(cache.load_eigenbasis(m.eigenbasis_key, m.basis) == Run_cache::Status::LOADED &&
      m.basis.number_of_vertices() == mesh.number_of_vertices() && m.basis.size() == opt.eigenpairs)
     return;
@@ -290,13 +289,14 @@ inline void curves_stage(const Mesh& mesh, Model_data& m, Run_cache& cache)
 {
   namespace bp = CGAL_bof::parameters;
   Cached_curves c;
-  if(cache.load_curves(m.curves_key, c) != Run_cache::Status::LOADED)
+  const std::uint64_t key = cache.curves_key(m.eigenbasis_key);
+  if(cache.load_curves(key, c) != Run_cache::Status::LOADED)
   {
     std::vector<Mesh::Vertex_index> fp;
     CGAL_bof::extract_shape_curves(mesh, m.basis, std::back_inserter(c.curves),
                                    bp::feature_points_output(std::back_inserter(fp)).curve_statistics(&c.statistics));
     c.feature_points = fp.size();
-    cache.store_curves(m.curves_key, c);
+    cache.store_curves(key, c);
   }
   m.curves = std::move(c.curves);
   m.curve_statistics = std::move(c.statistics);
@@ -554,7 +554,7 @@ inline Method_output run_method_cached(const std::string& name, const Collection
                                        const Options& opt, CGAL_bof::Bof_shared_work& shared, Run_cache& cache)
 {
   std::vector<std::uint64_t> keys;
-  for(std::size_t i : ok) keys.push_back(method_needs_curves(name) ? col.models[i].curves_key : col.models[i].eigenbasis_key);
+  for(std::size_t i : ok) keys.push_back(col.models[i].eigenbasis_key); // curves: a function of it and the build
   const std::uint64_t key = cache.method_key(name, opt.seed, opt.eigenpairs, keys);
   Cached_method c;
   if(cache.load_method(key, ok.size(), c) == Run_cache::Status::LOADED)

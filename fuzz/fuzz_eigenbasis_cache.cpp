@@ -35,6 +35,7 @@ typedef CGAL::Surface_mesh<K::Point_3> Mesh;
 namespace bp = CGAL_bof::parameters;
 using bof_fuzz::check;
 using bof_fuzz::fail;
+using bof_fuzz::fix_checksum;
 
 // The fingerprint make_seed_corpus writes into the seeds of bit 1.
 const std::uint64_t seed_fingerprint = 0x0123456789abcdefULL;
@@ -50,15 +51,6 @@ Mesh octahedron()
   const int f[8][3] = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4}, {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
   for(auto& t : f) tm.add_face(v[t[0]], v[t[1]], v[t[2]]);
   return tm;
-}
-
-void fix_checksum(std::string& bytes)
-{
-  if(bytes.size() < 8) return;
-  CGAL_bof::internal::Fnv1a h;
-  h.add(bytes.data(), bytes.size() - 8);
-  const std::uint64_t c = h.value();
-  std::memcpy(&bytes[bytes.size() - 8], &c, 8);
 }
 
 void check_loaded(const CGAL_bof::Laplace_beltrami_eigenbasis& b, const std::string& bytes)

@@ -24,16 +24,8 @@
 namespace {
 
 using bof_fuzz::check;
+using bof_fuzz::fix_checksum;
 using bof_benchmark::Run_cache;
-
-void fix_checksum(std::string& bytes)
-{
-  if(bytes.size() < 8) return;
-  CGAL_bof::internal::Fnv1a h;
-  h.add(bytes.data(), bytes.size() - 8);
-  const std::uint64_t c = h.value();
-  std::memcpy(&bytes[bytes.size() - 8], &c, 8);
-}
 
 template <class T>
 T read_at(const std::string& bytes, std::size_t offset, T fallback)

@@ -7,12 +7,14 @@
 #define CGAL_BOF_FUZZ_SUPPORT_H
 
 #include <CGAL_bof/exceptions.h>
+#include <CGAL_bof/Spectral/Eigenbasis_cache.h>
 
 #include <CGAL/assertions_behaviour.h>
 
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <iostream>
 #include <string>
@@ -83,6 +85,18 @@ inline void install_cgal_failure_handler()
 {
   CGAL::set_error_handler(cgal_failure_handler);
   CGAL::set_error_behaviour(CGAL::ABORT);
+}
+
+// Rewrites the trailing 8 bytes of `bytes` as the FNV-1a checksum of the bytes before them (the
+// layout of the eigenbasis cache entries and of bof_benchmark's run-cache entries), so that a
+// target gets past the checksum to the checks behind it.
+inline void fix_checksum(std::string& bytes)
+{
+  if(bytes.size() < 8) return;
+  CGAL_bof::internal::Fnv1a h;
+  h.add(bytes.data(), bytes.size() - 8);
+  const std::uint64_t c = h.value();
+  std::memcpy(&bytes[bytes.size() - 8], &c, 8);
 }
 
 } // namespace bof_fuzz

@@ -26,7 +26,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
-#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -175,14 +174,7 @@ inline void write_heatmaps_svg(const std::string& file, const std::vector<Svg_he
     body << "<text x=\"" << fixed(bar_x + 0.5 * bar) << "\" y=\"" << fixed(top - 8) << "\" text-anchor=\"middle\" font-size=\"10\">"
          << internal::xml_escape(opt.value_label) << "</text>\n";
 
-  std::ofstream out(file, std::ios::binary | std::ios::trunc);
-  if(!out) throw Invalid_input(file, "cannot open the file for writing");
-  out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << fixed(W, 0) << "\" height=\"" << fixed(H, 0) << "\" viewBox=\"0 0 "
-      << fixed(W, 0) << ' ' << fixed(H, 0) << "\" font-family=\"sans-serif\" font-size=\"12\">\n"
-      << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
-      << body.str() << "</svg>\n";
-  out.flush();
-  if(!out) throw Invalid_input(file, "writing the heat maps failed");
+  internal::write_svg_document(file, W, H, 12, body.str(), "the heat maps");
 }
 
 } // namespace CGAL_bof

@@ -25,7 +25,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
-#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -185,14 +184,7 @@ inline void write_line_plot_svg(const std::string& file, const std::vector<Svg_l
     }
   }
 
-  std::ofstream out(file, std::ios::binary | std::ios::trunc);
-  if(!out) throw Invalid_input(file, "cannot open the file for writing");
-  out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << opt.width << "\" height=\"" << opt.height << "\" viewBox=\"0 0 "
-      << opt.width << ' ' << opt.height << "\" font-family=\"sans-serif\" font-size=\"13\">\n"
-      << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
-      << body.str() << "</svg>\n";
-  out.flush();
-  if(!out) throw Invalid_input(file, "writing the line plot failed");
+  internal::write_svg_document(file, opt.width, opt.height, 13, body.str(), "the line plot");
 }
 
 } // namespace CGAL_bof

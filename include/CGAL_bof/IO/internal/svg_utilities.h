@@ -3,11 +3,14 @@
 #ifndef CGAL_BOF_IO_INTERNAL_SVG_UTILITIES_H
 #define CGAL_BOF_IO_INTERNAL_SVG_UTILITIES_H
 
-// Shared by the SVG writers of IO/: text escaping, colours and numbers. Colour channels are in
-// [0, 1] (clamped) and written as 8-bit hex triplets.
+// Shared by the SVG writers of IO/: text escaping, colours, numbers and the document around a
+// drawing. Colour channels are in [0, 1] (clamped) and written as 8-bit hex triplets.
+
+#include <CGAL_bof/exceptions.h>
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <iomanip>
 #include <sstream>
 #include <string>
@@ -52,6 +55,22 @@ inline std::string fixed(double v, int digits = 2)
   std::ostringstream s;
   s << std::fixed << std::setprecision(digits) << v;
   return s.str();
+}
+
+// Writes `body` as a W x H pixel SVG document on a white background (sans-serif text of
+// `font_size`); Invalid_input naming `file` if it cannot be written (`what`: "the heat maps", ...).
+inline void write_svg_document(const std::string& file, double width, double height, int font_size, const std::string& body,
+                               const std::string& what)
+{
+  std::ofstream out(file, std::ios::binary | std::ios::trunc);
+  if(!out) throw Invalid_input(file, "cannot open the file for writing");
+  out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << fixed(width, 0) << "\" height=\"" << fixed(height, 0)
+      << "\" viewBox=\"0 0 " << fixed(width, 0) << ' ' << fixed(height, 0) << "\" font-family=\"sans-serif\" font-size=\""
+      << font_size << "\">\n"
+      << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
+      << body << "</svg>\n";
+  out.flush();
+  if(!out) throw Invalid_input(file, "writing " + what + " failed");
 }
 
 } // namespace internal
