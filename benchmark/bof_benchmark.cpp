@@ -131,7 +131,7 @@ Options parse(int argc, char** argv)
   if(o.methods.empty()) fail_usage("--methods is empty");
   if(o.resume && !o.use_cache) fail_usage("--resume needs the cache: do not combine it with --no-cache");
   for(const std::string& m : o.methods)
-    if(!is_known_method(m)) fail_usage("unknown method '" + m + "' (known: " BOF_BENCHMARK_METHOD_LIST ")");
+    if(const std::string e = method_error(m); !e.empty()) fail_usage(e);
   if(o.threads == 0) o.threads = CGAL_bof::internal::resolve_threads(0);
   return o;
 }

@@ -149,12 +149,73 @@ inline bool parse_icc_options(const std::string& spec, Icc_options& o, std::stri
   return true;
 }
 
-inline bool is_known_method(const std::string& m)
+// hks-bof[:hscale=R][:htol=G]: the HKS bag of features, with the time-scale search up to R
+// (default 1: none) and the partial tolerance G (default 0), see compute_hks_distance_matrix().
+inline bool is_hks_spec(const std::string& m) { return m == "hks-bof" || m.rfind("hks-bof:", 0) == 0; }
+
+struct Hks_options
 {
-  CGAL_bof::Bof_configuration c;
-  Icc_options o;
-  return (is_bof_spec(m) && parse_bof_configuration(m, c)) || (is_icc_spec(m) && parse_icc_options(m, o)) || m == "shapedna" ||
-         m == "hks-bof";
+  double range = 1, tolerance = 0;
+  std::pair<double, double> key() const { return {range, tolerance}; }
+};
+
+inline bool parse_hks_options(const std::string& spec, Hks_options& o, std::string* error = nullptr)
+{
+  o = Hks_options();
+  std::string e;
+  if(!is_hks_spec(spec)) e = "not an hks-bof method";
+  std::stringstream ss(spec.size() > 8 ? spec.substr(8) : std::string());
+  std::string item;
+  while(e.empty() && std::getline(ss, item, ':'))
+  {
+    const std::size_t eq = item.find('=');
+    const std::string k = item.substr(0, eq), v = eq == std::string::npos ? std::string() : item.substr(eq + 1);
+    double x = 0;
+    try
+    {
+      std::size_t used = 0;
+      x = std::stod(v, &used);
+      if(used != v.size()) throw std::invalid_argument("trailing characters");
+    }
+    catch(const std::exception&)
+    {
+      e = "bad value in '" + item + "' (hks-bof takes hscale=R, htol=G)";
+      break;
+    }
+    if(k == "hscale" && x >= 1 && std::isfinite(x)) o.range = x;
+    else if(k == "htol" && x >= 0 && x <= 1) o.tolerance = x;
+    else e = "unknown key or value '" + item + "' (hks-bof takes hscale=R >= 1, htol=G in [0, 1])";
+  }
+  if(error) *error = e;
+  return e.empty();
+}
+
+// "" for a method this build runs; otherwise the usage error: an unknown method, or a known one
+// with a bad option (and what is wrong with it).
+inline std::string method_error(const std::string& m)
+{
+  std::string e;
+  bool ok = false;
+  if(is_bof_spec(m))
+  {
+    CGAL_bof::Bof_configuration c;
+    ok = parse_bof_configuration(m, c, &e);
+  }
+  else if(is_icc_spec(m))
+  {
+    Icc_options o;
+    ok = parse_icc_options(m, o, &e);
+  }
+  else if(is_hks_spec(m))
+  {
+    Hks_options h;
+    ok = parse_hks_options(m, h, &e);
+  }
+  else if(m == "shapedna")
+    ok = true;
+  else
+    return "unknown method '" + m + "' (known: " BOF_BENCHMARK_METHOD_LIST ")";
+  return ok ? std::string() : "bad method '" + m + "': " + e;
 }
 
 inline bool method_needs_curves(const std::string& m) { return is_bof_spec(m) || is_icc_spec(m); }
@@ -409,9 +470,13 @@ inline Method_output run_shapedna(const Collection& col, const std::vector<std::
   return out;
 }
 
-inline Method_output run_hks_bof(const Collection& col, const std::vector<std::size_t>& ok, const Options& opt)
+inline Method_output run_hks_bof(const std::string& spec, const Collection& col, const std::vector<std::size_t>& ok,
+                                 const Options& opt)
 {
   namespace bp = CGAL_bof::parameters;
+  Hks_options hks;
+  std::string error;
+  if(!parse_hks_options(spec, hks, &error)) throw std::runtime_error("bad method '" + spec + "': " + error);
   Method_output out;
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<const CGAL_bof::Laplace_beltrami_eigenbasis*> bases;
@@ -419,14 +484,12 @@ inline Method_output run_hks_bof(const Collection& col, const std::vector<std::s
   const CGAL_bof::Hks_vocabulary voc = CGAL_bof::build_hks_vocabulary(
       bases, bp::random_seed(static_cast<unsigned>(opt.seed)).number_of_threads(opt.threads));
   const auto t1 = std::chrono::steady_clock::now();
-  std::vector<Eigen::VectorXd> h(bases.size());
-  CGAL_bof::internal::parallel_for(bases.size(), opt.threads, [&](std::size_t i) { h[i] = voc.histogram(*bases[i]); });
-  const auto t2 = std::chrono::steady_clock::now();
-  out.distances = CGAL_bof::compute_distance_matrix(h, bp::histogram_distance(CGAL_bof::L1_histogram_distance()).number_of_threads(opt.threads));
+  out.distances = CGAL_bof::compute_hks_distance_matrix(bases, voc, bp::time_scale_range(hks.range).partial_tolerance(hks.tolerance).number_of_threads(opt.threads));
   out.seconds.vocabulary = seconds_between(t0, t1);
-  out.seconds.descriptors = seconds_between(t1, t2);
-  out.seconds.matching = seconds_between(t2, std::chrono::steady_clock::now());
+  out.seconds.descriptors = seconds_between(t1, std::chrono::steady_clock::now()); // histograms and distances
   out.notes = "HKS at 16 log-spaced times, 64 words, soft assignment, L1";
+  if(hks.range > 1) out.notes += ", time scales searched up to " + std::to_string(hks.range);
+  if(hks.tolerance > 0) out.notes += ", partial tolerance " + std::to_string(hks.tolerance);
   return out;
 }
 
@@ -441,7 +504,7 @@ inline Method_output run_bof(const std::string& spec, const Collection& col, con
   out.notes = cfg.describe();
   if(cfg.clustering == CGAL_bof::Clustering_method::TANGENT_KMEANS && shared.embeddings.count(cfg.reparametrization))
     out.notes += " (tangent embedding shared with an earlier method of this run)";
-  if(cfg.hks_fusion > 0 && shared.hks_distances.size() != 0)
+  if(cfg.hks_fusion > 0 && shared.hks_distances.count({cfg.hks_time_scale_range, cfg.hks_partial_tolerance}))
     out.notes += " (HKS distances shared with an earlier method of this run)";
   std::vector<std::vector<CGAL_bof::Closed_curve_3>> curves;
   std::vector<const CGAL_bof::Laplace_beltrami_eigenbasis*> bases;
@@ -536,10 +599,12 @@ inline Method_output run_method(const std::string& name, const Collection& col, 
                                 const Options& opt, CGAL_bof::Bof_shared_work& shared)
 {
   if(name == "shapedna") return run_shapedna(col, ok, opt);
-  if(name == "hks-bof")
+  if(is_hks_spec(name))
   {
-    Method_output o = run_hks_bof(col, ok, opt);
-    if(shared.hks_distances.size() == 0) shared.hks_distances = o.distances;
+    Method_output o = run_hks_bof(name, col, ok, opt);
+    Hks_options hks;
+    parse_hks_options(name, hks);
+    shared.hks_distances.emplace(hks.key(), o.distances);
     return o;
   }
   if(is_bof_spec(name)) return run_bof(name, col, ok, opt, shared);
@@ -565,7 +630,8 @@ inline Method_output run_method_cached(const std::string& name, const Collection
     out.seconds.vocabulary = c.seconds[1];
     out.seconds.matching = c.seconds[2];
     out.notes = c.notes + " (distances read from the run cache; times of the run that computed them)";
-    if(name == "hks-bof" && shared.hks_distances.size() == 0) shared.hks_distances = out.distances;
+    Hks_options hks;
+    if(parse_hks_options(name, hks)) shared.hks_distances.emplace(hks.key(), out.distances);
     return out;
   }
   Method_output out = run_method(name, col, ok, opt, shared);

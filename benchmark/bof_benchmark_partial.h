@@ -186,6 +186,15 @@ inline std::vector<Query_method_result> evaluate_queries(Collection& database, c
   std::vector<std::size_t> excluded;
   if(set.second.empty())
     for(std::size_t k : usable) excluded.push_back(set.original[k]);
+  // Partial queries: one line per query and method in OUT/queries_<mode>_<fraction>.tsv.
+  std::ofstream per_query;
+  if(set.second.empty())
+  {
+    std::string file = "queries_" + set.label + ".tsv";
+    std::replace(file.begin(), file.end(), ' ', '_');
+    per_query.open((std::filesystem::path(opt.out) / file).string());
+    per_query << "method\tquery\tclass\tnearest\tnearest_class\tfirst_correct_rank\n";
+  }
   try
   {
     CGAL_bof::Bof_shared_work shared; // the tangent embedding and HKS distances of the joint collection, once
@@ -202,6 +211,18 @@ inline std::vector<Query_method_result> evaluate_queries(Collection& database, c
         r.psb = CGAL_bof::evaluate_query_retrieval(cross, q_labels, db_labels, excluded);
         r.paper = CGAL_bof::evaluate_query_retrieval(cross, q_labels, db_labels, excluded,
                                                      CGAL_bof::parameters::include_query(true));
+        for(std::size_t j = 0; j < q; ++j)
+        {
+          std::vector<std::size_t> order;
+          for(std::size_t i = 0; i < n; ++i)
+            if(i != excluded[j]) order.push_back(i);
+          std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return cross(j, a) < cross(j, b); });
+          std::size_t first = 0;
+          for(std::size_t rank = 0; rank < order.size() && !first; ++rank)
+            if(db_labels[order[rank]] == q_labels[j]) first = rank + 1;
+          per_query << name << '\t' << joint.models[n + j].name << '\t' << q_labels[j] << '\t'
+                    << joint.models[order[0]].name << '\t' << db_labels[order[0]] << '\t' << first << '\n';
+        }
       }
       else
         for(std::size_t j = 0; j < q; ++j)

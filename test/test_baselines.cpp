@@ -147,6 +147,72 @@ TEST(HksBagOfFeatures, VocabularyIsDeterministicForASeedAndIndependentOfThreads)
   EXPECT_NE(v1.words, v3.words);
 }
 
+TEST(HksBagOfFeatures, TimeScalesStartAtOneEndAtTheRangeAndGrowByAtMostTenPercent)
+{
+  EXPECT_EQ(CGAL_bof::hks_time_scales(1.0), std::vector<double>{1.0});
+  for(double range : {1.05, 1.3, 1.5, 2.0, 10.0})
+  {
+    const std::vector<double> s = CGAL_bof::hks_time_scales(range);
+    ASSERT_GE(s.size(), 2u);
+    EXPECT_EQ(s.front(), 1.0);
+    EXPECT_NEAR(s.back(), range, 1e-12 * range);
+    for(std::size_t i = 1; i < s.size(); ++i)
+    {
+      EXPECT_GT(s[i], s[i - 1]);
+      EXPECT_LE(s[i] / s[i - 1], 1.1 + 1e-12);
+    }
+  }
+  bof_test::expect_invalid_input([] { CGAL_bof::hks_time_scales(0.9); }, {"time-scale range must be a finite number >= 1"});
+  bof_test::expect_invalid_input([] { CGAL_bof::hks_time_scales(std::numeric_limits<double>::quiet_NaN()); },
+                                 {"time-scale range"});
+}
+
+// A basis whose eigenvalues are those of `b` divided by c has at time c·t the signatures `b` has
+// at t: the search over the time scale makes the two models identical, in either order.
+TEST(HksBagOfFeatures, TimeScaleSearchMakesAModelWithSlowerDiffusionIdenticalToTheOriginal)
+{
+  const auto a = basis_of(limbed(0)), other = basis_of(limbed(2));
+  const double c = 1.3;
+  const CGAL_bof::Laplace_beltrami_eigenbasis slow(a.eigenvalues() / c, a.eigenvectors(), a.mass(), a.length_scale());
+  std::vector<const CGAL_bof::Laplace_beltrami_eigenbasis*> db = {&a, &other};
+  const auto voc = CGAL_bof::build_hks_vocabulary(db, bp::number_of_words(8).samples_per_model(300));
+  EXPECT_LT((voc.histogram(slow, c) - voc.histogram(a)).cwiseAbs().maxCoeff(), 1e-9);
+  std::vector<const CGAL_bof::Laplace_beltrami_eigenbasis*> three = {&a, &slow, &other};
+  const Eigen::MatrixXd plain = CGAL_bof::compute_hks_distance_matrix(three, voc);
+  const Eigen::MatrixXd searched = CGAL_bof::compute_hks_distance_matrix(three, voc, bp::time_scale_range(c));
+  EXPECT_GT(plain(0, 1), 0.05); // without the search the slower copy is a different model
+  EXPECT_LT(searched(0, 1), 1e-9);
+  EXPECT_EQ(searched, searched.transpose());
+  EXPECT_GT(searched(0, 2), 0.05); // the search does not make different models equal
+  EXPECT_LE(searched(0, 2), plain(0, 2));
+  // No search: the plain L1 distance of the histograms.
+  EXPECT_NEAR(plain(0, 2), (voc.histogram(a) - voc.histogram(other)).lpNorm<1>(), 1e-12);
+}
+
+// b = 0.8 a + 0.2 r with r disjoint from a: b is a plus a removed part of a fifth of the area.
+TEST(HksBagOfFeatures, PartialToleranceForgivesTheMissingPartByItsWeight)
+{
+  Eigen::VectorXd a(4), r(4);
+  a << 0.5, 0.5, 0, 0;
+  r << 0, 0, 1, 0;
+  const Eigen::VectorXd b = 0.8 * a + 0.2 * r;
+  const std::vector<Eigen::VectorXd> ha = {a}, hb = {b};
+  CGAL_bof::Hks_scale_search_distance d;
+  EXPECT_NEAR(d(ha, hb), 0.4, 1e-12); // L1
+  d.tolerance = 1;
+  EXPECT_NEAR(d(ha, hb), 0.0, 1e-12);
+  EXPECT_NEAR(d(hb, ha), 0.0, 1e-12);
+  d.tolerance = 0.5;
+  EXPECT_NEAR(d(ha, hb), 0.1, 1e-12); // (1 - 0.8)(1 - 0.5)
+  // Disjoint histograms stay at the largest distance less what α can forgive: never below 0.
+  Eigen::VectorXd e(4);
+  e << 0, 0, 0, 1;
+  EXPECT_NEAR(d({a}, {e}), 2 - 0.4 - 0.5 * 0.4, 1e-12); // α = 0.6: ‖0.6 a − e‖₁ = 1.6, minus 0.5 · 0.4
+  bof_test::expect_invalid_input([&] { CGAL_bof::compute_hks_distance_matrix(std::vector<CGAL_bof::Laplace_beltrami_eigenbasis>{},
+                                                                              CGAL_bof::Hks_vocabulary(), bp::partial_tolerance(2.0)); },
+                                 {"partial tolerance must be in [0, 1]"});
+}
+
 TEST(ShapeDNA, NanEigenvalueIsAnErrorNotADescriptor)
 {
   const auto basis = basis_of(limbed(1));

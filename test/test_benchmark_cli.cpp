@@ -438,6 +438,19 @@ TEST_F(BenchmarkCli, UnknownMethodIsAUsageErrorListingTheKnownOnes)
   EXPECT_TRUE(contains(r.output, "unknown method 'frobnicate'")) << r.output;
   for(const char* m : {"bof", "bof-paper", "shapedna", "hks-bof"}) EXPECT_TRUE(contains(r.output, m)) << m << "\n" << r.output;
   EXPECT_FALSE(fs::exists(out / "results.json"));
+  // A known method with a bad option names the option and what is wrong with it.
+  for(const std::pair<const char*, const char*> bad : {std::pair<const char*, const char*>{"hks-bof:hscale=0.5", "hscale=R >= 1"},
+                                                       {"hks-bof:colour=2", "unknown key or value 'colour=2'"},
+                                                       {"bof:hscale=0.5", "hscale must be a finite number >= 1"},
+                                                       {"bof:htol=2", "htol must be in [0, 1]"}})
+  {
+    const Run_result rb = run("--dataset " + shell_quote(d.string()) + " --methods " + bad.first + " --quiet --out " +
+                              shell_quote(out.string()));
+    ASSERT_TRUE(rb.exited) << rb.output;
+    EXPECT_NE(rb.code, 0) << rb.output;
+    EXPECT_TRUE(contains(rb.output, std::string("bad method '") + bad.first + "'")) << rb.output;
+    EXPECT_TRUE(contains(rb.output, bad.second)) << rb.output;
+  }
 }
 
 // DESIGN.md §5: "a .cla naming a mesh that does not exist ... [is a] clear error with a non-zero
@@ -772,6 +785,28 @@ TEST_F(BenchmarkCli, ResumedRunGivesResultsIdenticalToAnUninterruptedOne)
   EXPECT_EQ(cc["curves_read"].number, 2);     // the 2 intact ones
   EXPECT_GE(cc["curves_computed"].number, 4); // the damaged one, the 3 missing ones (and the queries')
   EXPECT_EQ(cc["methods_read"].number, 0);
+  {
+    // One line per query and method: its class, its nearest model, the rank of the first model of its class.
+    std::istringstream in(read_text(b / "queries_ball_0.20.tsv"));
+    std::string line;
+    std::getline(in, line);
+    EXPECT_EQ(line, "method\tquery\tclass\tnearest\tnearest_class\tfirst_correct_rank");
+    std::map<std::string, int> lines;
+    while(std::getline(in, line))
+    {
+      std::vector<std::string> f;
+      std::istringstream cells(line);
+      for(std::string c; std::getline(cells, c, '\t');) f.push_back(c);
+      ASSERT_EQ(f.size(), 6u) << line;
+      ++lines[f[0]];
+      EXPECT_TRUE(contains(f[1], "-partial")) << line;
+      EXPECT_NE(f[3] + "-partial", f[1]) << "the query's own original is excluded: " << line;
+      EXPECT_GE(std::stoi(f[5]), 1) << line;
+      EXPECT_EQ(f[2] == f[4], f[5] == "1") << line;
+    }
+    for(const std::string& m : methods)
+      EXPECT_EQ(lines[m], jc["partial"]["ball"]["0.20"]["queries"].number) << m;
+  }
 
   const Run_result rd = run(common + " --threads 2 --out " + shell_quote(b.string()) + " --resume");
   ASSERT_TRUE(rd.exited && rd.code == 0) << rd.output;

@@ -254,7 +254,7 @@ TEST(BagOfFeatures, NanWordDistanceIsAnErrorNotAVoteForAWord)
   }
 }
 
-TEST(BagOfClosedCurves, ConfigurationsParseAndDescribeThemselves)
+TEST(BagOfClosedCurves, ConfigurationsParseDescribeThemselvesAndAreUnchangedByABadOverride)
 {
   CGAL_bof::Bof_configuration c = CGAL_bof::Bof_configuration::paper();
   EXPECT_EQ(c.apply_overrides("bands=5:norm=none:soft=1:hks=0.5:dist=chi2"), "");
@@ -263,7 +263,16 @@ TEST(BagOfClosedCurves, ConfigurationsParseAndDescribeThemselves)
   EXPECT_TRUE(c.chi_squared);
   EXPECT_DOUBLE_EQ(c.hks_fusion, 0.5);
   EXPECT_NE(c.apply_overrides("colour=blue"), "");
-  EXPECT_NE(c.apply_overrides("bands=0"), "");
+  EXPECT_NE(c.apply_overrides("k=8:bands=0"), "");
+  EXPECT_EQ(c.histogram.number_of_level_bands, 5u); // a failed override changes nothing
+  EXPECT_EQ(c.keyshapes, 32);
+  EXPECT_EQ(c.apply_overrides("hscale=1.5:htol=0.25"), "");
+  EXPECT_DOUBLE_EQ(c.hks_time_scale_range, 1.5);
+  EXPECT_DOUBLE_EQ(c.hks_partial_tolerance, 0.25);
+  EXPECT_NE(c.describe().find("time scales searched up to 1.5"), std::string::npos) << c.describe();
+  EXPECT_NE(c.apply_overrides("hscale=0.5"), "");
+  EXPECT_NE(c.apply_overrides("hscale=inf"), "");
+  EXPECT_NE(c.apply_overrides("htol=1.5"), "");
   EXPECT_NE(CGAL_bof::Bof_configuration::library_default().describe(), CGAL_bof::Bof_configuration::paper().describe());
 }
 

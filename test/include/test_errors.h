@@ -14,10 +14,10 @@
 
 namespace bof_test {
 
-// Expects `f()` to throw CGAL_bof::Numerical_error whose message contains every one of `parts`;
-// returns the message ("" when nothing was thrown).
-template <class F>
-std::string expect_numerical_error(const F& f, std::initializer_list<const char*> parts)
+// Expects `f()` to throw `Error` whose message contains every one of `parts`; returns the
+// message ("" when nothing was thrown).
+template <class Error, class F>
+std::string expect_error(const F& f, std::initializer_list<const char*> parts)
 {
   std::string message;
   EXPECT_THROW(
@@ -26,15 +26,27 @@ std::string expect_numerical_error(const F& f, std::initializer_list<const char*
         {
           f();
         }
-        catch(const CGAL_bof::Numerical_error& e)
+        catch(const Error& e)
         {
           message = e.what();
           throw;
         }
       },
-      CGAL_bof::Numerical_error);
+      Error);
   for(const char* p : parts) EXPECT_NE(message.find(p), std::string::npos) << "\"" << p << "\" not in: " << message;
   return message;
+}
+
+// The same for CGAL_bof::Numerical_error and CGAL_bof::Invalid_input.
+template <class F>
+std::string expect_numerical_error(const F& f, std::initializer_list<const char*> parts)
+{
+  return expect_error<CGAL_bof::Numerical_error>(f, parts);
+}
+template <class F>
+std::string expect_invalid_input(const F& f, std::initializer_list<const char*> parts)
+{
+  return expect_error<CGAL_bof::Invalid_input>(f, parts);
 }
 
 } // namespace bof_test

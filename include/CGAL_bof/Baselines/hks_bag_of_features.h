@@ -27,6 +27,7 @@
 #include <CGAL_bof/internal/random.h>
 #include <CGAL_bof/parameters.h>
 #include <CGAL_bof/Spectral/Laplace_beltrami_eigenbasis.h>
+#include <CGAL_bof/Retrieval/distance_matrix.h>
 #include <CGAL_bof/Spectral/spectral_distances.h>
 
 #include <Eigen/Core>
@@ -54,17 +55,21 @@ public:
   /// Number of words K.
   std::size_t size() const { return static_cast<std::size_t>(words.rows()); }
 
-  /// The signatures of every vertex of a basis (n × m), see the file documentation.
-  Eigen::MatrixXd signatures(const Laplace_beltrami_eigenbasis& basis) const
+  /// The signatures of every vertex of a basis (n × m), see the file documentation, at the
+  /// times `time_scale · t_j`.
+  Eigen::MatrixXd signatures(const Laplace_beltrami_eigenbasis& basis, double time_scale = 1) const
   {
-    Eigen::MatrixXd s = heat_kernel_signatures(basis, times, true);
+    std::vector<double> t = times;
+    for(double& x : t) x *= time_scale;
+    Eigen::MatrixXd s = heat_kernel_signatures(basis, t, true);
     return s.array().max(1e-300).log().matrix();
   }
 
-  /// The histogram of a model (size K, sums to 1).
-  Eigen::VectorXd histogram(const Laplace_beltrami_eigenbasis& basis) const
+  /// The histogram of a model (size K, sums to 1), its signatures taken at the times
+  /// `time_scale · t_j`.
+  Eigen::VectorXd histogram(const Laplace_beltrami_eigenbasis& basis, double time_scale = 1) const
   {
-    const Eigen::MatrixXd s = signatures(basis);
+    const Eigen::MatrixXd s = signatures(basis, time_scale);
     const Eigen::Index K = words.rows(), m = words.cols();
     Eigen::VectorXd h = Eigen::VectorXd::Zero(K);
     Eigen::VectorXd w(K);
@@ -191,6 +196,98 @@ Hks_vocabulary build_hks_vocabulary(const BasisPointerRange& bases, const NamedP
   internal::check_finite(voc.words, "HKS bag of features", "a coordinate of a word (word, time)");
   internal::check_finite(voc.sigma, "HKS bag of features", "the soft-assignment bandwidth");
   return voc;
+}
+
+/// \ingroup PkgCGAL_bofBaselines
+/// The time scales of the scale search of `compute_hks_distance_matrix()`: 1, then a geometric
+/// sequence up to `range` with a ratio of at most 1.1 (just `{1}` for `range` ≤ 1).
+inline std::vector<double> hks_time_scales(double range)
+{
+  if(!(range >= 1) || !std::isfinite(range))
+    throw Invalid_input("HKS bag of features", "the time-scale range must be a finite number >= 1, got " + std::to_string(range));
+  const int steps = static_cast<int>(std::ceil(std::log(range) / std::log(1.1) - 1e-9));
+  std::vector<double> s(1, 1.0);
+  for(int i = 1; i <= steps; ++i) s.push_back(std::pow(range, double(i) / steps));
+  return s;
+}
+
+/// \ingroup PkgCGAL_bofBaselines
+/// The distance between two models' histograms with a search over the time scale and, optionally,
+/// a tolerance for a missing part. The histograms of a model are those of `hks_time_scales()`
+/// (index 0: scale 1); with the tolerance γ (0 by default),
+/// `e(a, b) = min_α ‖α a − b‖₁ − γ (1 − α)` over α ∈ {1, 0.95, …, 0.6}, and
+/// `d(a, b) = min_s min(e(a_1, b_s), e(b_s, a_1), e(a_s, b_1), e(b_1, a_s))`.
+/// Since histograms sum to 1, `‖α a − b‖₁ ≥ 1 − α`: e ≥ 0, and e = (1 − α)(1 − γ) when b is
+/// α a plus the histogram of a removed part (a the part, b the whole). γ = 0: the L1 distance
+/// (with the scale search). Symmetric.
+struct Hks_scale_search_distance
+{
+  double tolerance = 0;
+
+  double one_sided(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const
+  {
+    double best = (a - b).lpNorm<1>();
+    if(tolerance > 0)
+      for(int i = 1; i <= 8; ++i)
+      {
+        const double alpha = 1 - 0.05 * i;
+        best = std::min(best, (alpha * a - b).lpNorm<1>() - tolerance * (1 - alpha));
+      }
+    return best;
+  }
+  double pair(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const
+  {
+    return tolerance > 0 ? std::min(one_sided(a, b), one_sided(b, a)) : (a - b).lpNorm<1>();
+  }
+  double operator()(const std::vector<Eigen::VectorXd>& a, const std::vector<Eigen::VectorXd>& b) const
+  {
+    double best = pair(a[0], b[0]);
+    for(std::size_t s = 1; s < a.size() && s < b.size(); ++s) best = std::min({best, pair(a[0], b[s]), pair(a[s], b[0])});
+    return std::max(0.0, best);
+  }
+};
+
+/// \ingroup PkgCGAL_bofBaselines
+/// The N × N HKS bag-of-features distance matrix of models given by their eigenbases.
+///
+/// Why a time-scale search: the eigenbases are of the unit-area meshes, so a model that lost the
+/// fraction f of its area is enlarged by `1/√(1−f)` and its signatures at time t are, away from the
+/// cut, those of the complete model at time `(1−f)·t` (the division by the heat trace cancels the
+/// amplitude). Comparing `a` at the times `s·t_j` with `b` at `t_j`, for s up to the range, undoes
+/// this. With a range of 1 (the default) this is the plain L1 distance of the histograms.
+///
+/// \param bases the eigenbases (a range of `Laplace_beltrami_eigenbasis` or of pointers to them)
+/// \param vocabulary built by `build_hks_vocabulary()`
+/// \param np optional named parameters:
+/// | name | description | type | default |
+/// |---|---|---|---|
+/// | `time_scale_range` | largest time scale searched (1: no search) | `double` | `1` |
+/// | `partial_tolerance` | γ of `Hks_scale_search_distance` (0: none) | `double` | `0` |
+/// | `number_of_threads` | threads (0: all cores); the result does not depend on it | `std::size_t` | `0` |
+template <class BasisPointerRange, class NamedParameters = CGAL::parameters::Default_named_parameters>
+Eigen::MatrixXd compute_hks_distance_matrix(const BasisPointerRange& bases, const Hks_vocabulary& vocabulary,
+                                            const NamedParameters& np = CGAL::parameters::default_values())
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  const double range = choose_parameter(get_parameter(np, internal_np::time_scale_range), 1.0);
+  Hks_scale_search_distance distance;
+  distance.tolerance = choose_parameter(get_parameter(np, internal_np::partial_tolerance), 0.0);
+  if(!(distance.tolerance >= 0 && distance.tolerance <= 1))
+    throw Invalid_input("HKS bag of features", "the partial tolerance must be in [0, 1]");
+  const std::size_t threads = choose_parameter(get_parameter(np, internal_np::number_of_threads), std::size_t(0));
+  const std::vector<double> scales = hks_time_scales(range);
+  std::vector<const Laplace_beltrami_eigenbasis*> ptr;
+  for(const auto& b : bases)
+  {
+    if constexpr(std::is_pointer<std::decay_t<decltype(b)>>::value) ptr.push_back(b);
+    else ptr.push_back(&b);
+  }
+  std::vector<std::vector<Eigen::VectorXd>> h(ptr.size());
+  internal::parallel_for(ptr.size(), threads, [&](std::size_t i) {
+    for(double s : scales) h[i].push_back(vocabulary.histogram(*ptr[i], s));
+  });
+  return compute_distance_matrix(h, parameters::histogram_distance(distance).number_of_threads(threads));
 }
 
 } // namespace CGAL_bof

@@ -31,8 +31,10 @@
 #include <CGAL_bof/parameters.h>
 
 #include <chrono>
+#include <cmath>
 #include <functional>
 #include <map>
+#include <utility>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -63,6 +65,12 @@ struct Bof_configuration
       Weight of the level coordinate of the curves' words (0: off). */
   /// Weight of the HKS bag of features in the late fusion (0: no fusion).
   double hks_fusion = 0;
+  /// Largest time scale searched by the HKS distance of the fusion (1: none; see
+  /// `compute_hks_distance_matrix()`).
+  double hks_time_scale_range = 1;
+  /// Tolerance γ of the HKS distance of the fusion for a missing part (0: none; see
+  /// `Hks_scale_search_distance`).
+  double hks_partial_tolerance = 0;
   /// Histogram distance: chi-squared instead of L1.
   bool chi_squared = false;
 
@@ -92,13 +100,25 @@ struct Bof_configuration
       << ", size weight " << size_weight << ", level weight " << level_weight << "; " << (chi_squared ? "chi2" : "L1")
       << " distance";
     if(hks_fusion > 0) s << "; late fusion with the HKS bag of features (weight " << hks_fusion << ")";
+    if(hks_fusion > 0 && hks_time_scale_range > 1) s << ", time scales searched up to " << hks_time_scale_range;
+    if(hks_fusion > 0 && hks_partial_tolerance > 0) s << ", partial tolerance " << hks_partial_tolerance;
     return s.str();
   }
 
   /// Applies `key=value` overrides separated by ':' (keys: `k`, `pca`, `restarts`, `dp`, `bands`,
-  /// `soft`, `norm` (`l1`|`none`), `tfidf`, `size`, `level`, `hks`, `dist` (`l1`|`chi2`),
+  /// `soft`, `norm` (`l1`|`none`), `tfidf`, `size`, `level`, `hks`, `hscale`, `htol`, `dist` (`l1`|`chi2`),
   /// `clustering` (`tangent`|`literal`)). Returns an empty string, or what is wrong.
+  /// On an error the configuration is left as it was.
   std::string apply_overrides(const std::string& overrides)
+  {
+    Bof_configuration c = *this;
+    const std::string error = c.apply_overrides_in_place(overrides);
+    if(error.empty()) *this = c;
+    return error;
+  }
+
+private:
+  std::string apply_overrides_in_place(const std::string& overrides)
   {
     std::stringstream ss(overrides);
     std::string item;
@@ -123,6 +143,8 @@ struct Bof_configuration
         else if(k == "size") size_weight = std::stod(v);
         else if(k == "level") level_weight = std::stod(v);
         else if(k == "hks") hks_fusion = std::stod(v);
+        else if(k == "hscale") hks_time_scale_range = std::stod(v);
+        else if(k == "htol") hks_partial_tolerance = std::stod(v);
         else if(k == "dist" && (v == "l1" || v == "chi2")) chi_squared = v == "chi2";
         else if(k == "clustering" && (v == "tangent" || v == "literal"))
           clustering = v == "literal" ? Clustering_method::LITERAL_KMEANS : Clustering_method::TANGENT_KMEANS;
@@ -134,6 +156,8 @@ struct Bof_configuration
       }
     }
     if(keyshapes < 1 || histogram.number_of_level_bands < 1) return "k and bands must be positive";
+    if(!(hks_time_scale_range >= 1) || !std::isfinite(hks_time_scale_range)) return "hscale must be a finite number >= 1";
+    if(!(hks_partial_tolerance >= 0 && hks_partial_tolerance <= 1)) return "htol must be in [0, 1]";
     return std::string();
   }
 };
@@ -146,8 +170,9 @@ struct Bof_shared_work
 {
   /// Key: DP reparametrisation on/off.
   std::map<bool, Curve_tangent_embedding> embeddings;
-  /// The HKS bag-of-features distance matrix, when computed.
-  Eigen::MatrixXd hks_distances;
+  /// The HKS bag-of-features distance matrices computed so far; key: (time-scale range, partial
+  /// tolerance).
+  std::map<std::pair<double, double>, Eigen::MatrixXd> hks_distances;
 };
 
 /// \ingroup PkgCGAL_bofRetrieval
@@ -269,14 +294,15 @@ Eigen::MatrixXd compute_bof_distance_matrix(const std::vector<std::vector<Closed
         levels, voc, cfg.histogram);
   });
   if(cfg.tf_idf) apply_tf_idf(h);
-  if(cfg.hks_fusion > 0 && work.hks_distances.size() == 0)
+  const std::pair<double, double> hks_key(cfg.hks_time_scale_range, cfg.hks_partial_tolerance);
+  if(cfg.hks_fusion > 0 && !work.hks_distances.count(hks_key))
   {
     if(bases.size() != curves.size())
       throw Invalid_input("bag of closed curves", "the fusion with the HKS bag of features needs the eigenbasis of every shape");
     const Hks_vocabulary hv = build_hks_vocabulary(bases, parameters::random_seed(seed).number_of_threads(threads));
-    std::vector<Eigen::VectorXd> hh(bases.size());
-    internal::parallel_for(bases.size(), threads, [&](std::size_t i) { hh[i] = hv.histogram(*bases[i]); });
-    work.hks_distances = compute_distance_matrix(hh, parameters::histogram_distance(L1_histogram_distance()).number_of_threads(threads));
+    work.hks_distances[hks_key] = compute_hks_distance_matrix(
+        bases, hv,
+        parameters::time_scale_range(cfg.hks_time_scale_range).partial_tolerance(cfg.hks_partial_tolerance).number_of_threads(threads));
   }
   t.descriptors = internal::seconds_since(t0);
 
@@ -286,7 +312,10 @@ Eigen::MatrixXd compute_bof_distance_matrix(const std::vector<std::vector<Closed
           ? compute_distance_matrix(h, parameters::histogram_distance(Chi_squared_histogram_distance()).number_of_threads(threads))
           : compute_distance_matrix(h, parameters::histogram_distance(L1_histogram_distance()).number_of_threads(threads));
   if(cfg.hks_fusion > 0)
-    D = D / internal::median_off_diagonal(D) + cfg.hks_fusion * work.hks_distances / internal::median_off_diagonal(work.hks_distances);
+  {
+    const Eigen::MatrixXd& H = work.hks_distances.at(hks_key);
+    D = D / internal::median_off_diagonal(D) + cfg.hks_fusion * H / internal::median_off_diagonal(H);
+  }
   t.matching = internal::seconds_since(t0);
   return D;
 }

@@ -101,6 +101,8 @@ CGAL_BOF_add_named_parameter(eigenvalue_reweighting_t, eigenvalue_reweighting, e
 CGAL_BOF_add_named_parameter(number_of_hks_times_t, number_of_hks_times, number_of_hks_times)
 CGAL_BOF_add_named_parameter(number_of_words_t, number_of_words, number_of_words)
 CGAL_BOF_add_named_parameter(samples_per_model_t, samples_per_model, samples_per_model)
+CGAL_BOF_add_named_parameter(time_scale_range_t, time_scale_range, time_scale_range)
+CGAL_BOF_add_named_parameter(partial_tolerance_t, partial_tolerance, partial_tolerance)
 CGAL_BOF_add_named_parameter(empty_level_penalty_t, empty_level_penalty, empty_level_penalty)
 CGAL_BOF_add_named_parameter(curve_matching_t, curve_matching, curve_matching)
 
