@@ -1,5 +1,6 @@
 // Partial and combined queries (the seed paper's §7): the generators and the pipeline on their
 // meshes. The procedural tests always run; the tests on SHREC'10 models skip when the data is absent.
+#include <CGAL_bof/Baselines/hks_bag_of_features.h>
 #include <CGAL_bof/Datasets/make_combined_model.h>
 #include <CGAL_bof/Datasets/make_partial_model.h>
 #include <CGAL_bof/Level_curves/extract_shape_curves.h>
@@ -541,6 +542,48 @@ TEST(PartialModel, ACutIsAnExtremityTheMappingIsZeroOnItAndNoLevelSetReachesIt)
   }
   EXPECT_GE(runs, 3u);
   EXPECT_GE(closer, runs - 1) << "treating the cut as an extremity should keep the curve count closer to the complete model's";
+}
+
+// The eigenbases are those of unit-area meshes: a model that lost a fifth of its area is enlarged by
+// 1/√0.8, and away from the cut its heat kernel signatures at time t are the original's at 0.8 t.
+// Searching the time scale of the partial model (s ≥ 1) brings its HKS histogram back towards its
+// original's; searching that of the original (the wrong direction) does not.
+TEST(PartialModel, HksTimeScaleSearchOnThePartialSideBringsItBackToItsOriginal)
+{
+  if(!have_shrec()) GTEST_SKIP() << "SHREC'10 data not found under " << bof_test::data_dir();
+  std::vector<CGAL_bof::Laplace_beltrami_eigenbasis> originals, partials;
+  for(const auto& m : partial_models())
+    for(const Partial_case& c : m->cases)
+      if(c.mode == Partial_mode::BALL && c.distance == CGAL_bof::Ball_distance::GEODESIC && c.fraction == 0.2 && m->name != "jack")
+      {
+        originals.push_back(CGAL_bof::compute_laplace_beltrami_eigenbasis(m->mesh));
+        partials.push_back(CGAL_bof::compute_laplace_beltrami_eigenbasis(c.partial));
+      }
+  ASSERT_EQ(originals.size(), 10u);
+  const CGAL_bof::Hks_vocabulary voc = CGAL_bof::build_hks_vocabulary(originals, bp::number_of_words(32));
+  const std::vector<double> scales = CGAL_bof::hks_time_scales(1.5);
+  double plain = 0, partial_side = 0, original_side = 0;
+  int partial_side_better = 0;
+  for(std::size_t i = 0; i < originals.size(); ++i)
+  {
+    const Eigen::VectorXd o = voc.histogram(originals[i]), p = voc.histogram(partials[i]);
+    const double d = (p - o).lpNorm<1>();
+    double dp = d, dq = d;
+    for(double s : scales)
+    {
+      dp = std::min(dp, (voc.histogram(partials[i], s) - o).lpNorm<1>());
+      dq = std::min(dq, (voc.histogram(originals[i], s) - p).lpNorm<1>());
+    }
+    plain += d;
+    partial_side += dp;
+    original_side += dq;
+    partial_side_better += dp < 0.9 * d;
+  }
+  // Measured (2026-12-15): plain 6.19, partial side 4.78, original side 5.82, 7 of 10 better by 10 %.
+  EXPECT_LT(partial_side, 0.85 * plain) << "plain " << plain << ", partial side " << partial_side;
+  EXPECT_LT(partial_side, 0.9 * original_side) << "partial side " << partial_side << ", original side " << original_side;
+  EXPECT_GT(original_side, 0.9 * plain) << "plain " << plain << ", original side " << original_side;
+  EXPECT_GE(partial_side_better, 6);
 }
 
 TEST(PartialModel, AHoleOfOneMissingTriangleIsNotACut)
