@@ -9,7 +9,7 @@
 // Per method: descriptors, vocabulary (if any), distance matrix, then the scores under the PSB
 // convention and the paper's convention. Outputs in --out: results.json, table.md,
 // <method>.matrix (PSB binary, rows in .cla order), pr_curves.csv, pr_curves.svg; with --partial
-// partial.svg, with --combined combined.svg. What is computed (eigenbases, curves, the matrices
+// partial.svg and queries_<mode>_<fraction>.tsv, with --combined combined.svg. What is computed (eigenbases, curves, the matrices
 // of the methods) is written to the run cache as it goes (bof_benchmark_cache.h); --resume reads
 // it back, so an interrupted run recomputes only what is missing (and any corrupt entry).
 #include "bof_benchmark_partial.h"
@@ -42,7 +42,10 @@ const char* usage =
     "  --dataset DIR   a dataset folder: meshes/ + a .cla or classes.csv (default: generate the\n"
     "                  synthetic default dataset into OUT/synthetic and run on it)\n"
     "  --cla FILE      the classification file to use (default: see DESIGN.md / read_dataset.h)\n"
-    "  --methods LIST  comma-separated, among: " BOF_BENCHMARK_METHOD_LIST " (default: bof)\n"
+    "  --methods LIST  comma-separated, among: " BOF_BENCHMARK_METHOD_LIST " (default: bof), and their\n"
+    "                  variants: bof:KEY=V[:KEY=V...] and bof-paper:... (keys of\n"
+    "                  Bof_configuration::apply_overrides, doc/retrieval.md), icc:matching=|penalty=|mode=,\n"
+    "                  hks-bof:hscale=R (time-scale search up to R):htol=G (doc/baselines.md)\n"
     "  --threads N     worker threads (default: all cores); results do not depend on it\n"
     "  --seed S        seed of every random choice (default: 0)\n"
     "  --out DIR       output folder (default: bof_results)\n"
@@ -53,7 +56,8 @@ const char* usage =
     "  --cache DIR     the run cache, written as the run goes (default: OUT/cache)\n"
     "  --no-cache      write no cache (a run then cannot be resumed)\n"
     "  --partial F[,F...]  also score partial queries: every model with the fraction F of its area\n"
-    "                  removed, against the complete models (its own original excluded)\n"
+    "                  removed, against the complete models (its own original excluded); per query\n"
+    "                  its nearest model in OUT/queries_<mode>_<F>.tsv\n"
     "  --partial-mode M  how the part is removed: ball (around a feature point, default), plane, grow\n"
     "  --combined      also score combined queries (two models of different classes joined): the rank\n"
     "                  of the first model of each class and the first 5 results; combined.svg shows\n"

@@ -8,7 +8,8 @@
 // without labels, from the curves / signatures of both — and the Q × N block "queries × database"
 // is scored with evaluate_query_retrieval(), the complete original of each query being excluded
 // from its ranking. A query that cannot be made (the remaining part too small, ...) or that yields
-// no curve is reported and skipped.
+// no curve is reported and skipped. OUT/queries_<mode>_<fraction>.tsv lists, per method and query,
+// its class, its nearest model and the rank of the first model of its class.
 //
 // --combined: for each class c (in .cla order), one query joins a model of class c and a model of
 // class c+1 (cyclically; the models drawn from --seed) with make_combined_model(); for every method

@@ -1,7 +1,9 @@
 // Partial queries (the seed paper's section 7): remove 20% of a model's area around an extremity
 // and compare the closed curves of the partial model with those of the complete one.
 //   partial_queries [mesh.off|-] [OUT.off]    (defaults: a synthetic humanoid, "partial_query.off")
-// Writes the partial model as OFF and prints the number of curves per level of both models.
+// Writes the partial model as OFF, prints the number of curves per level of both models and their
+// HKS bag-of-features distance without and with the search over the time scale.
+#include <CGAL_bof/Baselines/hks_bag_of_features.h>
 #include <CGAL_bof/Datasets/make_partial_model.h>
 #include <CGAL_bof/Datasets/make_synthetic_dataset.h>
 #include <CGAL_bof/Level_curves/extract_shape_curves.h>
@@ -60,7 +62,9 @@ int main(int argc, char** argv)
     // The partial model's curves: the loops that reach the boundary are dropped.
     CGAL_bof::Level_curve_statistics partial_stats;
     std::vector<CGAL_bof::Closed_curve_3> partial_curves;
-    CGAL_bof::extract_shape_curves(partial, std::back_inserter(partial_curves), bp::curve_statistics(&partial_stats));
+    CGAL_bof::Laplace_beltrami_eigenbasis partial_basis;
+    CGAL_bof::extract_shape_curves(partial, std::back_inserter(partial_curves),
+                                   bp::curve_statistics(&partial_stats).eigenbasis_output(&partial_basis));
 
     std::cout << "level  complete  partial\n";
     for(std::size_t l = 0; l < complete_stats.levels; ++l)
@@ -68,6 +72,15 @@ int main(int argc, char** argv)
                 << partial_stats.curves_per_level[l] << '\n';
     std::cout << "total" << std::setw(10) << complete_curves.size() << std::setw(9) << partial_curves.size() << "  ("
               << partial_stats.open_loops_dropped << " open loops dropped on the partial model)\n";
+
+    // Both eigenbases are of unit-area meshes: the partial model is enlarged by 1/sqrt(0.8), its heat
+    // kernel signatures are the complete model's at earlier times. The search over the time scale
+    // (up to 1.5) compares them at matching times.
+    const std::vector<const CGAL_bof::Laplace_beltrami_eigenbasis*> bases = {&basis, &partial_basis};
+    const CGAL_bof::Hks_vocabulary vocabulary = CGAL_bof::build_hks_vocabulary(bases, bp::number_of_words(16));
+    const double plain = CGAL_bof::compute_hks_distance_matrix(bases, vocabulary)(0, 1);
+    const double searched = CGAL_bof::compute_hks_distance_matrix(bases, vocabulary, bp::time_scale_range(1.5))(0, 1);
+    std::cout << "HKS bag-of-features distance (L1, 0..2): " << plain << ", with the time-scale search " << searched << '\n';
   }
   catch(const std::exception& e)
   {
