@@ -208,6 +208,8 @@ TEST(HksBagOfFeatures, PartialToleranceForgivesTheMissingPartByItsWeight)
   Eigen::VectorXd e(4);
   e << 0, 0, 0, 1;
   EXPECT_NEAR(d({a}, {e}), 2 - 0.4 - 0.5 * 0.4, 1e-12); // α = 0.6: ‖0.6 a − e‖₁ = 1.6, minus 0.5 · 0.4
+  bof_test::expect_invalid_input([&] { d({}, hb); }, {"HKS distance", "same size"});
+  bof_test::expect_invalid_input([&] { d({Eigen::VectorXd::Zero(3)}, hb); }, {"HKS distance", "same size"});
   bof_test::expect_invalid_input([&] { CGAL_bof::compute_hks_distance_matrix(std::vector<CGAL_bof::Laplace_beltrami_eigenbasis>{},
                                                                               CGAL_bof::Hks_vocabulary(), bp::partial_tolerance(2.0)); },
                                  {"partial tolerance must be in [0, 1]"});

@@ -200,7 +200,8 @@ Hks_vocabulary build_hks_vocabulary(const BasisPointerRange& bases, const NamedP
 
 /// \ingroup PkgCGAL_bofBaselines
 /// The time scales of the scale search of `compute_hks_distance_matrix()`: 1, then a geometric
-/// sequence up to `range` with a ratio of at most 1.1 (just `{1}` for `range` ≤ 1).
+/// sequence up to `range` with a ratio of at most 1.1 (just `{1}` for `range` = 1).
+/// \throws Invalid_input if `range` is below 1 or not finite
 inline std::vector<double> hks_time_scales(double range)
 {
   if(!(range >= 1) || !std::isfinite(range))
@@ -214,9 +215,9 @@ inline std::vector<double> hks_time_scales(double range)
 /// \ingroup PkgCGAL_bofBaselines
 /// The distance between two models' histograms with a search over the time scale and, optionally,
 /// a tolerance for a missing part. The histograms of a model are those of `hks_time_scales()`
-/// (index 0: scale 1); with the tolerance γ (0 by default),
-/// `e(a, b) = min_α ‖α a − b‖₁ − γ (1 − α)` over α ∈ {1, 0.95, …, 0.6}, and
-/// `d(a, b) = min_s min(e(a_1, b_s), e(b_s, a_1), e(a_s, b_1), e(b_1, a_s))`.
+/// (a_s: the histogram of model a at the scale s; index 0 of the vector: s = 1); with the
+/// tolerance γ (0 by default), `e(x, y) = min_α ‖α x − y‖₁ − γ (1 − α)` over
+/// α ∈ {1, 0.95, …, 0.6}, and `d(a, b) = min_s min(e(a_1, b_s), e(b_s, a_1), e(a_s, b_1), e(b_1, a_s))`.
 /// Since histograms sum to 1, `‖α a − b‖₁ ≥ 1 − α`: e ≥ 0, and e = (1 − α)(1 − γ) when b is
 /// α a plus the histogram of a removed part (a the part, b the whole). γ = 0: the L1 distance
 /// (with the scale search). Symmetric.
@@ -241,6 +242,8 @@ struct Hks_scale_search_distance
   }
   double operator()(const std::vector<Eigen::VectorXd>& a, const std::vector<Eigen::VectorXd>& b) const
   {
+    if(a.empty() || b.empty() || a[0].size() != b[0].size())
+      throw Invalid_input("HKS distance", "the two models need histograms of the same size at scale 1");
     double best = pair(a[0], b[0]);
     for(std::size_t s = 1; s < a.size() && s < b.size(); ++s) best = std::min({best, pair(a[0], b[s]), pair(a[s], b[0])});
     return std::max(0.0, best);
