@@ -223,8 +223,10 @@ inline std::vector<double> hks_time_scales(double range)
 /// (with the scale search). Symmetric.
 struct Hks_scale_search_distance
 {
+  /// The tolerance γ in [0, 1] (0: the L1 distance with the scale search).
   double tolerance = 0;
 
+  /// `e(a, b)`: `a` compared with `b` as possibly a part of it.
   double one_sided(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const
   {
     double best = (a - b).lpNorm<1>();
@@ -236,10 +238,13 @@ struct Hks_scale_search_distance
       }
     return best;
   }
+  /// `min(e(a, b), e(b, a))` (the L1 distance when γ = 0).
   double pair(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const
   {
     return tolerance > 0 ? std::min(one_sided(a, b), one_sided(b, a)) : (a - b).lpNorm<1>();
   }
+  /// `d(a, b)` of two models given by their histograms at the scales of `hks_time_scales()`.
+  /// \throws Invalid_input if a model has no histogram or the sizes differ
   double operator()(const std::vector<Eigen::VectorXd>& a, const std::vector<Eigen::VectorXd>& b) const
   {
     if(a.empty() || b.empty() || a[0].size() != b[0].size())
