@@ -116,6 +116,33 @@ inline bool checksum_ok(const std::string& bytes, std::size_t& payload)
   return c == h.value();
 }
 
+// The header of an entry: the magic (8 bytes), the format version, a zero word, the key.
+inline void put_header(Writer& w, const char* magic, std::uint32_t version, std::uint64_t key)
+{
+  w.put_bytes(magic, 8);
+  w.put(version);
+  w.put(std::uint32_t(0));
+  w.put(key);
+}
+
+// Checks the header and the checksum of an entry; on success `r` reads what follows the key.
+// `key_differs` is the reason given when the key is not `key`.
+inline bool open_entry(const std::string& bytes, const char* magic, std::uint32_t expected_version, std::uint64_t key,
+                       const char* key_differs, Reader& r, std::string& why)
+{
+  std::size_t payload = 0;
+  if(bytes.size() < 8 + 4 + 4 + 8 + 8) return (why = "file too short for the header"), false;
+  if(std::memcmp(bytes.data(), magic, 8) != 0) return (why = "bad magic"), false;
+  if(!checksum_ok(bytes, payload)) return (why = "checksum mismatch (truncated or damaged)"), false;
+  r = Reader(bytes.data() + 8, payload - 8);
+  std::uint32_t version = 0, zero = 0;
+  std::uint64_t k = 0;
+  if(!r.get(version) || !r.get(zero) || !r.get(k)) return (why = "truncated header"), false;
+  if(version != expected_version) return (why = "other format version"), false;
+  if(k != key) return (why = key_differs), false;
+  return true;
+}
+
 } // namespace cache_format
 
 // What one model's stages 2-4 produced.
@@ -250,10 +277,7 @@ public:
   static std::string serialize_curves(std::uint64_t key, const Cached_curves& c)
   {
     cache_format::Writer w;
-    w.put_bytes("CGALBOFC", 8);
-    w.put(cache_format::curves_version);
-    w.put(std::uint32_t(0));
-    w.put(key);
+    cache_format::put_header(w, "CGALBOFC", cache_format::curves_version, key);
     w.put(std::uint64_t(c.feature_points));
     const auto& s = c.statistics;
     for(std::size_t v : {s.levels, s.curves, s.open_loops_dropped, s.tiny_loops_dropped, s.empty_levels}) w.put(std::uint64_t(v));
@@ -278,10 +302,7 @@ public:
   static std::string serialize_method(std::uint64_t key, const Cached_method& m)
   {
     cache_format::Writer w;
-    w.put_bytes("CGALBOFM", 8);
-    w.put(cache_format::method_version);
-    w.put(std::uint32_t(0));
-    w.put(key);
+    cache_format::put_header(w, "CGALBOFM", cache_format::method_version, key);
     w.put(std::uint64_t(m.distances.rows()));
     for(double s : m.seconds) w.put(s);
     w.put(std::uint64_t(m.notes.size()));
@@ -293,17 +314,12 @@ public:
   // Parses a curves entry whose key must be `key` (also used by fuzz/fuzz_run_cache.cpp).
   static bool parse_curves(const std::string& bytes, std::uint64_t key, Cached_curves& out, std::string& why)
   {
-    std::size_t payload = 0;
-    if(bytes.size() < 8 + 4 + 4 + 8 + 8) return (why = "file too short for the header"), false;
-    if(std::memcmp(bytes.data(), "CGALBOFC", 8) != 0) return (why = "bad magic"), false;
-    if(!cache_format::checksum_ok(bytes, payload)) return (why = "checksum mismatch (truncated or damaged)"), false;
-    cache_format::Reader r(bytes.data() + 8, payload - 8);
-    std::uint32_t version = 0, zero = 0;
-    std::uint64_t k = 0, fp = 0, nlevels = 0, ncurves = 0;
+    cache_format::Reader r(nullptr, 0);
+    if(!cache_format::open_entry(bytes, "CGALBOFC", cache_format::curves_version, key,
+                                 "key differs (mesh, parameters or build changed)", r, why))
+      return false;
+    std::uint64_t fp = 0, nlevels = 0, ncurves = 0;
     std::uint64_t st[5];
-    if(!r.get(version) || !r.get(zero) || !r.get(k)) return (why = "truncated header"), false;
-    if(version != cache_format::curves_version) return (why = "other format version"), false;
-    if(k != key) return (why = "key differs (mesh, parameters or build changed)"), false;
     if(!r.get(fp)) return (why = "truncated header"), false;
     for(auto& v : st)
       if(!r.get(v)) return (why = "truncated statistics"), false;
@@ -356,17 +372,12 @@ public:
   // Parses a method entry of an n × n matrix whose key must be `key` (also used by the fuzzer).
   static bool parse_method(const std::string& bytes, std::uint64_t key, std::size_t n, Cached_method& out, std::string& why)
   {
-    std::size_t payload = 0;
-    if(bytes.size() < 8 + 4 + 4 + 8 + 8) return (why = "file too short for the header"), false;
-    if(std::memcmp(bytes.data(), "CGALBOFM", 8) != 0) return (why = "bad magic"), false;
-    if(!cache_format::checksum_ok(bytes, payload)) return (why = "checksum mismatch (truncated or damaged)"), false;
-    cache_format::Reader r(bytes.data() + 8, payload - 8);
-    std::uint32_t version = 0, zero = 0;
-    std::uint64_t k = 0, rows = 0, nnotes = 0;
+    cache_format::Reader r(nullptr, 0);
+    if(!cache_format::open_entry(bytes, "CGALBOFM", cache_format::method_version, key,
+                                 "key differs (models, method, seed or build changed)", r, why))
+      return false;
+    std::uint64_t rows = 0, nnotes = 0;
     Cached_method m;
-    if(!r.get(version) || !r.get(zero) || !r.get(k)) return (why = "truncated header"), false;
-    if(version != cache_format::method_version) return (why = "other format version"), false;
-    if(k != key) return (why = "key differs (models, method, seed or build changed)"), false;
     if(!r.get(rows) || rows != n) return (why = "matrix size differs from the number of models"), false;
     for(double& s : m.seconds)
       if(!r.get(s)) return (why = "truncated header"), false;

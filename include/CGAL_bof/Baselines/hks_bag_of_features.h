@@ -34,9 +34,29 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 #include <vector>
 
 namespace CGAL_bof {
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+
+// Pointers to the eigenbases of a range of `Laplace_beltrami_eigenbasis` or of pointers to them.
+template <class BasisRange>
+std::vector<const Laplace_beltrami_eigenbasis*> basis_pointers(const BasisRange& bases)
+{
+  std::vector<const Laplace_beltrami_eigenbasis*> out;
+  for(const auto& b : bases)
+  {
+    if constexpr(std::is_pointer<std::decay_t<decltype(b)>>::value) out.push_back(b);
+    else out.push_back(&b);
+  }
+  return out;
+}
+
+} // namespace internal
+/// \endcond
 
 /// \ingroup PkgCGAL_bofBaselines
 /// The vocabulary of a bag of heat kernel signatures, and the histogram of a model.
@@ -136,14 +156,11 @@ Hks_vocabulary build_hks_vocabulary(const BasisPointerRange& bases, const NamedP
   const std::uint64_t seed = choose_parameter(get_parameter(np, CGAL::internal_np::random_seed), 0u);
   const std::size_t threads = choose_parameter(get_parameter(np, internal_np::number_of_threads), std::size_t(0));
 
-  auto deref = [](const auto& b) -> const Laplace_beltrami_eigenbasis& {
-    if constexpr(std::is_pointer<std::decay_t<decltype(b)>>::value) return *b;
-    else return b;
-  };
+  const std::vector<const Laplace_beltrami_eigenbasis*> ptr = internal::basis_pointers(bases);
   std::vector<double> l2, lmax;
-  for(const auto& b : bases)
+  for(const Laplace_beltrami_eigenbasis* b : ptr)
   {
-    const Laplace_beltrami_eigenbasis& basis = deref(b);
+    const Laplace_beltrami_eigenbasis& basis = *b;
     if(basis.size() < 3) throw Invalid_input("HKS bag of features", "an eigenbasis has fewer than 3 eigenpairs");
     l2.push_back(basis.eigenvalue(1));
     lmax.push_back(basis.eigenvalue(basis.size() - 1));
@@ -161,10 +178,9 @@ Hks_vocabulary build_hks_vocabulary(const BasisPointerRange& bases, const NamedP
   // Training samples.
   std::vector<Eigen::MatrixXd> per;
   std::size_t total = 0, model = 0;
-  for(const auto& b : bases)
+  for(const Laplace_beltrami_eigenbasis* b : ptr)
   {
-    const Laplace_beltrami_eigenbasis& basis = deref(b);
-    const Eigen::MatrixXd s = voc.signatures(basis);
+    const Eigen::MatrixXd s = voc.signatures(*b);
     const std::size_t n = static_cast<std::size_t>(s.rows());
     std::vector<std::size_t> idx(n);
     for(std::size_t i = 0; i < n; ++i) idx[i] = i;
@@ -285,12 +301,7 @@ Eigen::MatrixXd compute_hks_distance_matrix(const BasisPointerRange& bases, cons
     throw Invalid_input("HKS bag of features", "the partial tolerance must be in [0, 1]");
   const std::size_t threads = choose_parameter(get_parameter(np, internal_np::number_of_threads), std::size_t(0));
   const std::vector<double> scales = hks_time_scales(range);
-  std::vector<const Laplace_beltrami_eigenbasis*> ptr;
-  for(const auto& b : bases)
-  {
-    if constexpr(std::is_pointer<std::decay_t<decltype(b)>>::value) ptr.push_back(b);
-    else ptr.push_back(&b);
-  }
+  const std::vector<const Laplace_beltrami_eigenbasis*> ptr = internal::basis_pointers(bases);
   std::vector<std::vector<Eigen::VectorXd>> h(ptr.size());
   internal::parallel_for(ptr.size(), threads, [&](std::size_t i) {
     for(double s : scales) h[i].push_back(vocabulary.histogram(*ptr[i], s));
