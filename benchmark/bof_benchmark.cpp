@@ -2,7 +2,7 @@
 //
 //   bof_benchmark [--dataset DIR] [--cla FILE] [--methods bof,bof-paper,icc,shapedna,hks-bof]
 //                 [--threads N] [--seed S] [--out DIR] [--quiet] [--resume] [--cache DIR]
-//                 [--no-cache] [--partial F,...] [--partial-mode M] [--combined]
+//                 [--no-cache] [--partial F,...] [--partial-mode M] [--fill-holes] [--combined]
 //
 // Per model (one model per thread): stage 0 (read + prepare), stage 1 (eigenbasis, computed once
 // and shared by every method), stages 2-4 (closed curves, when a curve method is asked for).
@@ -38,7 +38,7 @@ namespace {
 const char* usage =
     "usage: bof_benchmark [--dataset DIR] [--cla FILE] [--methods LIST] [--threads N] [--seed S]\n"
     "                     [--out DIR] [--quiet] [--resume] [--cache DIR] [--no-cache]\n"
-    "                     [--partial F,...] [--partial-mode M] [--combined]\n"
+    "                     [--partial F,...] [--partial-mode M] [--fill-holes] [--combined]\n"
     "  --dataset DIR   a dataset folder: meshes/ + a .cla or classes.csv (default: generate the\n"
     "                  synthetic default dataset into OUT/synthetic and run on it)\n"
     "  --cla FILE      the classification file to use (default: see DESIGN.md / read_dataset.h)\n"
@@ -59,6 +59,8 @@ const char* usage =
     "                  removed, against the complete models (its own original excluded); per query\n"
     "                  its nearest model in OUT/queries_<mode>_<F>.tsv\n"
     "  --partial-mode M  how the part is removed: ball (around a feature point, default), plane, grow\n"
+    "  --fill-holes    close the cut of every partial query with a faired patch (fill_holes()) before\n"
+    "                  describing it; the mode is then reported as <mode>-filled\n"
     "  --combined      also score combined queries (two models of different classes joined): the rank\n"
     "                  of the first model of each class and the first 5 results; combined.svg shows\n"
     "                  the first 5 queries and their first 5 results by the first method\n";
@@ -101,6 +103,7 @@ Options parse(int argc, char** argv)
     else if(a == "--out") o.out = value("--out");
     else if(a == "--quiet") o.quiet = true;
     else if(a == "--combined") o.combined = true;
+    else if(a == "--fill-holes") o.fill_holes = true;
     else if(a == "--resume") o.resume = true;
     else if(a == "--no-cache") o.use_cache = false;
     else if(a == "--cache") o.cache = value("--cache");
@@ -357,7 +360,7 @@ int main(int argc, char** argv)
     for(double f : opt.partial_fractions)
     {
       Query_run run;
-      run.mode = opt.partial_mode;
+      run.mode = opt.partial_mode + (opt.fill_holes ? "-filled" : "");
       run.fraction = f;
       run.set = make_partial_queries(collection, ok, CGAL_bof::partial_mode_from_name(opt.partial_mode), f, opt, *cache);
       run.results = evaluate_queries(collection, ok, run.set, dataset.class_names, opt, *cache);
@@ -449,7 +452,7 @@ int main(int argc, char** argv)
         for(const auto& r : run.results) curves[r.method].emplace_back(r.psb.nn, r.psb.ft);
       }
     write_partial_svg((fs::path(opt.out) / "partial.svg").string(),
-                      "Partial queries (" + opt.partial_mode + "), " + dataset.name, fractions, opt.methods, curves);
+                      "Partial queries (" + opt.partial_mode + (opt.fill_holes ? ", holes filled" : "") + "), " + dataset.name, fractions, opt.methods, curves);
   }
   for(const Query_run& run : query_runs)
     if(run.mode == "combined" && !run.results.empty())

@@ -49,6 +49,7 @@ struct Options
   std::size_t eigenpairs = 100;
   std::vector<double> partial_fractions; // --partial
   std::string partial_mode = "ball";    // --partial-mode
+  bool fill_holes = false;               // --fill-holes
   bool combined = false;                 // --combined
   bool resume = false;                   // --resume
   bool use_cache = true;                 // --no-cache turns it off
@@ -281,6 +282,23 @@ struct Model_data
   CGAL_bof::Level_curve_statistics curve_statistics;
   std::size_t feature_points = 0;
   std::uint64_t eigenbasis_key = 0; // key of the mesh in the run cache
+  // --fill-holes: the eigenbasis of the query with its cut closed, for the spectral descriptors.
+  CGAL_bof::Laplace_beltrami_eigenbasis spectral_basis;
+  std::uint64_t spectral_key = 0;
+  bool has_spectral_basis = false;
+
+  // The eigenbasis of the spectral descriptors (ShapeDNA, HKS): the closed one if there is one.
+  const CGAL_bof::Laplace_beltrami_eigenbasis& spectral() const { return has_spectral_basis ? spectral_basis : basis; }
+  // The key of what the methods compute from: the eigenbasis (and the curves, a function of it
+  // and the build), and the closed eigenbasis if there is one.
+  std::uint64_t method_input_key() const
+  {
+    if(!has_spectral_basis) return eigenbasis_key;
+    CGAL_bof::internal::Fnv1a h;
+    h.add_value(eigenbasis_key);
+    h.add_value(spectral_key);
+    return h.value();
+  }
 };
 
 struct Collection
@@ -460,7 +478,7 @@ inline Method_output run_shapedna(const Collection& col, const std::vector<std::
   Method_output out;
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<Eigen::VectorXd> d;
-  for(std::size_t i : ok) d.push_back(CGAL_bof::compute_shapedna(col.models[i].basis));
+  for(std::size_t i : ok) d.push_back(CGAL_bof::compute_shapedna(col.models[i].spectral()));
   const auto t1 = std::chrono::steady_clock::now();
   out.distances = CGAL_bof::compute_distance_matrix(
       d, CGAL_bof::parameters::histogram_distance(CGAL_bof::Shapedna_distance()).number_of_threads(opt.threads));
@@ -480,7 +498,7 @@ inline Method_output run_hks_bof(const std::string& spec, const Collection& col,
   Method_output out;
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<const CGAL_bof::Laplace_beltrami_eigenbasis*> bases;
-  for(std::size_t i : ok) bases.push_back(&col.models[i].basis);
+  for(std::size_t i : ok) bases.push_back(&col.models[i].spectral());
   const CGAL_bof::Hks_vocabulary voc = CGAL_bof::build_hks_vocabulary(
       bases, bp::random_seed(static_cast<unsigned>(opt.seed)).number_of_threads(opt.threads));
   const auto t1 = std::chrono::steady_clock::now();
@@ -512,7 +530,7 @@ inline Method_output run_bof(const std::string& spec, const Collection& col, con
   for(std::size_t i : ok)
   {
     curves.push_back(col.models[i].curves);
-    bases.push_back(&col.models[i].basis);
+    bases.push_back(&col.models[i].spectral());
     total += col.models[i].curves.size();
   }
   Progress progress("alignment to the mean shape", total, opt.quiet);
@@ -619,7 +637,7 @@ inline Method_output run_method_cached(const std::string& name, const Collection
                                        const Options& opt, CGAL_bof::Bof_shared_work& shared, Run_cache& cache)
 {
   std::vector<std::uint64_t> keys;
-  for(std::size_t i : ok) keys.push_back(col.models[i].eigenbasis_key); // curves: a function of it and the build
+  for(std::size_t i : ok) keys.push_back(col.models[i].method_input_key());
   const std::uint64_t key = cache.method_key(name, opt.seed, opt.eigenpairs, keys);
   Cached_method c;
   if(cache.load_method(key, ok.size(), c) == Run_cache::Status::LOADED)

@@ -11,6 +11,12 @@
 // no curve is reported and skipped. OUT/queries_<mode>_<fraction>.tsv lists, per method and query,
 // its class, its nearest model and the rank of the first model of its class.
 //
+// --fill-holes: the spectral descriptors of a partial query (ShapeDNA, the HKS bag of features,
+// the HKS part of bof) are computed on its cut closed by fill_holes() (a second eigenbasis, of the
+// closed mesh); its closed curves stay those of the cut mesh, whose boundary the mapping function
+// treats as an extremity (curves on the filled mesh were measured worse: doc/preparation.md). The
+// mode is then reported as "<mode>-filled".
+//
 // --combined: for each class c (in .cla order), one query joins a model of class c and a model of
 // class c+1 (cyclically; the models drawn from --seed) with make_combined_model(); for every method
 // the rank of the first model of each of the two classes is reported (1 = first result), with the
@@ -22,6 +28,7 @@
 
 #include <CGAL_bof/Datasets/make_combined_model.h>
 #include <CGAL_bof/Datasets/make_partial_model.h>
+#include <CGAL_bof/Preparation/fill_holes.h>
 #include <CGAL_bof/IO/write_mesh_svg_grid.h>
 #include <CGAL_bof/Preparation/prepare_triangle_mesh.h>
 #include <CGAL_bof/Retrieval/evaluate_retrieval.h>
@@ -66,9 +73,24 @@ void describe_query(Model_data& q, const Options& opt, bool with_curves, Run_cac
   {
     Mesh mesh;
     make(mesh);
+    Model_data filled;
+    if(opt.fill_holes && !CGAL::is_closed(mesh))
+    {
+      // The spectral descriptors on the closed mesh; the curves (below) on the cut one.
+      Mesh closed = mesh;
+      CGAL_bof::fill_holes(closed);
+      CGAL_bof::prepare_triangle_mesh(closed);
+      eigenbasis_stage(closed, filled, opt, cache);
+    }
     q.preparation = CGAL_bof::prepare_triangle_mesh(mesh);
     if(prepared) *prepared = mesh;
     eigenbasis_stage(mesh, q, opt, cache);
+    if(filled.eigenbasis_key != 0)
+    {
+      q.spectral_basis = std::move(filled.basis);
+      q.spectral_key = filled.eigenbasis_key;
+      q.has_spectral_basis = true;
+    }
     q.ok = true;
     if(with_curves) curves_stage(mesh, q, cache);
   }
@@ -84,7 +106,8 @@ inline Query_set make_partial_queries(const Collection& database, const std::vec
 {
   namespace bp = CGAL_bof::parameters;
   Query_set set;
-  set.label = std::string(CGAL_bof::partial_mode_name(mode)) + " " + std::to_string(fraction).substr(0, 4);
+  set.label = std::string(CGAL_bof::partial_mode_name(mode)) + (opt.fill_holes ? "-filled" : "") + " " +
+              std::to_string(fraction).substr(0, 4);
   set.queries.with_curves = database.with_curves;
   set.queries.models.resize(ok.size());
   set.original.resize(ok.size());

@@ -2,11 +2,13 @@
 // and compare the closed curves of the partial model with those of the complete one.
 //   partial_queries [mesh.off|-] [OUT.off]    (defaults: a synthetic humanoid, "partial_query.off")
 // Writes the partial model as OFF, prints the number of curves per level of both models and their
-// HKS bag-of-features distance without and with the search over the time scale.
+// HKS bag-of-features distance without and with the search over the time scale, then with the cut
+// closed by fill_holes().
 #include <CGAL_bof/Baselines/hks_bag_of_features.h>
 #include <CGAL_bof/Datasets/make_partial_model.h>
 #include <CGAL_bof/Datasets/make_synthetic_dataset.h>
 #include <CGAL_bof/Level_curves/extract_shape_curves.h>
+#include <CGAL_bof/Preparation/fill_holes.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -81,6 +83,18 @@ int main(int argc, char** argv)
     const double plain = CGAL_bof::compute_hks_distance_matrix(bases, vocabulary)(0, 1);
     const double searched = CGAL_bof::compute_hks_distance_matrix(bases, vocabulary, bp::time_scale_range(1.5))(0, 1);
     std::cout << "HKS bag-of-features distance (L1, 0..2): " << plain << ", with the time-scale search " << searched << '\n';
+
+    // The Laplacian of the cut mesh has Neumann conditions at the cut; closing the cut with a faired
+    // patch (stage 0 option) gives signatures closer to the complete model's. The curves above stay
+    // those of the cut mesh, whose boundary the mapping function treats as an extremity.
+    Mesh closed = partial;
+    const CGAL_bof::Hole_filling_report filling = CGAL_bof::fill_holes(closed);
+    CGAL_bof::prepare_triangle_mesh(closed);
+    const CGAL_bof::Laplace_beltrami_eigenbasis closed_basis = CGAL_bof::compute_laplace_beltrami_eigenbasis(closed);
+    const std::vector<const CGAL_bof::Laplace_beltrami_eigenbasis*> filled = {&basis, &closed_basis};
+    std::cout << "cut filled: " << filling.summary() << "; HKS distance " << CGAL_bof::compute_hks_distance_matrix(filled, vocabulary)(0, 1)
+              << ", with the time-scale search " << CGAL_bof::compute_hks_distance_matrix(filled, vocabulary, bp::time_scale_range(1.5))(0, 1)
+              << '\n';
   }
   catch(const std::exception& e)
   {

@@ -827,6 +827,34 @@ TEST_F(BenchmarkCli, ResumedRunGivesResultsIdenticalToAnUninterruptedOne)
   EXPECT_GE(je["cache"]["eigenbases_computed"].number, 6);
 }
 
+// --fill-holes: the spectral descriptors of each partial query come from a second eigenbasis, of
+// the query with its cut closed; its curves stay those of the cut mesh.
+TEST_F(BenchmarkCli, FillHolesGivesTheQueriesASecondEigenbasisAndKeepsTheirCurves)
+{
+  const fs::path d = make_two_class_dataset();
+  const std::string common = "--dataset " + shell_quote(d.string()) + " --methods bof:hks=0,shapedna --partial 0.2 --seed 3 --quiet --threads 2";
+  const fs::path a = dir_ / "cut", b = dir_ / "filled";
+  const Run_result ra = run(common + " --out " + shell_quote(a.string()));
+  ASSERT_TRUE(ra.exited && ra.code == 0) << ra.output;
+  const Run_result rb = run(common + " --fill-holes --out " + shell_quote(b.string()));
+  ASSERT_TRUE(rb.exited && rb.code == 0) << rb.output;
+  const Json ja = Json_parser(read_text(a / "results.json")).parse();
+  const Json jb = Json_parser(read_text(b / "results.json")).parse();
+  EXPECT_EQ(jb["partial"].keys, (std::vector<std::string>{"ball-filled"}));
+  EXPECT_TRUE(fs::exists(b / "queries_ball-filled_0.20.tsv"));
+  const Json& qa = ja["partial"]["ball"]["0.20"];
+  const Json& qb = jb["partial"]["ball-filled"]["0.20"];
+  ASSERT_EQ(qa["queries"].number, 6);
+  ASSERT_EQ(qb["queries"].number, 6);
+  for(const char* k : {"nn", "ft", "st", "e", "dcg"})
+    EXPECT_EQ(qa["methods"]["bof:hks=0"]["psb"][k].number, qb["methods"]["bof:hks=0"]["psb"][k].number)
+        << k << ": the curves of a query are those of its cut mesh";
+  // 6 database models and 6 queries; with --fill-holes 6 more: the queries with their cut closed.
+  EXPECT_EQ(ja["cache"]["eigenbases_computed"].number, 12);
+  EXPECT_EQ(jb["cache"]["eigenbases_computed"].number, 18);
+  EXPECT_EQ(jb["cache"]["curves_computed"].number, 12);
+}
+
 TEST_F(BenchmarkCli, ResumeWithoutCacheIsAUsageError)
 {
   const Run_result r = run("--resume --no-cache --quiet --out " + shell_quote((dir_ / "out").string()));

@@ -4,6 +4,7 @@
 #include <CGAL_bof/Datasets/make_combined_model.h>
 #include <CGAL_bof/Datasets/make_partial_model.h>
 #include <CGAL_bof/Level_curves/extract_shape_curves.h>
+#include <CGAL_bof/Preparation/fill_holes.h>
 #include <CGAL_bof/Preparation/read_triangle_mesh.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -548,17 +549,38 @@ TEST(PartialModel, ACutIsAnExtremityTheMappingIsZeroOnItAndNoLevelSetReachesIt)
 // 1/√0.8, and away from the cut its heat kernel signatures at time t are the original's at 0.8 t.
 // Searching the time scale of the partial model (s ≥ 1) brings its HKS histogram back towards its
 // original's; searching that of the original (the wrong direction) does not.
+// The eigenbases of the ten SHREC'10 models, of their 20 % ball partial versions, and of these
+// with the cut closed by fill_holes(), computed once.
+struct Hks_test_bases
+{
+  std::vector<CGAL_bof::Laplace_beltrami_eigenbasis> originals, partials, filled;
+};
+const Hks_test_bases& hks_test_bases()
+{
+  static const Hks_test_bases b = [] {
+    Hks_test_bases r;
+    for(const auto& m : partial_models())
+      for(const Partial_case& c : m->cases)
+        if(c.mode == Partial_mode::BALL && c.distance == CGAL_bof::Ball_distance::GEODESIC && c.fraction == 0.2 && m->name != "jack")
+        {
+          r.originals.push_back(CGAL_bof::compute_laplace_beltrami_eigenbasis(m->mesh));
+          r.partials.push_back(CGAL_bof::compute_laplace_beltrami_eigenbasis(c.partial));
+          Mesh closed = c.partial;
+          CGAL_bof::fill_holes(closed);
+          EXPECT_TRUE(CGAL::is_closed(closed)) << c.name;
+          CGAL_bof::prepare_triangle_mesh(closed);
+          r.filled.push_back(CGAL_bof::compute_laplace_beltrami_eigenbasis(closed));
+        }
+    return r;
+  }();
+  return b;
+}
+
 TEST(PartialModel, HksTimeScaleSearchOnThePartialSideBringsItBackToItsOriginal)
 {
   if(!have_shrec()) GTEST_SKIP() << "SHREC'10 data not found under " << bof_test::data_dir();
-  std::vector<CGAL_bof::Laplace_beltrami_eigenbasis> originals, partials;
-  for(const auto& m : partial_models())
-    for(const Partial_case& c : m->cases)
-      if(c.mode == Partial_mode::BALL && c.distance == CGAL_bof::Ball_distance::GEODESIC && c.fraction == 0.2 && m->name != "jack")
-      {
-        originals.push_back(CGAL_bof::compute_laplace_beltrami_eigenbasis(m->mesh));
-        partials.push_back(CGAL_bof::compute_laplace_beltrami_eigenbasis(c.partial));
-      }
+  const std::vector<CGAL_bof::Laplace_beltrami_eigenbasis>& originals = hks_test_bases().originals;
+  const std::vector<CGAL_bof::Laplace_beltrami_eigenbasis>& partials = hks_test_bases().partials;
   ASSERT_EQ(originals.size(), 10u);
   const CGAL_bof::Hks_vocabulary voc = CGAL_bof::build_hks_vocabulary(originals, bp::number_of_words(32));
   const std::vector<double> scales = CGAL_bof::hks_time_scales(1.5);
@@ -584,6 +606,48 @@ TEST(PartialModel, HksTimeScaleSearchOnThePartialSideBringsItBackToItsOriginal)
   EXPECT_LT(partial_side, 0.9 * original_side) << "partial side " << partial_side << ", original side " << original_side;
   EXPECT_GT(original_side, 0.9 * plain) << "plain " << plain << ", original side " << original_side;
   EXPECT_GE(partial_side_better, 6);
+}
+
+TEST(PartialModel, FillingTheCutBringsTheHksBagBackToItsOriginal)
+{
+  // Near a cut the Laplacian has Neumann conditions: the signatures of the vertices there are not
+  // those of the complete model. A faired patch over the cut removes most of that difference.
+  if(!have_shrec()) GTEST_SKIP() << "SHREC'10 data not found under " << bof_test::data_dir();
+  const Hks_test_bases& b = hks_test_bases();
+  ASSERT_EQ(b.filled.size(), 10u);
+  const CGAL_bof::Hks_vocabulary voc = CGAL_bof::build_hks_vocabulary(b.originals, bp::number_of_words(32));
+  std::vector<Eigen::VectorXd> o, p, f;
+  for(std::size_t i = 0; i < b.originals.size(); ++i)
+  {
+    o.push_back(voc.histogram(b.originals[i]));
+    p.push_back(voc.histogram(b.partials[i]));
+    f.push_back(voc.histogram(b.filled[i]));
+  }
+  double cut = 0, filled = 0;
+  int filled_better = 0, cut_nearest_own = 0, filled_nearest_own = 0;
+  for(std::size_t i = 0; i < o.size(); ++i)
+  {
+    const double dp = (p[i] - o[i]).lpNorm<1>(), df = (f[i] - o[i]).lpNorm<1>();
+    cut += dp;
+    filled += df;
+    filled_better += df < 0.8 * dp;
+    auto nearest_is_own = [&](const Eigen::VectorXd& q) {
+      std::size_t best = 0;
+      for(std::size_t j = 1; j < o.size(); ++j)
+        if((q - o[j]).lpNorm<1>() < (q - o[best]).lpNorm<1>()) best = j;
+      return best == i;
+    };
+    cut_nearest_own += nearest_is_own(p[i]);
+    filled_nearest_own += nearest_is_own(f[i]);
+  }
+  std::cout << "HKS distance to the original, summed over 10 models: cut " << cut << ", filled " << filled << "; "
+            << filled_better << " of 10 better by 20 %; nearest original is its own: cut " << cut_nearest_own
+            << ", filled " << filled_nearest_own << std::endl;
+  // Measured (2026-12-15): cut 6.19, filled 3.68; 8 of 10 better by 20 %; own original nearest 6 -> 9.
+  EXPECT_LT(filled, 0.7 * cut);
+  EXPECT_GE(filled_better, 7);
+  EXPECT_GE(filled_nearest_own, 8);
+  EXPECT_GT(filled_nearest_own, cut_nearest_own);
 }
 
 TEST(PartialModel, AHoleOfOneMissingTriangleIsNotACut)
@@ -795,4 +859,76 @@ TEST(CombinedModel, BadInputIsAClearError)
   EXPECT_NE(m.find("mesh a"), std::string::npos) << m;
   EXPECT_NE(m.find("not closed"), std::string::npos) << m;
   EXPECT_NE(message(a, Mesh(), bp::bridge_length(0.1)).find("mesh b"), std::string::npos);
+}
+
+// ---------------------------------------------------------------- fill_holes()
+
+TEST(FillHoles, ClosesACutSphereIntoASphereOfNearlyItsArea)
+{
+  // A plane cut removes a spherical cap of 20 % of the area; its rim is a circle. A flat patch
+  // would give back the disk (0.16 of the sphere's area, 0.96 in all); the faired patch bulges
+  // like the cap it replaces.
+  const Mesh sphere = bof_test::to_mesh<Mesh>(bof_test::icosphere(4));
+  const double full = PMP::area(sphere);
+  Mesh faired, flat;
+  CGAL_bof::make_partial_model(sphere, Partial_mode::PLANE, 0.2, faired, bp::random_seed(1u));
+  flat = faired;
+  const std::size_t cut_faces = num_faces(faired);
+  const CGAL_bof::Hole_filling_report r = CGAL_bof::fill_holes(faired);
+  const CGAL_bof::Hole_filling_report rf = CGAL_bof::fill_holes(flat, bp::fair_holes(false));
+  for(const Mesh* m : {&faired, &flat})
+  {
+    EXPECT_TRUE(CGAL::is_valid_polygon_mesh(*m));
+    EXPECT_TRUE(CGAL::is_triangle_mesh(*m));
+    EXPECT_TRUE(CGAL::is_closed(*m));
+    EXPECT_EQ(euler_characteristic(*m), 2) << "a filled sphere is a sphere";
+    EXPECT_EQ(number_of_non_manifold_vertices(*m), 0u);
+  }
+  EXPECT_EQ(r.holes_found, 1u);
+  EXPECT_EQ(r.holes_filled, 1u);
+  EXPECT_EQ(r.holes_left_open, 0u);
+  EXPECT_EQ(r.fairing_failures, 0u);
+  EXPECT_EQ(r.faces_added, num_faces(faired) - cut_faces);
+  EXPECT_GT(r.vertices_added, 0u) << "the patch is refined to the density of the rim";
+  const double a_faired = PMP::area(faired) / full, a_flat = PMP::area(flat) / full;
+  EXPECT_NEAR(a_flat, 0.96, 0.01) << "without fairing the patch is the flat disk";
+  EXPECT_NEAR(a_faired, 1.0, 0.02) << "the faired patch is close to the cap";
+  EXPECT_GT(a_faired, a_flat + 0.02);
+  std::cout << "cut sphere: area " << a_flat << " (flat patch), " << a_faired << " (faired) of the sphere's; " << r.summary()
+            << std::endl;
+
+  // Polyhedron_3: the same patch.
+  Polyhedron ph;
+  CGAL_bof::make_partial_model(bof_test::to_mesh<Polyhedron>(bof_test::icosphere(4)), Partial_mode::PLANE, 0.2, ph,
+                               bp::random_seed(1u));
+  const CGAL_bof::Hole_filling_report rp = CGAL_bof::fill_holes(ph);
+  EXPECT_TRUE(CGAL::is_closed(ph));
+  EXPECT_EQ(rp.summary(), r.summary());
+  EXPECT_NEAR(PMP::area(ph), PMP::area(faired), 1e-9 * full);
+}
+
+TEST(FillHoles, LeavesAClosedMeshAndLoopsLongerThanTheLimitAsTheyAre)
+{
+  Mesh closed = bof_test::to_mesh<Mesh>(bof_test::icosphere(3));
+  const std::size_t n = num_faces(closed);
+  const CGAL_bof::Hole_filling_report none = CGAL_bof::fill_holes(closed);
+  EXPECT_EQ(none.holes_found, 0u);
+  EXPECT_EQ(num_faces(closed), n);
+  EXPECT_EQ(none.summary(), "");
+
+  Mesh open;
+  CGAL_bof::make_partial_model(bof_test::to_mesh<Mesh>(bof_test::jack()), Partial_mode::PLANE, 0.2, open, bp::random_seed(2u));
+  std::vector<Mesh::Halfedge_index> cycles;
+  PMP::extract_boundary_cycles(open, std::back_inserter(cycles));
+  ASSERT_GE(cycles.size(), 1u);
+  const std::size_t faces_before = num_faces(open);
+  const CGAL_bof::Hole_filling_report kept = CGAL_bof::fill_holes(open, bp::maximum_hole_edges(std::size_t(3)));
+  EXPECT_EQ(kept.holes_found, cycles.size());
+  EXPECT_EQ(kept.holes_left_open, cycles.size());
+  EXPECT_EQ(kept.holes_filled, 0u);
+  EXPECT_EQ(num_faces(open), faces_before);
+  EXPECT_NE(kept.summary().find("left open"), std::string::npos) << kept.summary();
+  const CGAL_bof::Hole_filling_report all = CGAL_bof::fill_holes(open);
+  EXPECT_EQ(all.holes_filled, cycles.size());
+  EXPECT_TRUE(CGAL::is_closed(open));
 }
