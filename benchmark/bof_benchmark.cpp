@@ -539,7 +539,21 @@ int main(int argc, char** argv)
           if(run.mode != mode) continue;
           js << (first_f ? "" : ",") << "\n      " << json_string(fixed(run.fraction, 2)) << ": {\"queries\": "
              << usable_queries(run) << ", \"skipped\": " << run.set.queries.models.size() - usable_queries(run)
-             << ", \"removed_fraction\": " << json_number(run.set.mean_removed_fraction) << ", \"methods\": {";
+             << ", \"removed_fraction\": " << json_number(run.set.mean_removed_fraction);
+          if(opt.fill_holes)
+          {
+            CGAL_bof::Hole_filling_report sum;
+            for(const Model_data& q : run.set.queries.models)
+            {
+              sum.holes_found += q.hole_filling.holes_found;
+              sum.holes_filled += q.hole_filling.holes_filled;
+              sum.holes_left_open += q.hole_filling.holes_left_open;
+              sum.fairing_failures += q.hole_filling.fairing_failures;
+            }
+            js << ", \"holes\": {\"found\": " << sum.holes_found << ", \"filled\": " << sum.holes_filled
+               << ", \"left_open\": " << sum.holes_left_open << ", \"not_faired\": " << sum.fairing_failures << "}";
+          }
+          js << ", \"methods\": {";
           first_f = false;
           for(std::size_t k = 0; k < run.results.size(); ++k)
             js << (k ? ", " : "") << "\n        " << json_string(run.results[k].method) << ": {\"psb\": "

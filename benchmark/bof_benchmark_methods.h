@@ -12,6 +12,7 @@
 #include <CGAL_bof/Retrieval/bag_of_closed_curves.h>
 #include <CGAL_bof/Datasets/read_dataset.h>
 #include <CGAL_bof/Level_curves/extract_shape_curves.h>
+#include <CGAL_bof/Preparation/fill_holes.h>
 #include <CGAL_bof/Retrieval/distance_matrix.h>
 #include <CGAL_bof/internal/kmeans.h>
 
@@ -286,6 +287,7 @@ struct Model_data
   CGAL_bof::Laplace_beltrami_eigenbasis spectral_basis;
   std::uint64_t spectral_key = 0;
   bool has_spectral_basis = false;
+  CGAL_bof::Hole_filling_report hole_filling;
 
   // The eigenbasis of the spectral descriptors (ShapeDNA, HKS): the closed one if there is one.
   const CGAL_bof::Laplace_beltrami_eigenbasis& spectral() const { return has_spectral_basis ? spectral_basis : basis; }

@@ -78,7 +78,7 @@ void describe_query(Model_data& q, const Options& opt, bool with_curves, Run_cac
     {
       // The spectral descriptors on the closed mesh; the curves (below) on the cut one.
       Mesh closed = mesh;
-      CGAL_bof::fill_holes(closed);
+      q.hole_filling = CGAL_bof::fill_holes(closed);
       CGAL_bof::prepare_triangle_mesh(closed);
       eigenbasis_stage(closed, filled, opt, cache);
     }

@@ -853,6 +853,10 @@ TEST_F(BenchmarkCli, FillHolesGivesTheQueriesASecondEigenbasisAndKeepsTheirCurve
   EXPECT_EQ(ja["cache"]["eigenbases_computed"].number, 12);
   EXPECT_EQ(jb["cache"]["eigenbases_computed"].number, 18);
   EXPECT_EQ(jb["cache"]["curves_computed"].number, 12);
+  EXPECT_GE(qb["holes"]["found"].number, 6);
+  EXPECT_EQ(qb["holes"]["filled"].number, qb["holes"]["found"].number);
+  EXPECT_EQ(qb["holes"]["left_open"].number, 0);
+  EXPECT_FALSE(qa.has("holes")) << "no hole count without --fill-holes";
 }
 
 TEST_F(BenchmarkCli, ResumeWithoutCacheIsAUsageError)
