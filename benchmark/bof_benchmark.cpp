@@ -59,8 +59,9 @@ const char* usage =
     "                  removed, against the complete models (its own original excluded); per query\n"
     "                  its nearest model in OUT/queries_<mode>_<F>.tsv\n"
     "  --partial-mode M  how the part is removed: ball (around a feature point, default), plane, grow\n"
-    "  --fill-holes    close the cut of every partial query with a faired patch (fill_holes()) before\n"
-    "                  describing it; the mode is then reported as <mode>-filled\n"
+    "  --fill-holes    with --partial: the spectral descriptors of a partial query (shapedna, hks-bof,\n"
+    "                  the HKS half of bof) on its cut closed by a faired patch (fill_holes()), its\n"
+    "                  curves on the cut mesh; the mode is then reported as <mode>-filled\n"
     "  --combined      also score combined queries (two models of different classes joined): the rank\n"
     "                  of the first model of each class and the first 5 results; combined.svg shows\n"
     "                  the first 5 queries and their first 5 results by the first method\n";
@@ -136,6 +137,7 @@ Options parse(int argc, char** argv)
     else fail_usage("unknown argument '" + a + "'");
   }
   if(o.methods.empty()) fail_usage("--methods is empty");
+  if(o.fill_holes && o.partial_fractions.empty()) fail_usage("--fill-holes needs --partial");
   if(o.resume && !o.use_cache) fail_usage("--resume needs the cache: do not combine it with --no-cache");
   for(const std::string& m : o.methods)
     if(const std::string e = method_error(m); !e.empty()) fail_usage(e);

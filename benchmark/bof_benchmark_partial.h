@@ -74,7 +74,8 @@ void describe_query(Model_data& q, const Options& opt, bool with_curves, Run_cac
     Mesh mesh;
     make(mesh);
     Model_data filled;
-    if(opt.fill_holes && !CGAL::is_closed(mesh))
+    const bool fill = opt.fill_holes && !CGAL::is_closed(mesh);
+    if(fill)
     {
       // The spectral descriptors on the closed mesh; the curves (below) on the cut one.
       Mesh closed = mesh;
@@ -85,7 +86,7 @@ void describe_query(Model_data& q, const Options& opt, bool with_curves, Run_cac
     q.preparation = CGAL_bof::prepare_triangle_mesh(mesh);
     if(prepared) *prepared = mesh;
     eigenbasis_stage(mesh, q, opt, cache);
-    if(filled.eigenbasis_key != 0)
+    if(fill)
     {
       q.spectral_basis = std::move(filled.basis);
       q.spectral_key = filled.eigenbasis_key;

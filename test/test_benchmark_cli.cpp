@@ -866,3 +866,12 @@ TEST_F(BenchmarkCli, ResumeWithoutCacheIsAUsageError)
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_TRUE(contains(r.output, "--no-cache")) << r.output;
 }
+
+TEST_F(BenchmarkCli, FillHolesWithoutPartialIsAUsageError)
+{
+  const Run_result r = run("--fill-holes --quiet --out " + shell_quote((dir_ / "out").string()));
+  ASSERT_TRUE(r.exited) << r.output;
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_TRUE(contains(r.output, "--fill-holes needs --partial")) << r.output;
+  EXPECT_FALSE(fs::exists(dir_ / "out" / "results.json"));
+}

@@ -7,13 +7,14 @@
 /// Optional stage 0 step for partial models: closes every boundary loop of a triangle mesh with
 /// a patch, so that the later stages see a closed surface again.
 ///
-/// Why: a cut leaves a boundary, and a boundary changes every stage near it. The Laplacian has
-/// Neumann conditions there (the heat kernel signature of a vertex near the cut is not that of the
-/// same vertex on the complete model), and the mapping function treats the cut as an extremity
-/// (`boundary_extremity_min_edges` of `compute_mapping_function()`), so its level curves run
-/// parallel to the whole cut instead of shrinking to a tip as they do at a true extremity. A
-/// smooth cap restores a tip where the part was cut off: the model looks like a complete model
-/// with a shorter limb, which is what a partial model of the database is to be compared with.
+/// Why: a cut leaves a boundary, and at a boundary the Laplacian has Neumann conditions: the
+/// heat kernel signature of a vertex near the cut is not that of the same vertex on the complete
+/// model, and the whole spectrum shifts. Closed, the partial model's spectral descriptors (HKS,
+/// ShapeDNA) come much closer to the complete model's (measured: doc/preparation.md).
+/// The closed curves are better computed on the cut mesh, whose boundary the mapping function
+/// treats as an extremity (`boundary_extremity_min_edges` of `compute_mapping_function()`): on the
+/// filled mesh the short, blunt cap is no extremity, and the model is described as one that lost
+/// the limb altogether.
 ///
 /// Each loop is filled with `CGAL::Polygon_mesh_processing::triangulate_refine_and_fair_hole()`
 /// (minimum-weight triangulation, refined to the density of the boundary edges, faired for
