@@ -545,10 +545,6 @@ TEST(PartialModel, ACutIsAnExtremityTheMappingIsZeroOnItAndNoLevelSetReachesIt)
   EXPECT_GE(closer, runs - 1) << "treating the cut as an extremity should keep the curve count closer to the complete model's";
 }
 
-// The eigenbases are those of unit-area meshes: a model that lost a fifth of its area is enlarged by
-// 1/√0.8, and away from the cut its heat kernel signatures at time t are the original's at 0.8 t.
-// Searching the time scale of the partial model (s ≥ 1) brings its HKS histogram back towards its
-// original's; searching that of the original (the wrong direction) does not.
 // The eigenbases of the ten SHREC'10 models, of their 20 % ball partial versions, and of these
 // with the cut closed by fill_holes(), computed once.
 struct Hks_test_bases
@@ -576,6 +572,10 @@ const Hks_test_bases& hks_test_bases()
   return b;
 }
 
+// The eigenbases are those of unit-area meshes: a model that lost a fifth of its area is enlarged by
+// 1/√0.8, and away from the cut its heat kernel signatures at time t are the original's at 0.8 t.
+// Searching the time scale of the partial model (s ≥ 1) brings its HKS histogram back towards its
+// original's; searching that of the original (the wrong direction) does not.
 TEST(PartialModel, HksTimeScaleSearchOnThePartialSideBringsItBackToItsOriginal)
 {
   if(!have_shrec()) GTEST_SKIP() << "SHREC'10 data not found under " << bof_test::data_dir();
