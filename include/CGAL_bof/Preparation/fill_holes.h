@@ -29,11 +29,11 @@
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/Polygon_mesh_processing/border.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
 
 #include <cstddef>
 #include <iterator>
-#include <set>
 #include <sstream>
 #include <string>
 #include <tuple>
@@ -108,29 +108,15 @@ Hole_filling_report fill_holes(TriangleMesh& tm, const NamedParameters& np = CGA
 
   // One border halfedge per loop, collected before any patch changes the halfedge set.
   std::vector<halfedge_descriptor> loops;
-  std::vector<std::size_t> lengths;
-  {
-    std::set<halfedge_descriptor> seen;
-    for(halfedge_descriptor h : halfedges(tm))
-    {
-      if(!CGAL::is_border(h, tm) || seen.count(h)) continue;
-      std::size_t n = 0;
-      for(halfedge_descriptor g : CGAL::halfedges_around_face(h, tm))
-      {
-        seen.insert(g);
-        ++n;
-      }
-      loops.push_back(h);
-      lengths.push_back(n);
-    }
-  }
+  PMP::extract_boundary_cycles(tm, std::back_inserter(loops));
   report.holes_found = loops.size();
 
   std::vector<face_descriptor> patch_faces;
   std::vector<vertex_descriptor> patch_vertices;
   for(std::size_t i = 0; i < loops.size(); ++i)
   {
-    if(max_edges != 0 && lengths[i] > max_edges)
+    const auto rim = CGAL::halfedges_around_face(loops[i], tm);
+    if(max_edges != 0 && static_cast<std::size_t>(std::distance(rim.begin(), rim.end())) > max_edges)
     {
       ++report.holes_left_open;
       continue;
