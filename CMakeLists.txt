@@ -12,6 +12,7 @@ option(CGAL_BOF_BUILD_EXAMPLES "Build the example programs" ON)
 option(CGAL_BOF_BUILD_BENCHMARKS "Build bof_benchmark and the Google Benchmark programs" ON)
 option(CGAL_BOF_BUILD_DOC "Add the Doxygen target 'doc'" OFF)
 option(CGAL_BOF_USE_CCACHE "Use ccache when it is installed" ON)
+option(CGAL_BOF_WITH_TBB "Run the parallel loops on oneTBB (Debian libtbb-dev); without it they run on one thread" ON)
 
 if(CGAL_BOF_USE_CCACHE)
   find_program(CGAL_BOF_CCACHE ccache)
@@ -25,6 +26,20 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 include(CGAL_Eigen3_support)
 find_package(Spectra 1.0 REQUIRED CONFIG)
 find_package(Threads REQUIRED)
+# oneTBB: the backend of the parallel layer (internal/parallel_for.h). Optional: without it the
+# library builds and every loop runs on the calling thread.
+set(CGAL_BOF_HAS_TBB OFF)
+if(CGAL_BOF_WITH_TBB)
+  find_package(TBB CONFIG QUIET)
+  if(TBB_FOUND)
+    include(CGAL_TBB_support)
+  endif()
+  if(TARGET CGAL::TBB_support)
+    set(CGAL_BOF_HAS_TBB ON)
+  else()
+    message(WARNING "CGAL_bof: oneTBB not found (Debian: libtbb-dev); every parallel loop will run on one thread")
+  endif()
+endif()
 
 add_library(CGAL_bof INTERFACE)
 add_library(CGAL_bof::CGAL_bof ALIAS CGAL_bof)
@@ -33,6 +48,9 @@ target_include_directories(CGAL_bof INTERFACE
   $<INSTALL_INTERFACE:include>)
 target_compile_features(CGAL_bof INTERFACE cxx_std_17)
 target_link_libraries(CGAL_bof INTERFACE CGAL::CGAL CGAL::Eigen3_support Spectra::Spectra Threads::Threads)
+if(CGAL_BOF_HAS_TBB)
+  target_link_libraries(CGAL_bof INTERFACE CGAL::TBB_support)
+endif()
 
 # ---------------------------------------------------------------- install / export
 include(GNUInstallDirs)

@@ -15,6 +15,7 @@
 #include <CGAL_bof/Preparation/fill_holes.h>
 #include <CGAL_bof/Retrieval/distance_matrix.h>
 #include <CGAL_bof/internal/kmeans.h>
+#include <CGAL_bof/internal/parallel_for.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>

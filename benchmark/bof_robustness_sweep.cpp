@@ -5,7 +5,7 @@
 //   bof_robustness_sweep [--threads N] [--out sweep.tsv] DIR [DIR ...]
 //   (DIR: a folder of meshes, or a dataset folder with a meshes/ subfolder)
 #include <CGAL_bof/Level_curves/extract_shape_curves.h>
-#include <CGAL_bof/internal/kmeans.h>
+#include <CGAL_bof/internal/parallel_for.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>

@@ -706,3 +706,33 @@ TEST(KarcherMean, ResultDoesNotDependOnTheNumberOfThreads)
   for(std::size_t i = 0; i < qs.size(); ++i)
     EXPECT_NEAR(CGAL_bof::srv_angle(one.mean, aligned1[i]), one.distances[i], 1e-12);
 }
+
+namespace {
+
+// An aligner (the `curve_distance` of karcher_mean()) that fails on the curve of a given norm.
+struct Aligner_failing_on_one_curve
+{
+  double failing_norm;
+  Elastic_closed_curve_distance d;
+  void align_to(const Srv_matrix& target, const Srv_matrix& q, CGAL_bof::Curve_alignment& out,
+                CGAL_bof::Elastic_alignment_workspace& ws) const
+  {
+    if(std::abs(q.norm() - failing_norm) < 1e-12) throw CGAL_bof::Numerical_error("test aligner: the failing curve");
+    d.align_to(target, q, out, ws);
+  }
+};
+
+} // namespace
+
+TEST(KarcherMean, AnAlignmentThatThrowsInAWorkerIsAnErrorAtTheCallerForOneTwoAndEightThreads)
+{
+  std::mt19937 rng(5);
+  std::vector<Srv_matrix> qs;
+  for(int i = 0; i < 12; ++i)
+    qs.push_back((1.0 + 0.1 * i) * CGAL_bof::srv_of_closed_curve(uniform(bi::random_level_curve(rng, 0))));
+  const Aligner_failing_on_one_curve aligner{qs[7].norm(), Elastic_closed_curve_distance()};
+  for(unsigned threads : {1u, 2u, 8u})
+    bof_test::expect_numerical_error(
+        [&] { CGAL_bof::karcher_mean(qs, bp::curve_distance(aligner).number_of_threads(threads).number_of_iterations(3)); },
+        {"test aligner: the failing curve"});
+}

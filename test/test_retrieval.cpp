@@ -6,6 +6,7 @@
 #include <CGAL_bof/Retrieval/distance_matrix.h>
 #include <CGAL_bof/Retrieval/evaluate_retrieval.h>
 #include <CGAL_bof/Retrieval/psb_matrix.h>
+#include <CGAL_bof/internal/parallel_for.h>
 
 #include <gtest/gtest.h>
 
@@ -24,6 +25,14 @@
 #include <sstream>
 #include <string>
 #include <vector>
+#include <chrono>
+#include <mutex>
+#include <new>
+#include <thread>
+
+#if defined(CGAL_LINKED_WITH_TBB)
+#include <tbb/global_control.h>
+#endif
 
 namespace bp = CGAL_bof::parameters;
 
@@ -310,6 +319,153 @@ TEST(HistogramDistances, NanOrInfiniteBinIsAnErrorNotADistance)
   // Through the distance matrix: the distance's own error reaches the caller.
   const std::vector<std::vector<double>> h = {good, {inf, 0, 0}, good};
   bof_test::expect_numerical_error([&] { CGAL_bof::compute_distance_matrix(h, bp::number_of_threads(2)); }, {"L1 histogram distance"});
+}
+
+// ---------------------------------------------------------------- the parallel layer
+
+namespace {
+
+// Counts the iterations running at the same time and the most seen at once.
+struct Concurrency_meter
+{
+  std::atomic<int> active{0}, most{0};
+  void enter()
+  {
+    const int a = ++active;
+    int m = most.load();
+    while(a > m && !most.compare_exchange_weak(m, a)) {}
+  }
+  void leave() { --active; }
+};
+
+} // namespace
+
+TEST(ParallelLayer, ThrowingIterationReachesTheCallerWithItsTypeForOneTwoAndEightThreads)
+{
+  for(std::size_t threads : {1u, 2u, 8u})
+  {
+    std::atomic<std::size_t> ran{0};
+    bof_test::expect_numerical_error(
+        [&] {
+          CGAL_bof::internal::parallel_for(1000, threads, [&](std::size_t i) {
+            ++ran;
+            if(i == 417) throw CGAL_bof::Numerical_error("test body: iteration " + std::to_string(i) + " failed");
+          });
+        },
+        {"test body: iteration 417 failed"});
+    EXPECT_GE(ran.load(), 1u) << threads << " threads";
+    EXPECT_THROW(CGAL_bof::internal::parallel_for(64, threads, [](std::size_t i) { if(i == 5) throw std::bad_alloc(); }),
+                 std::bad_alloc)
+        << threads << " threads";
+    // The layer is usable again after a failed loop.
+    std::vector<int> v(100, 0);
+    CGAL_bof::internal::parallel_for(v.size(), threads, [&](std::size_t i) { v[i] = int(i); });
+    for(std::size_t i = 0; i < v.size(); ++i) ASSERT_EQ(v[i], int(i));
+  }
+}
+
+TEST(ParallelLayer, AThrowStopsTheLoopFromHandingOutTheRemainingIterations)
+{
+  // One thread: the loop stops at the throwing iteration. Two: the other thread finishes at most
+  // its current chunk (TBB cancels the rest), far from the 20000 iterations of the loop.
+  for(std::size_t threads : {1u, 2u})
+  {
+    std::atomic<std::size_t> ran{0};
+    EXPECT_THROW(CGAL_bof::internal::parallel_for(20000, threads,
+                                                  [&](std::size_t i) {
+                                                    ++ran;
+                                                    if(i == 10) throw CGAL_bof::Invalid_input("x", "y");
+                                                    std::this_thread::sleep_for(std::chrono::microseconds(50));
+                                                  }),
+                 CGAL_bof::Invalid_input);
+    if(threads == 1) EXPECT_EQ(ran.load(), 11u);
+    else EXPECT_LT(ran.load(), 1000u);
+  }
+}
+
+TEST(ParallelLayer, ThrowInANestedLoopReachesTheOutermostCaller)
+{
+  for(std::size_t threads : {1u, 2u, 8u})
+    bof_test::expect_invalid_input(
+        [&] {
+          CGAL_bof::internal::parallel_for(6, threads, [&](std::size_t i) {
+            CGAL_bof::internal::parallel_for(50, threads, [&](std::size_t j) {
+              if(i == 3 && j == 31) throw CGAL_bof::Invalid_input("inner", "iteration (3, 31)");
+            });
+          });
+        },
+        {"inner", "iteration (3, 31)"});
+}
+
+TEST(ParallelLayer, NestedLoopsNeverRunMoreThreadsThanTheOutermostRequest)
+{
+#if defined(CGAL_LINKED_WITH_TBB)
+  // Let TBB have many more workers than the machine's cores, so that a layer that started threads
+  // of its own for the inner loops (or a new arena per inner loop) would be seen.
+  tbb::global_control allow(tbb::global_control::max_allowed_parallelism, 16);
+#endif
+  for(std::size_t threads : {1u, 2u, 3u})
+    for(std::size_t inner_request : {std::size_t(0), threads, std::size_t(8)})
+    {
+      Concurrency_meter meter;
+      std::atomic<int> iterations{0};
+      CGAL_bof::internal::parallel_for(8, threads, [&](std::size_t) {
+        CGAL_bof::internal::parallel_for(6, inner_request, [&](std::size_t) {
+          // Three levels: k-means inside a per-method loop inside a per-model loop.
+          CGAL_bof::internal::parallel_chunks(4, 0, [&](std::size_t b, std::size_t e) {
+            for(std::size_t k = b; k < e; ++k)
+            {
+              meter.enter();
+              std::this_thread::sleep_for(std::chrono::milliseconds(1));
+              ++iterations;
+              meter.leave();
+            }
+          });
+        });
+      });
+      EXPECT_EQ(iterations.load(), 8 * 6 * 4);
+      EXPECT_LE(meter.most.load(), int(threads)) << "outer " << threads << ", inner " << inner_request;
+#if defined(CGAL_LINKED_WITH_TBB)
+      if(threads > 1) EXPECT_GE(meter.most.load(), 2) << "the request of " << threads << " threads was not honoured";
+#endif
+    }
+}
+
+TEST(ParallelLayer, ChunksCoverTheRangeOnceAndOneThreadGetsOneChunk)
+{
+  for(std::size_t threads : {1u, 2u, 8u})
+  {
+    std::vector<int> hits(5000, 0);
+    std::mutex m;
+    std::size_t chunks = 0;
+    CGAL_bof::internal::parallel_chunks(hits.size(), threads, [&](std::size_t b, std::size_t e) {
+      for(std::size_t i = b; i < e; ++i) ++hits[i];
+      std::lock_guard<std::mutex> lock(m);
+      ++chunks;
+    });
+    for(int h : hits) ASSERT_EQ(h, 1);
+    if(threads == 1) EXPECT_EQ(chunks, 1u);
+  }
+  CGAL_bof::internal::parallel_chunks(0, 2, [](std::size_t, std::size_t) { FAIL() << "called for an empty range"; });
+}
+
+TEST(DistanceMatrix, ADistanceThatThrowsOnOnePairIsAnErrorAtTheCallerForAnyThreadCount)
+{
+  std::vector<std::vector<double>> h(40, std::vector<double>(4, 0.25));
+  for(std::size_t i = 0; i < h.size(); ++i) h[i][0] = double(i);
+  auto throwing = [](const std::vector<double>& a, const std::vector<double>& b) -> double {
+    if(a[0] == 23 && b[0] == 31) throw CGAL_bof::Invalid_input("test distance", "pair (23, 31)");
+    return std::abs(a[0] - b[0]);
+  };
+  for(int threads : {1, 2, 8})
+  {
+    bof_test::expect_invalid_input([&] { CGAL_bof::compute_distance_matrix(h, bp::histogram_distance(throwing).number_of_threads(threads)); },
+                                   {"test distance", "pair (23, 31)"});
+    const std::vector<std::vector<double>> q = {h[23], h[5]};
+    bof_test::expect_invalid_input(
+        [&] { CGAL_bof::compute_cross_distance_matrix(q, h, bp::histogram_distance(throwing).number_of_threads(threads)); },
+        {"pair (23, 31)"});
+  }
 }
 
 TEST(DistanceMatrix, IsIdenticalWithOneTwoAndThreeThreads)

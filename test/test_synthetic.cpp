@@ -14,6 +14,7 @@
 
 #include <gtest/gtest.h>
 
+#include "test_errors.h"
 #include "test_meshes.h"
 
 #include <cmath>
@@ -309,6 +310,23 @@ TEST(SyntheticDataset, BadOptionsAreInvalidInput)
   catch(const CGAL_bof::Invalid_input& e)
   {
     EXPECT_NE(std::string(e.what()).find("a_file"), std::string::npos) << e.what();
+  }
+}
+
+TEST(SyntheticDataset, AModelThatCannotBeWrittenIsAnErrorAtTheCallerForOneTwoAndEightThreads)
+{
+  CGAL_bof::Synthetic_dataset_options o;
+  o.models_per_class = 2;
+  o.classes = {Synthetic_class::SNAKE, Synthetic_class::PLIERS};
+  o.target_number_of_vertices = 1000;
+  for(unsigned threads : {1u, 2u, 8u})
+  {
+    const std::string dir = scratch("unwritable_" + std::to_string(threads));
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir + "/meshes/S2.off"); // a folder where the first pliers goes
+    o.number_of_threads = threads;
+    bof_test::expect_invalid_input([&] { CGAL_bof::make_synthetic_dataset(dir, o); },
+                                   {"S2.off", "cannot open the file for writing"});
   }
 }
 

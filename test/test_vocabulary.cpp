@@ -239,6 +239,19 @@ TEST(Vocabulary, LiteralKmeansOfACurveWithANanSampleIsAnErrorNotAVocabulary)
   bof_test::expect_numerical_error([&] { voc.squared_word_distances(y); }, {"squared distance of a curve to a word", "+inf"});
 }
 
+TEST(Vocabulary, TangentEmbeddingOfABadCurveInAWorkerIsAnErrorAtTheCallerForOneTwoAndEightThreads)
+{
+  const auto good = two_families(20, 9);
+  const CGAL_bof::Curve_tangent_embedding e =
+      CGAL_bof::compute_curve_tangent_embedding(good, bp::karcher_sample_size(std::size_t(10)).number_of_threads(std::size_t(2)));
+  auto curves = two_families(40, 11);
+  curves[29].samples()(2, 64) = std::numeric_limits<double>::quiet_NaN();
+  for(std::size_t threads : {1u, 2u, 8u})
+    bof_test::expect_invalid_input([&] { e.embed_all(curves, threads); }, {"sample 64 has a non-finite (NaN or infinite) coordinate"});
+  curves[29].samples()(2, 64) = 0.01;
+  EXPECT_EQ(e.embed_all(curves, 8).rows(), 40);
+}
+
 TEST(BagOfFeatures, NanWordDistanceIsAnErrorNotAVoteForAWord)
 {
   CGAL_bof::Keyshape_vocabulary voc;

@@ -22,8 +22,8 @@
 /// relative to E (fdasrsf uses an absolute 5e-3 on Σθ², which depends on N).
 ///
 /// Threads and determinism: the N alignments of an iteration are independent; with
-/// `number_of_threads` > 1 they are spread over threads (dynamic scheduling, one workspace per
-/// thread), and the sums are then taken sequentially in input order, so the result is bitwise
+/// `number_of_threads` > 1 they are spread over threads (one workspace per chunk of curves), and
+/// the sums are then taken sequentially in input order, so the result is bitwise
 /// identical for any number of threads. The distance functor must be usable from several threads
 /// (`Elastic_closed_curve_distance` is).
 
@@ -32,17 +32,14 @@
 #include <CGAL_bof/Curve_distance/Square_root_velocity.h>
 #include <CGAL_bof/exceptions.h>
 #include <CGAL_bof/internal/check_finite.h>
+#include <CGAL_bof/internal/parallel_for.h>
 #include <CGAL_bof/parameters.h>
 
 #include <Eigen/Core>
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <exception>
-#include <mutex>
 #include <string>
-#include <thread>
 #include <vector>
 
 namespace CGAL_bof {
@@ -76,43 +73,19 @@ void align_all_to_mean(const std::vector<Srv_matrix>& qs, const Srv_matrix& mu, 
   aligned.resize(N);
   theta.resize(N);
   tangent.resize(N);
-  std::atomic<std::size_t> next(0);
-  std::exception_ptr error;
-  std::mutex error_mutex;
-  auto work = [&]() {
+  parallel_chunks(N, threads, [&](std::size_t begin, std::size_t end) {
     Elastic_alignment_workspace ws;
     Curve_alignment a;
-    for(;;)
+    for(std::size_t i = begin; i < end; ++i)
     {
-      const std::size_t i = next.fetch_add(1);
-      if(i >= N) break;
-      try
-      {
-        distance.align_to(mu, qs[i], a, ws);
-        aligned[i] = a.aligned_srv;
-        theta[i] = a.distance;
-        tangent[i] = srv_log_map(mu, a.aligned_srv);
-        if(!tangent[i].allFinite())
-          check_finite(tangent[i], "Karcher mean", "the shooting vector of curve " + std::to_string(i) + " (coordinate, sample)");
-      }
-      catch(...)
-      {
-        std::lock_guard<std::mutex> lock(error_mutex);
-        if(!error) error = std::current_exception();
-        next = N;
-      }
+      distance.align_to(mu, qs[i], a, ws);
+      aligned[i] = a.aligned_srv;
+      theta[i] = a.distance;
+      tangent[i] = srv_log_map(mu, a.aligned_srv);
+      if(!tangent[i].allFinite())
+        check_finite(tangent[i], "Karcher mean", "the shooting vector of curve " + std::to_string(i) + " (coordinate, sample)");
     }
-  };
-  const unsigned nt = std::max(1u, std::min<unsigned>(threads, unsigned(N)));
-  if(nt == 1)
-    work();
-  else
-  {
-    std::vector<std::thread> pool;
-    for(unsigned t = 0; t < nt; ++t) pool.emplace_back(work);
-    for(std::thread& t : pool) t.join();
-  }
-  if(error) std::rethrow_exception(error);
+  });
 }
 
 } // namespace internal

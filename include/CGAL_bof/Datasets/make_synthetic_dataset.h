@@ -96,6 +96,7 @@
 #include <CGAL_bof/exceptions.h>
 #include <CGAL_bof/parameters.h>
 #include <CGAL_bof/version.h>
+#include <CGAL_bof/internal/parallel_for.h>
 
 #include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Delaunay_triangulation_cell_base_with_circumcenter_3.h>
@@ -115,12 +116,10 @@
 
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -129,7 +128,6 @@
 #include <mutex>
 #include <sstream>
 #include <string>
-#include <thread>
 #include <utility>
 #include <vector>
 
@@ -1732,50 +1730,19 @@ inline Synthetic_dataset make_synthetic_dataset(const std::string& out_dir,
     }
   }
 
-  unsigned threads = options.number_of_threads;
-  if(threads == 0) threads = (std::max)(1u, std::thread::hardware_concurrency());
-  threads = static_cast<unsigned>(std::min(static_cast<std::size_t>(threads), n));
-  std::atomic<std::size_t> next(0);
   std::size_t done = 0;
   std::mutex mutex;
-  std::exception_ptr error;
-  auto work = [&]() {
-    for(;;)
-    {
-      const std::size_t i = next++;
-      if(i >= n) return;
-      {
-        std::lock_guard<std::mutex> lock(mutex);
-        if(error) return;
-      }
-      try
-      {
-        Synthetic_dataset_entry& e = ds.models[i];
-        const Synthetic_class c = options.classes[i / options.models_per_class];
-        const std::size_t m = i % options.models_per_class;
-        syn::Soup soup;
-        e.info = syn::make_model_soup(c, m, m, options.seed, options.target_number_of_vertices, soup);
-        syn::write_file(e.file, syn::off_text(soup));
-        std::lock_guard<std::mutex> lock(mutex);
-        ++done;
-        if(options.progress) options.progress(done, n, e.file);
-      }
-      catch(...)
-      {
-        std::lock_guard<std::mutex> lock(mutex);
-        if(!error) error = std::current_exception();
-        return;
-      }
-    }
-  };
-  if(threads <= 1) work();
-  else
-  {
-    std::vector<std::thread> pool;
-    for(unsigned t = 0; t < threads; ++t) pool.emplace_back(work);
-    for(std::thread& t : pool) t.join();
-  }
-  if(error) std::rethrow_exception(error);
+  internal::parallel_for(n, options.number_of_threads, [&](std::size_t i) {
+    Synthetic_dataset_entry& e = ds.models[i];
+    const Synthetic_class c = options.classes[i / options.models_per_class];
+    const std::size_t m = i % options.models_per_class;
+    syn::Soup soup;
+    e.info = syn::make_model_soup(c, m, m, options.seed, options.target_number_of_vertices, soup);
+    syn::write_file(e.file, syn::off_text(soup));
+    std::lock_guard<std::mutex> lock(mutex);
+    ++done;
+    if(options.progress) options.progress(done, n, e.file);
+  });
 
   // .cla, classes.csv, stats.tsv, SOURCE.md
   {

@@ -28,6 +28,7 @@
 #include <CGAL_bof/Retrieval/distance_matrix.h>
 #include <CGAL_bof/Vocabulary/build_keyshape_vocabulary.h>
 #include <CGAL_bof/exceptions.h>
+#include <CGAL_bof/internal/parallel_for.h>
 #include <CGAL_bof/parameters.h>
 
 #include <chrono>

@@ -20,24 +20,21 @@
 /// - The distance is called from several threads at once: its `operator() const` must be safe to
 ///   call concurrently (the models of histogram_distances.h are).
 /// - A NaN or infinite distance is an error (`Numerical_error` naming the pair); an exception
-///   thrown by the distance in a worker thread stops the other threads and is rethrown to the
-///   caller.
+///   thrown by the distance on any thread stops the loop and is rethrown to the caller.
 
 #include <CGAL_bof/Bag_of_features/histogram_distances.h>
 #include <CGAL_bof/exceptions.h>
 #include <CGAL_bof/internal/check_finite.h>
+#include <CGAL_bof/internal/parallel_for.h>
 #include <CGAL_bof/parameters.h>
 
 #include <Eigen/Core>
 
-#include <atomic>
 #include <cmath>
 #include <cstddef>
-#include <exception>
 #include <iterator>
 #include <mutex>
 #include <string>
-#include <thread>
 #include <vector>
 
 namespace CGAL_bof {
@@ -61,58 +58,19 @@ element_pointers(const Range& range)
   return out;
 }
 
-inline std::size_t resolve_number_of_threads(long long requested, std::size_t work_items)
-{
-  std::size_t t = requested > 0 ? static_cast<std::size_t>(requested) : std::size_t(std::thread::hardware_concurrency());
-  if(t == 0) t = 1;
-  if(t > work_items) t = work_items;
-  return t == 0 ? 1 : t;
-}
-
-// Runs `row_job(r)` for r = 0..rows-1 on `threads` threads (rows handed out dynamically), calls
-// `progress(done, rows)` under a mutex after each row, and rethrows the first exception.
+// Runs `row_job(r)` for r = 0..rows-1 on at most `threads` threads (0: all) and calls
+// `progress(done, rows)` under a mutex after each row; the first exception is rethrown.
 template <class RowJob, class Progress>
 void run_rows_in_parallel(std::size_t rows, std::size_t threads, const RowJob& row_job, const Progress& progress)
 {
-  if(rows == 0) return;
-  std::atomic<std::size_t> next(0);
-  std::atomic<bool> failed(false);
-  std::exception_ptr error;
   std::mutex mutex;
   std::size_t done = 0;
-  auto worker = [&]() {
-    for(;;)
-    {
-      if(failed.load()) return;
-      const std::size_t r = next.fetch_add(1);
-      if(r >= rows) return;
-      try
-      {
-        row_job(r);
-        std::lock_guard<std::mutex> lock(mutex);
-        ++done;
-        progress(done, rows);
-      }
-      catch(...)
-      {
-        std::lock_guard<std::mutex> lock(mutex);
-        if(!error) error = std::current_exception();
-        failed.store(true);
-        return;
-      }
-    }
-  };
-  if(threads <= 1)
-    worker();
-  else
-  {
-    std::vector<std::thread> pool;
-    pool.reserve(threads - 1);
-    for(std::size_t t = 0; t + 1 < threads; ++t) pool.emplace_back(worker);
-    worker();
-    for(std::thread& th : pool) th.join();
-  }
-  if(error) std::rethrow_exception(error);
+  parallel_for(rows, threads, [&](std::size_t r) {
+    row_job(r);
+    std::lock_guard<std::mutex> lock(mutex);
+    ++done;
+    progress(done, rows);
+  });
 }
 
 template <class Distance, class A, class B>
@@ -139,7 +97,7 @@ double checked_distance(const Distance& distance, const A& a, const B& b, std::s
 /// | name | description | type | default |
 /// |---|---|---|---|
 /// | `histogram_distance` | the distance d(x_i, x_j) | a model of `HistogramDistance`, or any callable `double(const D&, const D&)` | `L1_histogram_distance()` |
-/// | `number_of_threads` | worker threads; `0` means `std::thread::hardware_concurrency()` | `int` | `0` |
+/// | `number_of_threads` | threads (0: all cores; see the manual, "Threads") | `int` | `0` |
 /// | `progress_callback` | called as `f(rows_done, rows_total)` after each row, serialised by a mutex, from a worker thread | callable `void(std::size_t, std::size_t)` | none |
 /// \throws Numerical_error when the distance of a pair is NaN or infinite; any exception of the distance
 template <class DescriptorRange, class NamedParameters = CGAL::parameters::Default_named_parameters>
@@ -150,6 +108,7 @@ Eigen::MatrixXd compute_distance_matrix(const DescriptorRange& descriptors,
   using CGAL::parameters::get_parameter;
   const auto distance = choose_parameter(get_parameter(np, internal_np::histogram_distance), L1_histogram_distance());
   const long long requested = static_cast<long long>(choose_parameter(get_parameter(np, internal_np::number_of_threads), 0));
+  const std::size_t threads = requested > 0 ? static_cast<std::size_t>(requested) : 0;
   const auto progress = choose_parameter(get_parameter(np, internal_np::progress_callback), internal::No_distance_progress());
 
   const auto items = internal::element_pointers(descriptors);
@@ -164,7 +123,7 @@ Eigen::MatrixXd compute_distance_matrix(const DescriptorRange& descriptors,
       D(static_cast<Eigen::Index>(j), static_cast<Eigen::Index>(i)) = d;
     }
   };
-  internal::run_rows_in_parallel(n, internal::resolve_number_of_threads(requested, n), row_job, progress);
+  internal::run_rows_in_parallel(n, threads, row_job, progress);
   return D;
 }
 
@@ -185,6 +144,7 @@ Eigen::MatrixXd compute_cross_distance_matrix(const QueryRange& queries, const D
   using CGAL::parameters::get_parameter;
   const auto distance = choose_parameter(get_parameter(np, internal_np::histogram_distance), L1_histogram_distance());
   const long long requested = static_cast<long long>(choose_parameter(get_parameter(np, internal_np::number_of_threads), 0));
+  const std::size_t threads = requested > 0 ? static_cast<std::size_t>(requested) : 0;
   const auto progress = choose_parameter(get_parameter(np, internal_np::progress_callback), internal::No_distance_progress());
 
   const auto q_items = internal::element_pointers(queries);
@@ -196,7 +156,7 @@ Eigen::MatrixXd compute_cross_distance_matrix(const QueryRange& queries, const D
       D(static_cast<Eigen::Index>(q), static_cast<Eigen::Index>(j)) =
           internal::checked_distance(distance, *q_items[q], *d_items[j], q, j, "compute_cross_distance_matrix");
   };
-  internal::run_rows_in_parallel(nq, internal::resolve_number_of_threads(requested, nq), row_job, progress);
+  internal::run_rows_in_parallel(nq, threads, row_job, progress);
   return D;
 }
 

@@ -27,17 +27,15 @@
 #include <CGAL_bof/exceptions.h>
 #include <CGAL_bof/internal/check_finite.h>
 #include <CGAL_bof/internal/kmeans.h>
+#include <CGAL_bof/internal/parallel_for.h>
 #include <CGAL_bof/internal/random.h>
 #include <CGAL_bof/parameters.h>
 
 #include <Eigen/Core>
 
 #include <algorithm>
-#include <atomic>
-#include <exception>
 #include <functional>
 #include <mutex>
-#include <thread>
 #include <type_traits>
 #include <vector>
 
@@ -109,40 +107,19 @@ public:
     const std::vector<const Closed_curve_3*> cs = internal::curve_pointers(curves);
     internal::Row_matrix V(static_cast<Eigen::Index>(cs.size()), 3 * mean.cols());
     if(distances) distances->assign(cs.size(), 0.0);
-    std::atomic<std::size_t> next(0), done(0);
-    std::exception_ptr error;
     std::mutex mutex;
-    auto work = [&]() {
+    std::size_t done = 0;
+    internal::parallel_chunks(cs.size(), threads, [&](std::size_t begin, std::size_t end) {
       Elastic_alignment_workspace ws;
-      for(std::size_t i = next++; i < cs.size(); i = next++)
+      for(std::size_t i = begin; i < end; ++i)
       {
-        try
-        {
-          embed(*cs[i], V.data() + static_cast<Eigen::Index>(i) * V.cols(), ws, distances ? &(*distances)[i] : nullptr);
-        }
-        catch(...)
-        {
-          std::lock_guard<std::mutex> lock(mutex);
-          if(!error) error = std::current_exception();
-          next = cs.size();
-        }
-        const std::size_t d = ++done;
-        if(progress && (d % 256 == 0 || d == cs.size()))
-        {
-          std::lock_guard<std::mutex> lock(mutex);
-          progress(d, cs.size());
-        }
+        embed(*cs[i], V.data() + static_cast<Eigen::Index>(i) * V.cols(), ws, distances ? &(*distances)[i] : nullptr);
+        if(!progress) continue;
+        std::lock_guard<std::mutex> lock(mutex);
+        ++done;
+        if(done % 256 == 0 || done == cs.size()) progress(done, cs.size());
       }
-    };
-    const std::size_t nt = std::min(internal::resolve_threads(threads), std::max<std::size_t>(1, cs.size()));
-    if(nt <= 1) work();
-    else
-    {
-      std::vector<std::thread> pool;
-      for(std::size_t t = 0; t < nt; ++t) pool.emplace_back(work);
-      for(auto& t : pool) t.join();
-    }
-    if(error) std::rethrow_exception(error);
+    });
     return V;
   }
 };

@@ -17,6 +17,7 @@
 #include <CGAL_bof/exceptions.h>
 #include <CGAL_bof/internal/check_finite.h>
 #include <CGAL_bof/internal/kmeans.h>
+#include <CGAL_bof/internal/parallel_for.h>
 #include <CGAL_bof/internal/random.h>
 #include <CGAL_bof/parameters.h>
 

@@ -8,15 +8,14 @@
 // random stream; restarts run in parallel; the restart with the lowest within-cluster sum of
 // squares wins (ties: the lower restart index). No label is ever used.
 
+#include <CGAL_bof/internal/parallel_for.h>
 #include <CGAL_bof/internal/random.h>
 
 #include <Eigen/Core>
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <limits>
-#include <thread>
 #include <vector>
 
 namespace CGAL_bof {
@@ -32,33 +31,6 @@ struct Kmeans_result
   int restart = 0;          // which restart won
   int iterations = 0;       // Lloyd iterations of the winning restart
 };
-
-inline std::size_t resolve_threads(std::size_t requested)
-{
-  if(requested != 0) return requested;
-  const unsigned h = std::thread::hardware_concurrency();
-  return h == 0 ? 1 : h;
-}
-
-// Runs f(i) for i in [0, n) on `threads` threads (dynamic scheduling). f must write only to
-// data owned by index i for the result to be independent of the thread count.
-template <class F>
-void parallel_for(std::size_t n, std::size_t threads, const F& f)
-{
-  threads = std::min(resolve_threads(threads), std::max<std::size_t>(1, n));
-  if(threads <= 1)
-  {
-    for(std::size_t i = 0; i < n; ++i) f(i);
-    return;
-  }
-  std::atomic<std::size_t> next(0);
-  std::vector<std::thread> pool;
-  for(std::size_t t = 0; t < threads; ++t)
-    pool.emplace_back([&]() {
-      for(std::size_t i = next++; i < n; i = next++) f(i);
-    });
-  for(auto& th : pool) th.join();
-}
 
 inline int nearest_center(const Row_matrix& centers, const double* x, Eigen::Index d, double* best_sq = nullptr)
 {
@@ -192,13 +164,10 @@ inline Kmeans_result kmeans(const Row_matrix& X, int k, int restarts, int max_it
   k = std::max(1, std::min<int>(k, static_cast<int>(X.rows())));
   restarts = std::max(1, restarts);
   std::vector<Kmeans_result> runs(static_cast<std::size_t>(restarts));
-  // Restarts in parallel when they share the threads evenly; otherwise one after the other, each
-  // spread over the threads (3 restarts on 2 threads would leave a thread idle a third of the time).
-  // Either way the result is the same.
-  const std::size_t t = resolve_threads(threads);
-  const bool outer = t <= 1 || static_cast<std::size_t>(restarts) % t == 0;
-  parallel_for(static_cast<std::size_t>(restarts), outer ? t : 1, [&](std::size_t r) {
-    runs[r] = kmeans_single(X, k, max_iterations, Random::derive(seed, r), outer ? 1 : t);
+  // Restarts in parallel, each one's assignment steps too (nested loops share the threads).
+  // The result does not depend on how the work is spread.
+  parallel_for(static_cast<std::size_t>(restarts), threads, [&](std::size_t r) {
+    runs[r] = kmeans_single(X, k, max_iterations, Random::derive(seed, r), threads);
     runs[r].restart = static_cast<int>(r);
   });
   std::size_t best = 0;
