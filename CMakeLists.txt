@@ -12,6 +12,7 @@ option(CGAL_BOF_BUILD_EXAMPLES "Build the example programs" ON)
 option(CGAL_BOF_BUILD_BENCHMARKS "Build bof_benchmark and the Google Benchmark programs" ON)
 option(CGAL_BOF_BUILD_DOC "Add the Doxygen target 'doc'" OFF)
 option(CGAL_BOF_USE_CCACHE "Use ccache when it is installed" ON)
+option(CGAL_BOF_SEPARATE_COMPILATION "Build the project's examples, tests and benchmarks against CGAL_bof::compiled (the non-template functions compiled once, src/); the installed package is header-only either way" ON)
 option(CGAL_BOF_WITH_TBB "Run the parallel loops on oneTBB (Debian libtbb-dev); without it they run on one thread" ON)
 
 if(CGAL_BOF_USE_CCACHE)
@@ -50,6 +51,20 @@ target_compile_features(CGAL_bof INTERFACE cxx_std_17)
 target_link_libraries(CGAL_bof INTERFACE CGAL::CGAL CGAL::Eigen3_support Spectra::Spectra Threads::Threads)
 if(CGAL_BOF_HAS_TBB)
   target_link_libraries(CGAL_bof INTERFACE CGAL::TBB_support)
+endif()
+
+# Separate compilation (include/CGAL_bof/config.h): src/ holds one source file per stage, each
+# including the *_impl.h files of that stage. Built only when a target links it.
+file(GLOB CGAL_BOF_LIBRARY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(CGAL_bof_compiled STATIC EXCLUDE_FROM_ALL ${CGAL_BOF_LIBRARY_SOURCES})
+add_library(CGAL_bof::compiled ALIAS CGAL_bof_compiled)
+target_link_libraries(CGAL_bof_compiled PUBLIC CGAL_bof)
+target_compile_definitions(CGAL_bof_compiled PUBLIC CGAL_BOF_SEPARATE_COMPILATION)
+# What the project's own programs link.
+if(CGAL_BOF_SEPARATE_COMPILATION)
+  set(CGAL_BOF_LINK_TARGET CGAL_bof::compiled)
+else()
+  set(CGAL_BOF_LINK_TARGET CGAL_bof::CGAL_bof)
 endif()
 
 # ---------------------------------------------------------------- install / export

@@ -17,7 +17,7 @@ function(bof_add_test name)
     endif()
   endforeach()
   add_executable(${name} ${sources})
-  target_link_libraries(${name} PRIVATE CGAL_bof::CGAL_bof GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE ${CGAL_BOF_LINK_TARGET} GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
   # Paths relative to the folder the tests run in (ctest runs them in this binary folder; BOF_DATA_DIR
   # and BOF_REFERENCE_DIR in the environment override them), so that the compile commands do not

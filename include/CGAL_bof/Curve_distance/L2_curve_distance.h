@@ -18,6 +18,7 @@
 /// reparametrisation (rotation and seed on the SRVs) is `Elastic_closed_curve_distance` with
 /// `use_reparametrization(false)`.
 
+#include <CGAL_bof/config.h>
 #include <CGAL_bof/Closed_curve_3.h>
 #include <CGAL_bof/Curve_distance/Square_root_velocity.h>
 #include <CGAL_bof/Curve_distance/internal/kabsch.h>
@@ -78,55 +79,24 @@ public:
   /// The distance between two closed curves.
   /// \throws Invalid_input for bad samples (fewer than 4, non-finite, zero length, repeated
   ///         consecutive samples) or different numbers of samples
-  double operator()(const Closed_curve_3& a, const Closed_curve_3& b) const
-  {
-    Srv_matrix xa = normalized(a.samples(), "first curve"), xb = normalized(b.samples(), "second curve");
-    if(std::lexicographical_compare(xb.data(), xb.data() + xb.size(), xa.data(), xa.data() + xa.size()))
-      std::swap(xa, xb);
-    return align_normalized(xa, xb).distance;
-  }
+  double operator()(const Closed_curve_3& a, const Closed_curve_3& b) const;
 
   /// The rigid alignment of `moving` onto `target` (directed).
   /// \throws Invalid_input as `operator()`
-  Rigid_curve_alignment align(const Closed_curve_3& target, const Closed_curve_3& moving) const
-  {
-    return align_normalized(normalized(target.samples(), "target curve"), normalized(moving.samples(), "moving curve"));
-  }
+  Rigid_curve_alignment align(const Closed_curve_3& target, const Closed_curve_3& moving) const;
 
 private:
-  static Srv_matrix normalized(const Srv_matrix& x, const std::string& source)
-  {
-    validate_closed_curve_samples(x, source);
-    Srv_matrix y = x;
-    const Eigen::Vector3d mean = y.rowwise().mean();
-    y.colwise() -= mean;
-    double length = 0;
-    for(Eigen::Index j = 0; j < y.cols(); ++j) length += (y.col((j + 1) % y.cols()) - y.col(j)).norm();
-    return y / length;
-  }
+  static Srv_matrix normalized(const Srv_matrix& x, const std::string& source);
 
-  Rigid_curve_alignment align_normalized(const Srv_matrix& x1, const Srv_matrix& x2) const
-  {
-    if(x1.cols() != x2.cols())
-      throw Invalid_input("curves", "the two curves have different numbers of samples (" + std::to_string(x1.cols()) +
-                                        " and " + std::to_string(x2.cols()) + "); resample them to the same T");
-    const Eigen::Index T = x1.cols();
-    internal::Shift_scan_buffers buf;
-    std::vector<double> scores;
-    internal::scan_circular_shifts(x1, x2, m_allow_reflection, buf, scores);
-    const int k = int(std::max_element(scores.begin(), scores.end()) - scores.begin());
-    Rigid_curve_alignment a;
-    a.shift = k;
-    a.rotation = internal::best_rotation(internal::shifted_correlation(buf, T, k), m_allow_reflection);
-    const Srv_matrix aligned = a.rotation * circular_shift(x2, k);
-    a.distance = std::sqrt((x1 - aligned).squaredNorm() / double(T));
-    internal::check_finite(a.distance, "L2 curve distance", "the distance", "curves");
-    return a;
-  }
+  Rigid_curve_alignment align_normalized(const Srv_matrix& x1, const Srv_matrix& x2) const;
 
   bool m_allow_reflection;
 };
 
 } // namespace CGAL_bof
+
+#if CGAL_BOF_HEADER_ONLY
+#include <CGAL_bof/Curve_distance/internal/L2_curve_distance_impl.h>
+#endif
 
 #endif // CGAL_BOF_CURVE_DISTANCE_L2_CURVE_DISTANCE_H

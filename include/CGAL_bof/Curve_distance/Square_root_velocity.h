@@ -47,6 +47,7 @@
 /// Units: samples in any length unit; SRVs in √(length); a unit-norm SRV is the SRV of a
 /// unit-length curve; angles (distances, norms of tangent vectors) in radians.
 
+#include <CGAL_bof/config.h>
 #include <CGAL_bof/Closed_curve_3.h>
 #include <CGAL_bof/Curve_distance/internal/periodic_polygon.h>
 #include <CGAL_bof/exceptions.h>
@@ -54,7 +55,6 @@
 #include <CGAL_bof/parameters.h>
 
 #include <Eigen/Core>
-#include <Eigen/Dense>
 
 #include <array>
 #include <cmath>
@@ -83,48 +83,16 @@ enum class Warp_interpolation
 /// (including the closing pair x_{T−1}, x_0): an edge shorter than 1e-12 × the polygon length
 /// counts as repeated.
 /// \throws Invalid_input (`source`: the given name) otherwise, with the reason.
-inline void validate_closed_curve_samples(const Srv_matrix& x, const std::string& source = "closed curve")
-{
-  const Eigen::Index T = x.cols();
-  if(T < 4)
-    throw Invalid_input(source, "a closed curve needs at least 4 samples (got " + std::to_string(T) + ")");
-  for(Eigen::Index j = 0; j < T; ++j)
-    if(!x.col(j).allFinite())
-      throw Invalid_input(source, "sample " + std::to_string(j) + " has a non-finite (NaN or infinite) coordinate");
-  double length = 0;
-  for(Eigen::Index j = 0; j < T; ++j) length += (x.col((j + 1) % T) - x.col(j)).norm();
-  if(!(length > 0) || !std::isfinite(length))
-    throw Invalid_input(source, "the curve has zero (or non-finite) length: all samples coincide");
-  for(Eigen::Index j = 0; j < T; ++j)
-    if((x.col((j + 1) % T) - x.col(j)).norm() <= 1e-12 * length)
-      throw Invalid_input(source, "samples " + std::to_string(j) + " and " + std::to_string((j + 1) % T) +
-                                      " are repeated (consecutive samples must be distinct)");
-}
+CGAL_BOF_INLINE void validate_closed_curve_samples(const Srv_matrix& x, const std::string& source = "closed curve");
 
 /// \ingroup PkgCGAL_bofCurveDistance
 /// The SRV `q` (3 × T, not normalised: `‖q‖²` = length of the polygon) of the closed polygon
 /// through the samples `x` (see the file documentation). No validation.
-inline void curve_to_srv(const Srv_matrix& x, Srv_matrix& q)
-{
-  const Eigen::Index T = x.cols();
-  q.resize(3, T);
-  const double t = double(T);
-  for(Eigen::Index j = 0; j < T; ++j)
-  {
-    const Eigen::Vector3d v = t * (x.col(j + 1 < T ? j + 1 : 0) - x.col(j));
-    const double n = v.norm();
-    q.col(j) = n > 0 ? Eigen::Vector3d(v / std::sqrt(n)) : Eigen::Vector3d::Zero();
-  }
-}
+CGAL_BOF_INLINE void curve_to_srv(const Srv_matrix& x, Srv_matrix& q);
 
 /// \ingroup PkgCGAL_bofCurveDistance
 /// Returns the SRV of the samples `x` (not normalised).
-inline Srv_matrix curve_to_srv(const Srv_matrix& x)
-{
-  Srv_matrix q;
-  curve_to_srv(x, q);
-  return q;
-}
+CGAL_BOF_INLINE Srv_matrix curve_to_srv(const Srv_matrix& x);
 
 /// \ingroup PkgCGAL_bofCurveDistance
 /// `<q1, q2> = (1/T) Σ_j q1_j · q2_j`.
@@ -151,58 +119,27 @@ inline double normalize_srv(Srv_matrix& q)
 /// The unit-norm SRV of a closed curve, after `validate_closed_curve_samples(c.samples(), source)`.
 /// Works for any sampling of the curve (uniform in arc length or not).
 /// \throws Invalid_input for bad samples (fewer than 4, non-finite, zero length, repeated).
-inline Srv_matrix srv_of_closed_curve(const Closed_curve_3& c, const std::string& source = "closed curve")
-{
-  validate_closed_curve_samples(c.samples(), source);
-  Srv_matrix q;
-  curve_to_srv(c.samples(), q);
-  normalize_srv(q);
-  internal::check_finite(q, "SRV", "an SRV entry (coordinate, sample)", source);
-  return q;
-}
+CGAL_BOF_INLINE Srv_matrix srv_of_closed_curve(const Closed_curve_3& c, const std::string& source = "closed curve");
 
 /// \ingroup PkgCGAL_bofCurveDistance
 /// The curve of an SRV: `x_j = (1/T) Σ_{m<j} q_m |q_m|`, then translated so that the mean of the
 /// T samples is the origin (the Closed_curve_3 convention). For a unit-norm q the curve has unit
 /// length. If q does not close (G(q) ≠ 0) the closing edge x_{T−1} → x_0 is not q_{T−1}: project
 /// q first (`project_to_closed_srv()`).
-inline void srv_to_curve(const Srv_matrix& q, Srv_matrix& x)
-{
-  const Eigen::Index T = q.cols();
-  x.resize(3, T);
-  x.col(0).setZero();
-  const double h = 1.0 / double(T);
-  for(Eigen::Index j = 1; j < T; ++j) x.col(j) = x.col(j - 1) + (h * q.col(j - 1).norm()) * q.col(j - 1);
-  const Eigen::Vector3d mean = x.rowwise().mean();
-  x.colwise() -= mean;
-}
+CGAL_BOF_INLINE void srv_to_curve(const Srv_matrix& q, Srv_matrix& x);
 
 /// \ingroup PkgCGAL_bofCurveDistance
 /// Returns the curve of `q` (see the other overload).
-inline Srv_matrix srv_to_curve(const Srv_matrix& q)
-{
-  Srv_matrix x;
-  srv_to_curve(q, x);
-  return x;
-}
+CGAL_BOF_INLINE Srv_matrix srv_to_curve(const Srv_matrix& q);
 
 /// \ingroup PkgCGAL_bofCurveDistance
 /// The closure defect `G(q) = (1/T) Σ_j q_j |q_j|` (end point minus start point of the curve).
-inline Eigen::Vector3d srv_closure(const Srv_matrix& q)
-{
-  Eigen::Vector3d g = Eigen::Vector3d::Zero();
-  for(Eigen::Index j = 0; j < q.cols(); ++j) g += q.col(j).norm() * q.col(j);
-  return g / double(q.cols());
-}
+CGAL_BOF_INLINE Eigen::Vector3d srv_closure(const Srv_matrix& q);
 
 /// \ingroup PkgCGAL_bofCurveDistance
 /// The scale-free closure residual `‖G(q)‖ / ‖q‖²` (gap between the ends over the curve length;
 /// 0 for `q = 0`).
-inline double srv_closure_residual(const Srv_matrix& q)
-{
-  const double n2 = srv_inner_product(q, q);
-  return n2 > 0 ? srv_closure(q).norm() / n2 : 0.0;
-}
+CGAL_BOF_INLINE double srv_closure_residual(const Srv_matrix& q);
 
 /// \ingroup PkgCGAL_bofCurveDistance
 /// What `project_to_closed_srv()` did.
@@ -220,22 +157,7 @@ struct Closure_projection_report
 /// The three normal fields of the closure constraint at q, `b_a(j) = (q_a(j)/|q_j|) q_j + |q_j| e_a`
 /// (a = x, y, z): the L²-gradients of the components of G (`dG_a(q)[w] = <w, b_a>`), and
 /// `<b_a, b_b> = δ_ab ‖q‖² + 3 <q_a, q_b>`. At samples where q_j = 0 the fields are 0.
-inline void closure_normal_fields(const Srv_matrix& q, std::array<Srv_matrix, 3>& b)
-{
-  const Eigen::Index T = q.cols();
-  for(int a = 0; a < 3; ++a) b[std::size_t(a)].resize(3, T);
-  for(Eigen::Index j = 0; j < T; ++j)
-  {
-    const Eigen::Vector3d qj = q.col(j);
-    const double n = qj.norm();
-    for(int a = 0; a < 3; ++a)
-    {
-      Eigen::Vector3d f = n > 0 ? Eigen::Vector3d((qj[a] / n) * qj) : Eigen::Vector3d::Zero();
-      f[a] += n;
-      b[std::size_t(a)].col(j) = f;
-    }
-  }
-}
+CGAL_BOF_INLINE void closure_normal_fields(const Srv_matrix& q, std::array<Srv_matrix, 3>& b);
 
 /// \ingroup PkgCGAL_bofCurveDistance
 /// Projects `q` onto C (unit norm, closed): `q ← q/‖q‖`, then damped Newton on `G(q) = 0` in the
@@ -251,51 +173,7 @@ inline void closure_normal_fields(const Srv_matrix& q, std::array<Srv_matrix, 3>
 /// \param max_iterations Newton iteration cap; if it is reached the report says `converged = false`
 ///        and q is the last iterate (never worse than the input)
 /// \throws Invalid_input if q is zero or not finite
-inline Closure_projection_report project_to_closed_srv(Srv_matrix& q, double tolerance = 1e-8, int max_iterations = 300)
-{
-  Closure_projection_report report;
-  if(!q.allFinite()) throw Invalid_input("srv", "the SRV has non-finite entries");
-  const double norm = normalize_srv(q);
-  if(norm == 0) throw Invalid_input("srv", "the SRV is zero (a curve of zero length)");
-  internal::check_finite(norm, "closure projection", "the norm of the SRV (entries too large for double precision)", "srv");
-  const Eigen::Index T = q.cols();
-  Eigen::Vector3d G = srv_closure(q);
-  double residual = G.norm();
-  Srv_matrix trial(3, T);
-  while(residual > tolerance && report.iterations < max_iterations)
-  {
-    ++report.iterations;
-    const double nq2 = srv_inner_product(q, q);
-    const Eigen::Matrix3d J = nq2 * Eigen::Matrix3d::Identity() + (3.0 / double(T)) * (q * q.transpose());
-    const Eigen::Vector3d x = J.ldlt().solve(-G);
-    // Σ_a x_a b_a(j) = |q_j| x + (x · q_j) q_j / |q_j|
-    double t = 1;
-    bool accepted = false;
-    for(int halving = 0; halving < 40 && !accepted; ++halving, t *= 0.5)
-    {
-      for(Eigen::Index j = 0; j < T; ++j)
-      {
-        const Eigen::Vector3d qj = q.col(j);
-        const double n = qj.norm();
-        trial.col(j) = qj + t * (n > 0 ? Eigen::Vector3d(n * x + (x.dot(qj) / n) * qj) : Eigen::Vector3d::Zero());
-      }
-      normalize_srv(trial);
-      const Eigen::Vector3d Gt = srv_closure(trial);
-      if(Gt.norm() < residual)
-      {
-        q = trial;
-        G = Gt;
-        residual = Gt.norm();
-        accepted = true;
-      }
-    }
-    if(!accepted) break; // no decrease along the Newton direction at machine precision
-  }
-  internal::check_finite(q, "closure projection", "an entry of the projected SRV (coordinate, sample)", "srv");
-  report.residual = residual;
-  report.converged = residual <= tolerance;
-  return report;
-}
+CGAL_BOF_INLINE Closure_projection_report project_to_closed_srv(Srv_matrix& q, double tolerance = 1e-8, int max_iterations = 300);
 
 /// \ingroup PkgCGAL_bofCurveDistance
 /// `project_to_closed_srv()` with named parameters:
@@ -320,38 +198,12 @@ Closure_projection_report project_to_closed_srv(Srv_matrix& q, const NamedParame
 /// correct in 3-D, removing the mu component (not that of another curve) and all three normal
 /// fields (algorithms.md §2.7 lists the errors of fdasrsf's 2-D-only basis and of the MATLAB loop
 /// that removes only the last one). `mu` should be on C (at mu ∈ C, mu ⟂ b_a exactly).
-inline void project_to_tangent_space(const Srv_matrix& mu, Srv_matrix& w)
-{
-  std::array<Srv_matrix, 3> b;
-  closure_normal_fields(mu, b);
-  std::array<Srv_matrix, 4> e;
-  std::size_t count = 0;
-  const double scale = std::max(srv_norm(mu), 1e-300);
-  auto add = [&](Srv_matrix f) {
-    const double n0 = srv_norm(f);
-    for(int pass = 0; pass < 2; ++pass)
-      for(std::size_t i = 0; i < count; ++i) f -= srv_inner_product(f, e[i]) * e[i];
-    const double n = srv_norm(f);
-    if(n > 1e-10 * std::max(n0, scale)) e[count++] = f / n;
-  };
-  add(mu);
-  for(int a = 0; a < 3; ++a) add(b[std::size_t(a)]);
-  for(std::size_t i = 0; i < count; ++i) w -= srv_inner_product(w, e[i]) * e[i];
-}
+CGAL_BOF_INLINE void project_to_tangent_space(const Srv_matrix& mu, Srv_matrix& w);
 
 /// \ingroup PkgCGAL_bofCurveDistance
 /// The angle between two SRVs, `arccos(<q1, q2> / (‖q1‖ ‖q2‖))` in [0, π], computed as
 /// `atan2(‖q2/‖q2‖ − c q1/‖q1‖‖, c)` (same value, accurate near 0 where arccos is not).
-inline double srv_angle(const Srv_matrix& q1, const Srv_matrix& q2)
-{
-  const double n1 = srv_norm(q1), n2 = srv_norm(q2);
-  if(!(n1 > 0) || !(n2 > 0)) return 0;
-  double c = srv_inner_product(q1, q2) / (n1 * n2);
-  c = std::max(-1.0, std::min(1.0, c));
-  double s2 = 0; // ‖q2/‖q2‖ − c q1/‖q1‖‖², without a temporary
-  for(Eigen::Index j = 0; j < q1.cols(); ++j) s2 += (q2.col(j) / n2 - (c / n1) * q1.col(j)).squaredNorm();
-  return std::atan2(std::sqrt(s2 / double(q1.cols())), c);
-}
+CGAL_BOF_INLINE double srv_angle(const Srv_matrix& q1, const Srv_matrix& q2);
 
 /// \ingroup PkgCGAL_bofCurveDistance
 /// The logarithm map at `mu` of an SRV `q` already aligned to mu (both on C; they are
@@ -360,20 +212,7 @@ inline double srv_angle(const Srv_matrix& q1, const Srv_matrix& q2)
 /// T_mu C (`project_to_tangent_space()`). This is the log map of the sphere followed by the
 /// tangent projection (the scheme of fdasrsf's Karcher mean): a first-order approximation of the
 /// log map of C; after the projection `‖v‖` is slightly below θ when the sphere geodesic leaves C.
-inline Srv_matrix srv_log_map(const Srv_matrix& mu, const Srv_matrix& q)
-{
-  const Srv_matrix m = mu / srv_norm(mu);
-  const Srv_matrix p = q / srv_norm(q);
-  const double c = std::max(-1.0, std::min(1.0, srv_inner_product(m, p)));
-  Srv_matrix v = p - c * m;
-  const double n = srv_norm(v);
-  if(n > 1e-300)
-    v *= std::atan2(n, c) / n;
-  else
-    v.setZero();
-  project_to_tangent_space(m, v);
-  return v;
-}
+CGAL_BOF_INLINE Srv_matrix srv_log_map(const Srv_matrix& mu, const Srv_matrix& q);
 
 /// \ingroup PkgCGAL_bofCurveDistance
 /// The exponential map of the pre-shape sphere at `mu` (unit norm): `cos(‖v‖) mu + sin(‖v‖) v/‖v‖`
@@ -434,37 +273,14 @@ inline Srv_matrix apply_rotation(const Eigen::Matrix3d& R, const Srv_matrix& q) 
 /// \cond SKIP_IN_MANUAL
 namespace internal {
 
-inline void check_warp(Eigen::Index T, const std::vector<double>& gamma)
-{
-  if(gamma.size() != static_cast<std::size_t>(T + 1))
-    throw Invalid_input("warp", "gamma must have T+1 = " + std::to_string(T + 1) + " values (got " +
-                                    std::to_string(gamma.size()) + ")");
-  for(std::size_t j = 0; j < gamma.size(); ++j)
-    if(!std::isfinite(gamma[j]) || (j > 0 && gamma[j] < gamma[j - 1]))
-      throw Invalid_input("warp", "gamma must be finite and non-decreasing");
-}
+CGAL_BOF_INLINE void check_warp(Eigen::Index T, const std::vector<double>& gamma);
 
 // Samples y_0..y_T of the polygon c at the nodes g_j = T (start + γ_j) (index units).
-inline void warp_polygon(const Periodic_polygon& c, double start, const std::vector<double>& gamma,
-                         Eigen::Matrix<double, 3, Eigen::Dynamic>& y)
-{
-  const Eigen::Index T = c.size();
-  y.resize(3, T + 1);
-  for(Eigen::Index j = 0; j <= T; ++j) y.col(j) = c.point(double(T) * (start + gamma[std::size_t(j)]));
-}
+CGAL_BOF_INLINE void warp_polygon(const Periodic_polygon& c, double start, const std::vector<double>& gamma,
+                         Eigen::Matrix<double, 3, Eigen::Dynamic>& y);
 
 // The SRV of the open polygon y_0..y_T (forward differences), into q (3 x T).
-inline void open_polygon_to_srv(const Eigen::Matrix<double, 3, Eigen::Dynamic>& y, Srv_matrix& q)
-{
-  const Eigen::Index T = y.cols() - 1;
-  q.resize(3, T);
-  for(Eigen::Index j = 0; j < T; ++j)
-  {
-    const Eigen::Vector3d v = double(T) * (y.col(j + 1) - y.col(j));
-    const double n = v.norm();
-    q.col(j) = n > 0 ? Eigen::Vector3d(v / std::sqrt(n)) : Eigen::Vector3d::Zero();
-  }
-}
+CGAL_BOF_INLINE void open_polygon_to_srv(const Eigen::Matrix<double, 3, Eigen::Dynamic>& y, Srv_matrix& q);
 
 } // namespace internal
 /// \endcond
@@ -474,18 +290,8 @@ inline void open_polygon_to_srv(const Eigen::Matrix<double, 3, Eigen::Dynamic>& 
 /// x(·) is the periodic interpolation (`interpolation`) of the samples over [0, 1) (sample m at
 /// m/T). `gamma` has T+1 non-decreasing values (normally γ_0 = 0, γ_T = 1).
 /// \throws Invalid_input if `gamma` has the wrong size or is not non-decreasing
-inline void warp_closed_curve(const Srv_matrix& x, double start, const std::vector<double>& gamma, Srv_matrix& out,
-                              Warp_interpolation interpolation = Warp_interpolation::LINEAR)
-{
-  const Eigen::Index T = x.cols();
-  internal::check_warp(T, gamma);
-  internal::Periodic_polygon c;
-  c.set_cubic(interpolation == Warp_interpolation::CUBIC);
-  c.assign_samples(x);
-  Eigen::Matrix<double, 3, Eigen::Dynamic> y;
-  internal::warp_polygon(c, start, gamma, y);
-  out = y.leftCols(T);
-}
+CGAL_BOF_INLINE void warp_closed_curve(const Srv_matrix& x, double start, const std::vector<double>& gamma, Srv_matrix& out,
+                              Warp_interpolation interpolation = Warp_interpolation::LINEAR);
 
 /// \ingroup PkgCGAL_bofCurveDistance
 /// Warps the curve of an SRV and recomputes the SRV: `out` is the SRV of the curve of q
@@ -493,19 +299,13 @@ inline void warp_closed_curve(const Srv_matrix& x, double start, const std::vect
 /// result; the closure defect of an open q is kept. Not renormalised (with linear interpolation
 /// the warped polygon cuts corners, so its length is at most that of the curve of q).
 /// \throws Invalid_input if `gamma` has the wrong size or is not non-decreasing
-inline void warp_srv(const Srv_matrix& q, double start, const std::vector<double>& gamma, Srv_matrix& out,
-                     Warp_interpolation interpolation = Warp_interpolation::LINEAR)
-{
-  const Eigen::Index T = q.cols();
-  internal::check_warp(T, gamma);
-  internal::Periodic_polygon c;
-  c.set_cubic(interpolation == Warp_interpolation::CUBIC);
-  c.assign_srv(q);
-  Eigen::Matrix<double, 3, Eigen::Dynamic> y;
-  internal::warp_polygon(c, start, gamma, y);
-  internal::open_polygon_to_srv(y, out);
-}
+CGAL_BOF_INLINE void warp_srv(const Srv_matrix& q, double start, const std::vector<double>& gamma, Srv_matrix& out,
+                     Warp_interpolation interpolation = Warp_interpolation::LINEAR);
 
 } // namespace CGAL_bof
+
+#if CGAL_BOF_HEADER_ONLY
+#include <CGAL_bof/Curve_distance/internal/Square_root_velocity_impl.h>
+#endif
 
 #endif // CGAL_BOF_CURVE_DISTANCE_SQUARE_ROOT_VELOCITY_H

@@ -1,0 +1,98 @@
+// Copyright (c) 2026 CGAL_bof contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+#ifndef CGAL_BOF_CURVE_DISTANCE_INTERNAL_DP_GRID_IMPL_H
+#define CGAL_BOF_CURVE_DISTANCE_INTERNAL_DP_GRID_IMPL_H
+
+// Definitions of the non-template functions declared in <CGAL_bof/Curve_distance/internal/dp_grid.h>: included by it in
+// header-only mode, compiled once into CGAL_bof::compiled with CGAL_BOF_SEPARATE_COMPILATION.
+
+#include <CGAL_bof/Curve_distance/internal/dp_grid.h>
+
+namespace CGAL_bof {
+namespace internal {
+
+CGAL_BOF_INLINE double dp_reparametrization(const double* P, int T, const Dp_steps& steps, int band, Dp_buffers& buf,
+                                   std::vector<double>& gamma)
+{
+  const int n = T + 1;
+  const double none = -std::numeric_limits<double>::infinity();
+  if(band < 1) band = 1;
+  buf.value.assign(std::size_t(n) * std::size_t(n), none);
+  buf.step.assign(std::size_t(n) * std::size_t(n), std::int16_t(-1));
+  double* E = buf.value.data();
+  std::int16_t* S = buf.step.data();
+  E[0] = 0;
+  const auto& st = steps.steps();
+  const Dp_steps::Piece* pc = steps.pieces().data();
+  const int ns = int(st.size());
+  for(int i = 1; i <= T; ++i)
+  {
+    const int jlo = std::max(1, i - band), jhi = std::min(T, i + band);
+    for(int j = jlo; j <= jhi; ++j)
+    {
+      double best = none;
+      int arg = -1;
+      for(int s = 0; s < ns; ++s)
+      {
+        const int k = i - st[std::size_t(s)].a, l = j - st[std::size_t(s)].b;
+        if(k < 0 || l < 0) continue;
+        const double e = E[k * n + l];
+        if(e == none) continue;
+        const double* base = P + std::size_t(k) * std::size_t(T) + std::size_t(l);
+        double cross = 0;
+        for(int p = st[std::size_t(s)].first; p < st[std::size_t(s)].last; ++p)
+          cross += pc[p].weight * base[pc[p].dx * T + pc[p].dy];
+        const double v = e + cross;
+        if(v > best)
+        {
+          best = v;
+          arg = s;
+        }
+      }
+      E[i * n + j] = best;
+      S[i * n + j] = std::int16_t(arg);
+    }
+  }
+  // Back-tracking: γ at the path vertices, linear inside each step.
+  gamma.assign(std::size_t(n), 0.0);
+  int i = T, j = T;
+  while(i > 0 && j > 0)
+  {
+    const int s = S[i * n + j];
+    if(s < 0) break; // cannot happen: the diagonal is always feasible
+    const int a = st[std::size_t(s)].a, b = st[std::size_t(s)].b;
+    for(int x = 0; x <= a; ++x) gamma[std::size_t(i - a + x)] = (double(j - b) + double(x * b) / double(a)) / double(T);
+    i -= a;
+    j -= b;
+  }
+  // Normalisation γ ← (γ − γ_0)/(γ_T − γ_0) (exact already: γ_0 = 0, γ_T = 1).
+  const double g0 = gamma.front(), g1 = gamma.back();
+  for(double& g : gamma) g = (g - g0) / (g1 - g0);
+  return E[T * n + T] / double(T);
+}
+
+CGAL_BOF_INLINE void Dp_steps::add_step(int a, int b)
+{
+  // Breakpoints of [0, a] (t in units of 1/T) in units of 1/b: integers x·b and y·a.
+  std::vector<int> br;
+  for(int x = 0; x <= a; ++x) br.push_back(x * b);
+  for(int y = 1; y < b; ++y) br.push_back(y * a);
+  std::sort(br.begin(), br.end());
+  br.erase(std::unique(br.begin(), br.end()), br.end());
+  Step st{a, b, int(m_pieces.size()), 0};
+  const double slope = std::sqrt(double(b) / double(a));
+  for(std::size_t p = 0; p + 1 < br.size(); ++p)
+  {
+    const int t0 = br[p], t1 = br[p + 1];
+    const int dx = (t0 + t1) / (2 * b); // floor of the midpoint, in cells of q1
+    const int dy = (t0 + t1) / (2 * a); // in cells of q2: u = t·b/a
+    m_pieces.push_back({dx, dy, slope * double(t1 - t0) / double(b)});
+  }
+  st.last = int(m_pieces.size());
+  m_steps.push_back(st);
+}
+
+} // namespace internal
+} // namespace CGAL_bof
+
+#endif // CGAL_BOF_CURVE_DISTANCE_INTERNAL_DP_GRID_IMPL_H
