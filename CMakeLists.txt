@@ -12,6 +12,9 @@ option(CGAL_BOF_BUILD_EXAMPLES "Build the example programs" ON)
 option(CGAL_BOF_BUILD_BENCHMARKS "Build bof_benchmark and the Google Benchmark programs" ON)
 option(CGAL_BOF_BUILD_DOC "Add the Doxygen target 'doc'" OFF)
 option(CGAL_BOF_USE_CCACHE "Use ccache when it is installed" ON)
+set(CGAL_BOF_ARCH "portable" CACHE STRING
+    "Instruction set of the project's own programs: portable (x86-64-v2 on x86-64, the compiler's default elsewhere), native (-march=native: fastest, runs only on CPUs like the build machine's), none")
+set_property(CACHE CGAL_BOF_ARCH PROPERTY STRINGS portable native none)
 option(CGAL_BOF_SEPARATE_COMPILATION "Build the project's examples, tests and benchmarks against CGAL_bof::compiled (the non-template functions compiled once, src/); the installed package is header-only either way" ON)
 option(CGAL_BOF_WITH_TBB "Run the parallel loops on oneTBB (Debian libtbb-dev); without it they run on one thread" ON)
 
@@ -20,6 +23,20 @@ if(CGAL_BOF_USE_CCACHE)
   if(CGAL_BOF_CCACHE)
     set(CMAKE_CXX_COMPILER_LAUNCHER ${CGAL_BOF_CCACHE})
   endif()
+endif()
+
+# Flags for the project's own targets only (the CGAL_bof INTERFACE target adds none: a user's
+# project chooses its own).
+include(CheckCXXCompilerFlag)
+if(CGAL_BOF_ARCH STREQUAL "native")
+  add_compile_options(-march=native)
+elseif(CGAL_BOF_ARCH STREQUAL "portable" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  check_cxx_compiler_flag(-march=x86-64-v2 CGAL_BOF_HAS_X86_64_V2)
+  if(CGAL_BOF_HAS_X86_64_V2)
+    add_compile_options(-march=x86-64-v2)
+  endif()
+elseif(NOT CGAL_BOF_ARCH MATCHES "^(portable|none)$")
+  message(FATAL_ERROR "CGAL_BOF_ARCH must be portable, native or none (got '${CGAL_BOF_ARCH}')")
 endif()
 
 find_package(CGAL 5.5 REQUIRED)

@@ -8,6 +8,10 @@ function(bof_add_program name)
 endfunction()
 
 bof_add_program(bof_benchmark)
+# The command-line tools parse their options with CLI11 and write JSON with nlohmann-json.
+find_package(CLI11 2 REQUIRED CONFIG)
+find_package(nlohmann_json 3 REQUIRED CONFIG)
+target_link_libraries(bof_benchmark PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
 bof_add_program(bof_make_dataset)
 bof_add_program(bof_robustness_sweep)
 bof_add_program(export_laplacian)

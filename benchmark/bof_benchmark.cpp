@@ -19,6 +19,9 @@
 #include <CGAL_bof/Retrieval/evaluate_retrieval.h>
 #include <CGAL_bof/Retrieval/psb_matrix.h>
 
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
@@ -35,106 +38,94 @@ using namespace bof_benchmark;
 
 namespace {
 
-const char* usage =
-    "usage: bof_benchmark [--dataset DIR] [--cla FILE] [--methods LIST] [--threads N] [--seed S]\n"
-    "                     [--out DIR] [--quiet] [--resume] [--cache DIR] [--no-cache]\n"
-    "                     [--partial F,...] [--partial-mode M] [--fill-holes] [--combined]\n"
-    "  --dataset DIR   a dataset folder: meshes/ + a .cla or classes.csv (default: generate the\n"
-    "                  synthetic default dataset into OUT/synthetic and run on it)\n"
-    "  --cla FILE      the classification file to use (default: see DESIGN.md / read_dataset.h)\n"
-    "  --methods LIST  comma-separated, among: " BOF_BENCHMARK_METHOD_LIST " (default: bof), and their\n"
-    "                  variants: bof:KEY=V[:KEY=V...] and bof-paper:... (keys of\n"
-    "                  Bof_configuration::apply_overrides, doc/retrieval.md), icc:matching=|penalty=|mode=,\n"
-    "                  hks-bof:hscale=R (time-scale search up to R):htol=G (doc/baselines.md)\n"
-    "  --threads N     worker threads (default: all cores); results do not depend on it\n"
-    "  --seed S        seed of every random choice (default: 0)\n"
-    "  --out DIR       output folder (default: bof_results)\n"
-    "  --quiet         no progress on stderr\n"
-    "  --resume        reuse what an earlier (e.g. interrupted) run with the same cache wrote:\n"
-    "                  eigenbases, curves and distance matrices; only what is missing or corrupt\n"
-    "                  is computed, and the results are identical to an uninterrupted run\n"
-    "  --cache DIR     the run cache, written as the run goes (default: OUT/cache)\n"
-    "  --no-cache      write no cache (a run then cannot be resumed)\n"
-    "  --partial F[,F...]  also score partial queries: every model with the fraction F of its area\n"
-    "                  removed, against the complete models (its own original excluded); per query\n"
-    "                  its nearest model in OUT/queries_<mode>_<F>.tsv\n"
-    "  --partial-mode M  how the part is removed: ball (around a feature point, default), plane, grow\n"
-    "  --fill-holes    with --partial: the spectral descriptors of a partial query (shapedna, hks-bof,\n"
-    "                  the HKS half of bof) on its cut closed by a faired patch (fill_holes()), its\n"
-    "                  curves on the cut mesh; the mode is then reported as <mode>-filled\n"
-    "  --combined      also score combined queries (two models of different classes joined): the rank\n"
-    "                  of the first model of each class and the first 5 results; combined.svg shows\n"
-    "                  the first 5 queries and their first 5 results by the first method\n";
-
+// The command line, parsed by CLI11 (chosen over Boost.Program_options for its subcommands,
+// which the `bof` tool needs, and its validators; it costs about 5 s more per compiled file).
+// Usage errors exit with status 2 and say what is wrong, then how to get the help.
 [[noreturn]] void fail_usage(const std::string& message)
 {
-  std::cerr << "bof_benchmark: " << message << "\n" << usage;
+  std::cerr << "bof_benchmark: " << message << "\nRun with --help for the options.\n";
   std::exit(2);
 }
 
 Options parse(int argc, char** argv)
 {
   Options o;
-  for(int i = 1; i < argc; ++i)
+  CLI::App app("Scores 3D-model retrieval methods on a labelled dataset (SHREC / PSB conventions).\n"
+               "Outputs in --out: results.json, table.md, <method>.matrix, pr_curves.csv, pr_curves.svg.",
+               "bof_benchmark");
+  app.get_formatter()->column_width(28);
+  std::string methods = "bof", partial;
+  app.add_option("--dataset", o.dataset,
+                 "a dataset folder: meshes/ + a .cla or classes.csv (default: generate the synthetic default "
+                 "dataset into OUT/synthetic and run on it)")
+      ->type_name("DIR");
+  app.add_option("--cla", o.cla, "the classification file to use (default: see read_dataset.h)")->type_name("FILE");
+  app.add_option("--methods", methods,
+                 "comma-separated, among: " BOF_BENCHMARK_METHOD_LIST " (default: bof), and their variants: "
+                 "bof:KEY=V[:KEY=V...] and bof-paper:... (keys of Bof_configuration::apply_overrides, "
+                 "doc/retrieval.md), icc:matching=|penalty=|mode=, hks-bof:hscale=R (time-scale search up to R):htol=G "
+                 "(doc/baselines.md)")
+      ->type_name("LIST");
+  app.add_option("--threads", o.threads, "threads (default 0: all cores); results do not depend on it")
+      ->type_name("N")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--seed", o.seed, "seed of every random choice (default: 0)")->type_name("S");
+  app.add_option("--out", o.out, "output folder (default: bof_results)")->type_name("DIR");
+  app.add_flag("--quiet", o.quiet, "no progress on stderr");
+  app.add_flag("--resume", o.resume,
+               "reuse what an earlier (e.g. interrupted) run with the same cache wrote: eigenbases, curves and "
+               "distance matrices; only what is missing or corrupt is computed, and the results are identical to "
+               "an uninterrupted run");
+  app.add_option("--cache", o.cache, "the run cache, written as the run goes (default: OUT/cache)")->type_name("DIR");
+  bool no_cache = false;
+  app.add_flag("--no-cache", no_cache, "write no cache (a run then cannot be resumed)");
+  app.add_option("--partial", partial,
+                 "also score partial queries: every model with the fraction F of its area removed, against the "
+                 "complete models (its own original excluded); per query its nearest model in "
+                 "OUT/queries_<mode>_<F>.tsv")
+      ->type_name("F[,F...]");
+  app.add_option("--partial-mode", o.partial_mode,
+                 "how the part is removed: ball (around a feature point, default), plane, grow")
+      ->type_name("M")
+      ->check(CLI::IsMember({"ball", "plane", "grow"}));
+  app.add_flag("--fill-holes", o.fill_holes,
+               "with --partial: the spectral descriptors of a partial query (shapedna, hks-bof, the HKS half of "
+               "bof) on its cut closed by a faired patch (fill_holes()), its curves on the cut mesh; the mode is "
+               "then reported as <mode>-filled");
+  app.add_flag("--combined", o.combined,
+               "also score combined queries (two models of different classes joined): the rank of the first "
+               "model of each class and the first 5 results; combined.svg shows the first 5 queries and their "
+               "first 5 results by the first method");
+  // Tests of --resume: exit (status 3) after N cache entries. Not listed in the help.
+  app.add_option("--simulate-interrupt", o.simulate_interrupt)->group("");
+  try
   {
-    const std::string a = argv[i];
-    auto value = [&](const char* name) -> std::string {
-      if(i + 1 >= argc) fail_usage(std::string(name) + " needs a value");
-      return argv[++i];
-    };
-    auto number = [&](const char* name) -> long long {
-      const std::string v = value(name);
-      try
-      {
-        std::size_t pos = 0;
-        const long long x = std::stoll(v, &pos);
-        if(pos != v.size() || x < 0) throw std::invalid_argument(v);
-        return x;
-      }
-      catch(const std::exception&)
-      {
-        fail_usage(std::string(name) + " expects a non-negative integer, got '" + v + "'");
-      }
-    };
-    if(a == "--dataset") o.dataset = value("--dataset");
-    else if(a == "--cla") o.cla = value("--cla");
-    else if(a == "--methods") o.methods = split_list(value("--methods"));
-    else if(a == "--threads") o.threads = static_cast<std::size_t>(number("--threads"));
-    else if(a == "--seed") o.seed = static_cast<std::uint64_t>(number("--seed"));
-    else if(a == "--out") o.out = value("--out");
-    else if(a == "--quiet") o.quiet = true;
-    else if(a == "--combined") o.combined = true;
-    else if(a == "--fill-holes") o.fill_holes = true;
-    else if(a == "--resume") o.resume = true;
-    else if(a == "--no-cache") o.use_cache = false;
-    else if(a == "--cache") o.cache = value("--cache");
-    else if(a == "--simulate-interrupt") // tests of --resume: exit (status 3) after N cache entries
-      o.simulate_interrupt = static_cast<std::size_t>(number("--simulate-interrupt"));
-    else if(a == "--partial-mode")
+    app.parse(argc, argv);
+  }
+  catch(const CLI::CallForHelp&)
+  {
+    std::cout << app.help();
+    std::exit(0);
+  }
+  catch(const CLI::ParseError& e)
+  {
+    fail_usage(e.what());
+  }
+  o.use_cache = !no_cache;
+  o.methods = split_list(methods);
+  for(const std::string& f : split_list(partial))
+  {
+    try
     {
-      o.partial_mode = value("--partial-mode");
-      if(o.partial_mode != "ball" && o.partial_mode != "plane" && o.partial_mode != "grow")
-        fail_usage("--partial-mode expects ball, plane or grow, got '" + o.partial_mode + "'");
+      std::size_t pos = 0;
+      const double x = std::stod(f, &pos);
+      if(pos != f.size() || !(x > 0 && x <= 0.9)) throw std::invalid_argument(f);
+      o.partial_fractions.push_back(x);
     }
-    else if(a == "--partial")
+    catch(const std::exception&)
     {
-      for(const std::string& f : split_list(value("--partial")))
-      {
-        try
-        {
-          std::size_t pos = 0;
-          const double x = std::stod(f, &pos);
-          if(pos != f.size() || !(x > 0 && x <= 0.9)) throw std::invalid_argument(f);
-          o.partial_fractions.push_back(x);
-        }
-        catch(const std::exception&)
-        {
-          fail_usage("--partial expects fractions in (0, 0.9], got '" + f + "'");
-        }
-      }
+      fail_usage("--partial expects fractions in (0, 0.9], got '" + f + "'");
     }
-    else if(a == "--help" || a == "-h") { std::cout << usage; std::exit(0); }
-    else fail_usage("unknown argument '" + a + "'");
   }
   if(o.methods.empty()) fail_usage("--methods is empty");
   if(o.fill_holes && o.partial_fractions.empty()) fail_usage("--fill-holes needs --partial");
@@ -152,37 +143,28 @@ std::string fixed(double x, int digits = 3)
   return s.str();
 }
 
-std::string json_number(double x)
+// JSON is written with nlohmann-json: strings are escaped by it (control characters as \uXXXX,
+// invalid UTF-8 replaced by U+FFFD, see write_json()), non-finite numbers become null.
+typedef nlohmann::ordered_json Json;
+
+Json json_number(double x) { return std::isfinite(x) ? Json(x) : Json(nullptr); }
+
+Json psb_json(const CGAL_bof::Retrieval_measures& m)
 {
-  if(!std::isfinite(x)) return "null";
-  std::ostringstream s;
-  s << std::setprecision(10) << x;
-  return s.str();
+  return Json{{"nn", json_number(m.nn)}, {"ft", json_number(m.ft)}, {"st", json_number(m.st)},
+              {"e", json_number(m.e)}, {"dcg", json_number(m.dcg)}};
 }
 
-std::string json_string(const std::string& s)
+Json paper_json(const CGAL_bof::Retrieval_measures& m)
 {
-  std::string out = "\"";
-  for(char c : s)
-  {
-    if(c == '"' || c == '\\') { out += '\\'; out += c; }
-    else if(c == '\n') out += "\\n";
-    else if(static_cast<unsigned char>(c) < 0x20) out += ' ';
-    else out += c;
-  }
-  return out + "\"";
+  return Json{{"nn", json_number(m.nn)}, {"ft", json_number(m.ft)}, {"st", json_number(m.st)}, {"e", json_number(m.e)}};
 }
 
-std::string psb_json(const CGAL_bof::Retrieval_measures& m)
+void write_json(const fs::path& file, const Json& j)
 {
-  return "{\"nn\": " + json_number(m.nn) + ", \"ft\": " + json_number(m.ft) + ", \"st\": " + json_number(m.st) +
-         ", \"e\": " + json_number(m.e) + ", \"dcg\": " + json_number(m.dcg) + "}";
-}
-
-std::string paper_json(const CGAL_bof::Retrieval_measures& m)
-{
-  return "{\"nn\": " + json_number(m.nn) + ", \"ft\": " + json_number(m.ft) + ", \"st\": " + json_number(m.st) +
-         ", \"e\": " + json_number(m.e) + "}";
+  std::ofstream f(file);
+  f << j.dump(2, ' ', false, Json::error_handler_t::replace) << '\n';
+  if(!f) throw CGAL_bof::Invalid_input(file.string(), "cannot write the file");
 }
 
 double peak_rss_mb()
@@ -488,132 +470,108 @@ int main(int argc, char** argv)
     for(std::size_t i : ok)
       if(collection.models[i].class_index == c) { present_classes.push_back(dataset.class_names[c]); break; }
   {
-    std::ostringstream js;
-    js << "{\n  \"dataset\": " << json_string(dataset.name) << ", \"models\": " << ok.size()
-       << ", \"classes\": " << present_classes.size() << ", \"threads\": " << opt.threads << ", \"seed\": " << opt.seed
-       << ",\n  \"classification\": " << json_string(dataset.classification_file)
-       << ",\n  \"skipped\": [";
-    bool first = true;
+    Json js;
+    js["dataset"] = dataset.name;
+    js["models"] = ok.size();
+    js["classes"] = present_classes.size();
+    js["threads"] = opt.threads;
+    js["seed"] = opt.seed;
+    js["classification"] = dataset.classification_file;
+    js["skipped"] = Json::array();
     for(const Model_data& m : collection.models)
-      if(!m.ok)
-      {
-        js << (first ? "" : ", ") << "{\"model\": " << json_string(m.name) << ", \"file\": " << json_string(m.mesh_file)
-           << ", \"reason\": " << json_string(m.error) << "}";
-        first = false;
-      }
-    js << "],\n  \"methods\": {\n";
-    for(std::size_t k = 0; k < evaluated.size(); ++k)
+      if(!m.ok) js["skipped"].push_back(Json{{"model", m.name}, {"file", m.mesh_file}, {"reason", m.error}});
+    Json& methods = js["methods"] = Json::object();
+    for(const auto& em : evaluated)
     {
-      const auto& em = evaluated[k];
-      js << "    " << json_string(em.name) << ": {\n      \"psb\": " << psb_json(em.psb.micro())
-         << ",\n      \"paper\": " << paper_json(em.paper.micro()) << ",\n      \"per_class\": {";
-      for(std::size_t c = 0; c < em.psb.per_class.size(); ++c)
+      Json jm;
+      jm["psb"] = psb_json(em.psb.micro());
+      jm["paper"] = paper_json(em.paper.micro());
+      jm["per_class"] = Json::object();
+      for(const auto& pc : em.psb.per_class)
       {
-        const auto& pc = em.psb.per_class[c];
         const CGAL_bof::Class_retrieval_scores* pp = nullptr;
         for(const auto& q : em.paper.per_class)
           if(q.name == pc.name) pp = &q;
-        js << (c ? ", " : "") << "\n        " << json_string(pc.name) << ": {\"psb\": " << psb_json(pc.scores)
-           << ", \"paper\": " << paper_json(pp ? pp->scores : CGAL_bof::Retrieval_measures()) << "}";
+        jm["per_class"][pc.name] = Json{{"psb", psb_json(pc.scores)},
+                                        {"paper", paper_json(pp ? pp->scores : CGAL_bof::Retrieval_measures())}};
       }
-      js << "},\n      \"seconds\": {\"descriptors\": " << json_number(em.output.seconds.descriptors)
-         << ", \"vocabulary\": " << json_number(em.output.seconds.vocabulary)
-         << ", \"matching\": " << json_number(em.output.seconds.matching) << "}";
-      if(!em.output.notes.empty()) js << ",\n      \"configuration\": " << json_string(em.output.notes);
-      js << "\n    }" << (k + 1 < evaluated.size() ? "," : "") << "\n";
+      jm["seconds"] = Json{{"descriptors", json_number(em.output.seconds.descriptors)},
+                           {"vocabulary", json_number(em.output.seconds.vocabulary)},
+                           {"matching", json_number(em.output.seconds.matching)}};
+      if(!em.output.notes.empty()) jm["configuration"] = em.output.notes;
+      methods[em.name] = jm;
     }
-    js << "  },\n";
-    bool any_partial = false, first_mode = true;
-    for(const Query_run& run : query_runs) any_partial = any_partial || run.mode != "combined";
-    if(any_partial)
+    for(const Query_run& run : query_runs)
     {
-      js << "  \"partial\": {";
-      std::vector<std::string> modes;
-      for(const Query_run& run : query_runs)
-        if(run.mode != "combined" && std::find(modes.begin(), modes.end(), run.mode) == modes.end()) modes.push_back(run.mode);
-      for(const std::string& mode : modes)
+      if(run.mode == "combined") continue;
+      Json jr;
+      jr["queries"] = usable_queries(run);
+      jr["skipped"] = run.set.queries.models.size() - usable_queries(run);
+      jr["removed_fraction"] = json_number(run.set.mean_removed_fraction);
+      if(opt.fill_holes)
       {
-        js << (first_mode ? "" : ",") << "\n    " << json_string(mode) << ": {";
-        first_mode = false;
-        bool first_f = true;
-        for(const Query_run& run : query_runs)
+        CGAL_bof::Hole_filling_report sum;
+        for(const Model_data& q : run.set.queries.models)
         {
-          if(run.mode != mode) continue;
-          js << (first_f ? "" : ",") << "\n      " << json_string(fixed(run.fraction, 2)) << ": {\"queries\": "
-             << usable_queries(run) << ", \"skipped\": " << run.set.queries.models.size() - usable_queries(run)
-             << ", \"removed_fraction\": " << json_number(run.set.mean_removed_fraction);
-          if(opt.fill_holes)
-          {
-            CGAL_bof::Hole_filling_report sum;
-            for(const Model_data& q : run.set.queries.models)
-            {
-              sum.holes_found += q.hole_filling.holes_found;
-              sum.holes_filled += q.hole_filling.holes_filled;
-              sum.holes_left_open += q.hole_filling.holes_left_open;
-              sum.fairing_failures += q.hole_filling.fairing_failures;
-            }
-            js << ", \"holes\": {\"found\": " << sum.holes_found << ", \"filled\": " << sum.holes_filled
-               << ", \"left_open\": " << sum.holes_left_open << ", \"not_faired\": " << sum.fairing_failures << "}";
-          }
-          js << ", \"methods\": {";
-          first_f = false;
-          for(std::size_t k = 0; k < run.results.size(); ++k)
-            js << (k ? ", " : "") << "\n        " << json_string(run.results[k].method) << ": {\"psb\": "
-               << psb_json(run.results[k].psb.micro()) << ", \"paper\": " << paper_json(run.results[k].paper.micro())
-               << ", \"seconds\": " << json_number(run.results[k].seconds) << "}";
-          js << "}}";
+          sum.holes_found += q.hole_filling.holes_found;
+          sum.holes_filled += q.hole_filling.holes_filled;
+          sum.holes_left_open += q.hole_filling.holes_left_open;
+          sum.fairing_failures += q.hole_filling.fairing_failures;
         }
-        js << "}";
+        jr["holes"] = Json{{"found", sum.holes_found}, {"filled", sum.holes_filled},
+                           {"left_open", sum.holes_left_open}, {"not_faired", sum.fairing_failures}};
       }
-      js << "},\n";
+      jr["methods"] = Json::object();
+      for(const auto& r : run.results)
+        jr["methods"][r.method] =
+            Json{{"psb", psb_json(r.psb.micro())}, {"paper", paper_json(r.paper.micro())}, {"seconds", json_number(r.seconds)}};
+      js["partial"][run.mode][fixed(run.fraction, 2)] = jr;
     }
     for(const Query_run& run : query_runs)
     {
       if(run.mode != "combined") continue;
-      js << "  \"combined\": [";
+      Json& combined = js["combined"] = Json::array();
       std::size_t j = 0;
-      bool first_q = true;
       for(std::size_t k = 0; k < run.set.queries.models.size(); ++k)
       {
         const Model_data& m = run.set.queries.models[k];
         if(!m.ok) continue;
-        js << (first_q ? "" : ",") << "\n    {\"query\": " << json_string(m.name) << ", \"classes\": ["
-           << json_string(dataset.class_names[collection.models[ok[run.set.original[k]]].class_index]) << ", "
-           << json_string(dataset.class_names[collection.models[ok[run.set.second[k]]].class_index]) << "], \"first_rank\": {";
-        first_q = false;
-        for(std::size_t r = 0; r < run.results.size(); ++r)
-          js << (r ? ", " : "") << json_string(run.results[r].method) << ": [" << run.results[r].combined_ranks[j].first << ", "
-             << run.results[r].combined_ranks[j].second << "]";
-        js << "}, \"top5\": {";
-        for(std::size_t r = 0; r < run.results.size(); ++r)
+        Json q;
+        q["query"] = m.name;
+        q["classes"] = Json::array({dataset.class_names[collection.models[ok[run.set.original[k]]].class_index],
+                                    dataset.class_names[collection.models[ok[run.set.second[k]]].class_index]});
+        for(const auto& r : run.results)
+          q["first_rank"][r.method] = Json::array({r.combined_ranks[j].first, r.combined_ranks[j].second});
+        for(const auto& r : run.results)
         {
-          js << (r ? ", " : "") << json_string(run.results[r].method) << ": [";
-          const auto& top = run.results[r].combined_top[j];
-          for(std::size_t pos = 0; pos < top.size(); ++pos)
+          Json top = Json::array();
+          for(std::size_t t : r.combined_top[j])
           {
-            const Model_data& t = collection.models[ok[top[pos]]];
-            js << (pos ? ", " : "") << "{\"model\": " << json_string(t.name) << ", \"class\": "
-               << json_string(dataset.class_names[t.class_index]) << "}";
+            const Model_data& tm = collection.models[ok[t]];
+            top.push_back(Json{{"model", tm.name}, {"class", dataset.class_names[tm.class_index]}});
           }
-          js << "]";
+          q["top5"][r.method] = top;
         }
-        js << "}}";
+        combined.push_back(q);
         ++j;
       }
-      js << "],\n";
     }
-    js << "  \"seconds\": {\"preparation\": " << json_number(stage_seconds.preparation)
-       << ", \"eigenbasis\": " << json_number(stage_seconds.eigenbasis) << ", \"curves\": " << json_number(stage_seconds.curves)
-       << ", \"total\": " << json_number(total) << "},\n";
-    js << "  \"curves_per_model\": " << collection.curve_statistics_json() << ",\n";
-    js << "  \"cache\": {\"directory\": " << (cache->enabled() ? json_string(cache->directory()) : std::string("null"))
-       << ", \"resumed\": " << (cache->resuming() ? "true" : "false") << ", \"eigenbases_read\": " << cache->eigenbases_loaded
-       << ", \"eigenbases_computed\": " << cache->eigenbases_computed << ", \"curves_read\": " << cache->curves_loaded
-       << ", \"curves_computed\": " << cache->curves_computed << ", \"methods_read\": " << cache->methods_loaded
-       << ", \"methods_computed\": " << cache->methods_computed << ", \"corrupt_entries\": " << bad_entries.size() << "},\n";
-    js << "  \"peak_rss_mb\": " << json_number(std::round(peak_rss_mb())) << "\n}\n";
-    std::ofstream f(fs::path(opt.out) / "results.json");
-    f << js.str();
+    js["seconds"] = Json{{"preparation", json_number(stage_seconds.preparation)},
+                         {"eigenbasis", json_number(stage_seconds.eigenbasis)},
+                         {"curves", json_number(stage_seconds.curves)},
+                         {"total", json_number(total)}};
+    js["curves_per_model"] = collection.curve_statistics_json();
+    js["cache"] = Json{{"directory", cache->enabled() ? Json(cache->directory()) : Json(nullptr)},
+                       {"resumed", cache->resuming()},
+                       {"eigenbases_read", cache->eigenbases_loaded.load()},
+                       {"eigenbases_computed", cache->eigenbases_computed.load()},
+                       {"curves_read", cache->curves_loaded.load()},
+                       {"curves_computed", cache->curves_computed.load()},
+                       {"methods_read", cache->methods_loaded.load()},
+                       {"methods_computed", cache->methods_computed.load()},
+                       {"corrupt_entries", bad_entries.size()}};
+    js["peak_rss_mb"] = std::round(peak_rss_mb());
+    write_json(fs::path(opt.out) / "results.json", js);
   }
   {
     std::vector<std::pair<std::string, CGAL_bof::Precision_recall_curve>> curves;

@@ -20,6 +20,8 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 
+#include <nlohmann/json.hpp>
+
 #include <unistd.h>
 
 #include <algorithm>
@@ -317,7 +319,7 @@ struct Collection
     return ok;
   }
 
-  std::string curve_statistics_json() const
+  nlohmann::ordered_json curve_statistics_json() const
   {
     std::vector<std::size_t> n, fp;
     std::size_t open = 0, tiny = 0, empty = 0;
@@ -330,15 +332,13 @@ struct Collection
         tiny += m.curve_statistics.tiny_loops_dropped;
         empty += m.curve_statistics.empty_levels;
       }
-    if(n.empty()) return "null";
+    if(n.empty()) return nullptr;
     std::sort(n.begin(), n.end());
     std::sort(fp.begin(), fp.end());
-    std::ostringstream s;
-    s << "{\"min\": " << n.front() << ", \"median\": " << n[n.size() / 2] << ", \"max\": " << n.back()
-      << ", \"feature_points_min\": " << fp.front() << ", \"feature_points_median\": " << fp[fp.size() / 2]
-      << ", \"feature_points_max\": " << fp.back() << ", \"open_loops_dropped\": " << open
-      << ", \"tiny_loops_dropped\": " << tiny << ", \"empty_levels\": " << empty << "}";
-    return s.str();
+    return nlohmann::ordered_json{{"min", n.front()}, {"median", n[n.size() / 2]}, {"max", n.back()},
+                                  {"feature_points_min", fp.front()}, {"feature_points_median", fp[fp.size() / 2]},
+                                  {"feature_points_max", fp.back()}, {"open_loops_dropped", open},
+                                  {"tiny_loops_dropped", tiny}, {"empty_levels", empty}};
   }
 };
 

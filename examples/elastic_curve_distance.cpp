@@ -1,14 +1,18 @@
 // Elastic shape distance between two closed curves, and their alignment. Usage:
 //   elastic_curve_distance [a.polylines.txt b.polylines.txt [aligned.polylines.txt]] [--svg PREFIX]
 // Reads the first polyline of each file (CGAL format "n x1 y1 z1 ... xn yn zn"; two made-up curves
-// without arguments), resamples both to 100 points uniformly in arc length (centred, unit length),
+// without arguments: a bent ellipse, and the same ellipse with a third harmonic added, rotated and
+// sampled unevenly), resamples both to 100 points uniformly in arc length (centred, unit length),
 // prints the distances (fast, exhaustive), writes the first curve and the second aligned onto it.
 // With --svg, also PREFIX_alignment.svg: the pair before and after the alignment, with the matched
 // samples joined.
 #include <CGAL_bof/Curve_distance/Elastic_closed_curve_distance.h>
-#include <CGAL_bof/Curve_distance/internal/resample_closed_polyline.h>
-#include <CGAL_bof/Curve_distance/internal/synthetic_closed_curves.h>
+#include <CGAL_bof/Curve_distance/closed_curve_from_polyline.h>
 #include <CGAL_bof/IO/write_curves_svg.h>
+
+#include <Eigen/Geometry>
+
+#include <cmath>
 
 #include <fstream>
 #include <iomanip>
@@ -61,18 +65,30 @@ int main(int argc, char** argv)
     bof::Closed_curve_3 a, b;
     if(files.size() >= 2)
     {
-      a = bof::internal::resample_closed_polyline(read_first_polyline(files[0]), T, files[0]);
-      b = bof::internal::resample_closed_polyline(read_first_polyline(files[1]), T, files[1]);
+      a = bof::closed_curve_from_polyline(read_first_polyline(files[0]), T, files[0]);
+      b = bof::closed_curve_from_polyline(read_first_polyline(files[1]), T, files[1]);
     }
-    else // a bent ellipse, and a wobbly, rotated, unevenly sampled version of it
+    else
     {
-      std::mt19937 rng(7);
-      bof::internal::Fourier_closed_curve c = bof::internal::ellipse_curve(1.0, 0.6, 0.3), d = c;
-      d.a.push_back(Eigen::Vector3d(0.08, 0.0, 0.05)); // a third harmonic
-      d.b.push_back(Eigen::Vector3d(0.0, 0.06, 0.0));
-      a = c.closed_curve(T); // uniform in arc length, centred, unit length
-      b = bof::Closed_curve_3(bof::internal::random_rotation(rng) *
-                              d.sample(T, bof::internal::Random_circle_diffeomorphism(rng, 0.5, 0.3)));
+      const double two_pi = 2 * 3.14159265358979323846;
+      std::vector<Eigen::Vector3d> ellipse, wobbly;
+      for(int i = 0; i < 2000; ++i) // finely sampled: resampled uniformly in arc length below
+      {
+        const double t = two_pi * i / 2000.0;
+        ellipse.emplace_back(std::cos(t), 0.6 * std::sin(t), 0.3 * std::cos(2 * t)); // bent ellipse
+      }
+      const Eigen::Matrix3d R = Eigen::AngleAxisd(2.0, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+      bof::Closed_curve_3::Samples s(3, Eigen::Index(T));
+      for(std::size_t j = 0; j < T; ++j)
+      {
+        // samples bunched unevenly along the curve: u = t + 0.25 sin(t) / 2π is increasing
+        const double u = two_pi * (double(j) / double(T) + 0.3) + 0.25 * std::sin(two_pi * double(j) / double(T));
+        const Eigen::Vector3d p(std::cos(u) + 0.08 * std::cos(3 * u), 0.6 * std::sin(u) + 0.06 * std::sin(3 * u),
+                                0.3 * std::cos(2 * u) + 0.05 * std::cos(3 * u)); // + a third harmonic
+        s.col(Eigen::Index(j)) = R * p;
+      }
+      a = bof::closed_curve_from_polyline(ellipse, T); // uniform in arc length, centred, unit length
+      b = bof::Closed_curve_3(s); // as given: any sampling works for the distance
     }
     const bof::Elastic_closed_curve_distance fast; // default: fast seed search
     const bof::Elastic_closed_curve_distance exhaustive(bof::parameters::seed_search(bof::Seed_search::EXHAUSTIVE));

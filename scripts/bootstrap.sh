@@ -5,7 +5,7 @@
 set -euo pipefail
 
 packages=(cmake ninja-build g++ libcgal-dev libeigen3-dev libspectra-dev libboost-dev
-          libgtest-dev libgmock-dev libbenchmark-dev libtbb-dev nlohmann-json3-dev ccache)
+          libgtest-dev libgmock-dev libbenchmark-dev libtbb-dev nlohmann-json3-dev libcli11-dev ccache)
 for arg in "$@"; do
   case "$arg" in
     --with-doc) packages+=(doxygen graphviz) ;;

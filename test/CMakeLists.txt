@@ -41,6 +41,8 @@ bof_add_test(test_retrieval test_retrieval.cpp)
 bof_add_test(test_baselines test_baselines.cpp)
 bof_add_test(test_partial test_partial.cpp)
 bof_add_test(test_benchmark_cli test_benchmark_cli.cpp)
+find_package(nlohmann_json 3 REQUIRED CONFIG)
+target_link_libraries(test_benchmark_cli PRIVATE nlohmann_json::nlohmann_json)
 bof_add_test(test_fuzz_regressions test_fuzz_regressions.cpp)
 # test_benchmark_cli runs bof_benchmark (BOF_BENCHMARK_EXE; its tests skip without it). The top
 # level adds benchmark/ after test/, so whether that target exists is known only at the end of the

@@ -25,7 +25,6 @@
 #include <limits>
 #include <map>
 #include <numeric>
-#include <random>
 #include <set>
 
 namespace bp = CGAL_bof::parameters;
@@ -304,7 +303,7 @@ CGAL_bof::Closed_curve_3 tagged_curve(int level, double length)
 // A model of smooth random level-curve-like loops: `per_level[l]` curves at level l + 1.
 Curves random_model(unsigned seed, const std::vector<int>& per_level)
 {
-  std::mt19937 rng(seed);
+  CGAL_bof::internal::Random rng(seed);
   Curves out;
   for(std::size_t l = 0; l < per_level.size(); ++l)
     for(int k = 0; k < per_level[l]; ++k)
@@ -510,15 +509,14 @@ TEST(IccDistance, MatrixIsDeterministicForASeedAndIndependentOfThreads)
 
 TEST(IccDistance, HungarianAssignmentEqualsTheBruteForceMinimumOverAllMatchings)
 {
-  std::mt19937 rng(1);
-  std::uniform_int_distribution<int> small(0, 4); // integer costs: many ties
-  std::uniform_real_distribution<double> real(0, 3);
+  CGAL_bof::internal::Random rng(1); // integer costs (many ties) on even trials, real ones on odd
+
   for(int trial = 0; trial < 60; ++trial)
   {
     const int n = 1 + trial % 5, m = 1 + (trial / 5) % 5;
     Eigen::MatrixXd C(n, m);
     for(int i = 0; i < n; ++i)
-      for(int j = 0; j < m; ++j) C(i, j) = trial % 2 ? real(rng) : double(small(rng));
+      for(int j = 0; j < m; ++j) C(i, j) = trial % 2 ? rng.uniform(0, 3) : double(rng.below(5));
     // Brute force: every injective map of the smaller side into the larger.
     const Eigen::MatrixXd S = n <= m ? C : Eigen::MatrixXd(C.transpose());
     std::vector<int> perm(static_cast<std::size_t>(S.cols()));

@@ -11,6 +11,8 @@
 // process and reads what it wrote.
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -34,144 +36,18 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// ------------------------------------------------------------------ a minimal JSON reader
+// ------------------------------------------------------------------ JSON (nlohmann-json)
 
-struct Json
+// Ordered, so that the tests see the keys in the order bof_benchmark wrote them. Lookups go
+// through at(), which throws (a test failure naming the key) for a missing key.
+typedef nlohmann::ordered_json Json;
+
+std::vector<std::string> keys(const Json& j)
 {
-  enum Type { NUL, BOOLEAN, NUMBER, STRING, ARRAY, OBJECT } type = NUL;
-  bool boolean = false;
-  double number = 0;
-  std::string string;
-  std::vector<Json> items;        // array elements, or object values
-  std::vector<std::string> keys;  // object keys (same order as items)
-
-  bool has(const std::string& k) const { return type == OBJECT && find(k) != nullptr; }
-  const Json* find(const std::string& k) const
-  {
-    for(std::size_t i = 0; i < keys.size(); ++i)
-      if(keys[i] == k) return &items[i];
-    return nullptr;
-  }
-  const Json& operator[](const std::string& k) const
-  {
-    static const Json null;
-    const Json* j = find(k);
-    return j ? *j : null;
-  }
-};
-
-class Json_parser
-{
-public:
-  explicit Json_parser(const std::string& text) : s_(text) {}
-
-  // Throws std::runtime_error with the offset on a syntax error.
-  Json parse()
-  {
-    Json j = value();
-    space();
-    if(i_ != s_.size()) fail("trailing characters");
-    return j;
-  }
-
-private:
-  [[noreturn]] void fail(const std::string& what) const
-  {
-    throw std::runtime_error("JSON: " + what + " at offset " + std::to_string(i_));
-  }
-  void space()
-  {
-    while(i_ < s_.size() && std::isspace(static_cast<unsigned char>(s_[i_]))) ++i_;
-  }
-  void expect(char c)
-  {
-    space();
-    if(i_ >= s_.size() || s_[i_] != c) fail(std::string("expected '") + c + "'");
-    ++i_;
-  }
-  bool literal(const char* word)
-  {
-    const std::size_t n = std::strlen(word);
-    if(s_.compare(i_, n, word) != 0) return false;
-    i_ += n;
-    return true;
-  }
-  std::string string_value()
-  {
-    expect('"');
-    std::string out;
-    while(i_ < s_.size() && s_[i_] != '"')
-    {
-      if(s_[i_] == '\\')
-      {
-        if(++i_ >= s_.size()) fail("unterminated escape");
-        const char c = s_[i_];
-        if(c == 'n') out += '\n';
-        else if(c == 't') out += '\t';
-        else if(c == 'u') { out += '?'; i_ += 4; } // not produced by bof_benchmark
-        else out += c;
-        ++i_;
-      }
-      else out += s_[i_++];
-    }
-    if(i_ >= s_.size()) fail("unterminated string");
-    ++i_;
-    return out;
-  }
-  Json value()
-  {
-    space();
-    if(i_ >= s_.size()) fail("unexpected end");
-    Json j;
-    const char c = s_[i_];
-    if(c == '{')
-    {
-      j.type = Json::OBJECT;
-      ++i_;
-      space();
-      if(i_ < s_.size() && s_[i_] == '}') { ++i_; return j; }
-      for(;;)
-      {
-        j.keys.push_back(string_value());
-        expect(':');
-        j.items.push_back(value());
-        space();
-        if(i_ < s_.size() && s_[i_] == ',') { ++i_; continue; }
-        expect('}');
-        return j;
-      }
-    }
-    if(c == '[')
-    {
-      j.type = Json::ARRAY;
-      ++i_;
-      space();
-      if(i_ < s_.size() && s_[i_] == ']') { ++i_; return j; }
-      for(;;)
-      {
-        j.items.push_back(value());
-        space();
-        if(i_ < s_.size() && s_[i_] == ',') { ++i_; continue; }
-        expect(']');
-        return j;
-      }
-    }
-    if(c == '"') { j.type = Json::STRING; j.string = string_value(); return j; }
-    if(literal("null")) return j;
-    if(literal("true")) { j.type = Json::BOOLEAN; j.boolean = true; return j; }
-    if(literal("false")) { j.type = Json::BOOLEAN; return j; }
-    const char* begin = s_.c_str() + i_;
-    char* end = nullptr;
-    j.number = std::strtod(begin, &end);
-    if(end == begin) fail("unexpected character");
-    j.type = Json::NUMBER;
-    i_ += static_cast<std::size_t>(end - begin);
-    return j;
-  }
-
-  const std::string& s_;
-  std::size_t i_ = 0;
-};
+  std::vector<std::string> k;
+  for(const auto& item : j.items()) k.push_back(item.key());
+  return k;
+}
 
 std::string read_text(const fs::path& file)
 {
@@ -379,13 +255,13 @@ protected:
 // The scores of a convention: every key present and a number in [0, 1].
 void expect_scores(const Json& j, const std::vector<std::string>& keys, const std::string& where)
 {
-  ASSERT_EQ(j.type, Json::OBJECT) << where;
+  ASSERT_TRUE(j.is_object()) << where;
   for(const std::string& k : keys)
   {
-    ASSERT_TRUE(j.has(k)) << where << " lacks \"" << k << "\"";
-    ASSERT_EQ(j[k].type, Json::NUMBER) << where << "." << k;
-    EXPECT_GE(j[k].number, 0.0) << where << "." << k;
-    EXPECT_LE(j[k].number, 1.0) << where << "." << k;
+    ASSERT_TRUE(j.contains(k)) << where << " lacks \"" << k << "\"";
+    ASSERT_TRUE(j.at(k).is_number()) << where << "." << k;
+    EXPECT_GE(j.at(k).get<double>(), 0.0) << where << "." << k;
+    EXPECT_LE(j.at(k).get<double>(), 1.0) << where << "." << k;
   }
 }
 
@@ -524,17 +400,17 @@ TEST_F(BenchmarkCli, GarbageMeshesAreReportedWithTheirReasonAndSkipped)
   EXPECT_TRUE(contains(r.output, "(5 skipped)")) << r.output;
 
   Json j;
-  ASSERT_NO_THROW(j = Json_parser(read_text(out / "results.json")).parse());
-  EXPECT_EQ(j["models"].number, 4);
-  ASSERT_EQ(j["skipped"].type, Json::ARRAY);
-  ASSERT_EQ(j["skipped"].items.size(), 5u);
-  for(const Json& s : j["skipped"].items)
+  ASSERT_NO_THROW(j = Json::parse(read_text(out / "results.json")));
+  EXPECT_EQ(j.at("models").get<double>(), 4);
+  ASSERT_TRUE(j.at("skipped").is_array());
+  ASSERT_EQ(j.at("skipped").size(), 5u);
+  for(const Json& s : j.at("skipped"))
   {
-    ASSERT_TRUE(reasons.count(s["model"].string)) << s["model"].string;
-    EXPECT_TRUE(contains(s["file"].string, s["model"].string + ".off"));
-    EXPECT_TRUE(gives_reason(s["model"].string, s["reason"].string)) << s["reason"].string;
+    ASSERT_TRUE(reasons.count(s.at("model").get<std::string>())) << s.at("model").get<std::string>();
+    EXPECT_TRUE(contains(s.at("file").get<std::string>(), s.at("model").get<std::string>() + ".off"));
+    EXPECT_TRUE(gives_reason(s.at("model").get<std::string>(), s.at("reason").get<std::string>())) << s.at("reason").get<std::string>();
   }
-  expect_scores(j["methods"]["shapedna"]["psb"], {"nn", "ft", "st", "e", "dcg"}, "shapedna.psb");
+  expect_scores(j.at("methods").at("shapedna").at("psb"), {"nn", "ft", "st", "e", "dcg"}, "shapedna.psb");
   expect_psb_matrix(out / "shapedna.matrix", 4);
   // the classification of the evaluated models, for psbTable
   ASSERT_TRUE(fs::is_regular_file(out / "evaluated.cla"));
@@ -563,39 +439,39 @@ TEST_F(BenchmarkCli, TinyRunWritesResultsJsonAndMatricesAsInDesign)
   EXPECT_FALSE(contains(r.output, "skipped")) << r.output;
 
   Json j;
-  ASSERT_NO_THROW(j = Json_parser(read_text(out / "results.json")).parse()) << read_text(out / "results.json");
-  ASSERT_EQ(j.type, Json::OBJECT);
-  EXPECT_EQ(j["dataset"].string, "tiny");
-  EXPECT_EQ(j["models"].number, 6);
-  EXPECT_EQ(j["classes"].number, 2);
-  EXPECT_EQ(j["threads"].number, 2);
-  ASSERT_EQ(j["peak_rss_mb"].type, Json::NUMBER);
-  EXPECT_GT(j["peak_rss_mb"].number, 0);
-  const Json& seconds = j["seconds"];
+  ASSERT_NO_THROW(j = Json::parse(read_text(out / "results.json"))) << read_text(out / "results.json");
+  ASSERT_TRUE(j.is_object());
+  EXPECT_EQ(j.at("dataset").get<std::string>(), "tiny");
+  EXPECT_EQ(j.at("models").get<double>(), 6);
+  EXPECT_EQ(j.at("classes").get<double>(), 2);
+  EXPECT_EQ(j.at("threads").get<double>(), 2);
+  ASSERT_TRUE(j.at("peak_rss_mb").is_number());
+  EXPECT_GT(j.at("peak_rss_mb").get<double>(), 0);
+  const Json& seconds = j.at("seconds");
   for(const char* k : {"eigenbasis", "curves", "total"})
   {
-    ASSERT_EQ(seconds[k].type, Json::NUMBER) << "seconds." << k;
-    EXPECT_GE(seconds[k].number, 0) << "seconds." << k;
+    ASSERT_TRUE(seconds.at(k).is_number()) << "seconds." << k;
+    EXPECT_GE(seconds.at(k).get<double>(), 0) << "seconds." << k;
   }
-  ASSERT_EQ(j["methods"].type, Json::OBJECT);
-  EXPECT_EQ(j["methods"].keys, methods);
+  ASSERT_TRUE(j.at("methods").is_object());
+  EXPECT_EQ(keys(j.at("methods")), methods);
   for(const std::string& m : methods)
   {
     SCOPED_TRACE(m);
-    const Json& jm = j["methods"][m];
-    expect_scores(jm["psb"], {"nn", "ft", "st", "e", "dcg"}, m + ".psb");
-    expect_scores(jm["paper"], {"nn", "ft", "st", "e"}, m + ".paper");
-    ASSERT_EQ(jm["per_class"].type, Json::OBJECT);
-    EXPECT_EQ(jm["per_class"].keys, (std::vector<std::string>{"twolimbs", "fourlimbs"}));
+    const Json& jm = j.at("methods").at(m);
+    expect_scores(jm.at("psb"), {"nn", "ft", "st", "e", "dcg"}, m + ".psb");
+    expect_scores(jm.at("paper"), {"nn", "ft", "st", "e"}, m + ".paper");
+    ASSERT_TRUE(jm.at("per_class").is_object());
+    EXPECT_EQ(keys(jm.at("per_class")), (std::vector<std::string>{"twolimbs", "fourlimbs"}));
     for(const char* c : {"twolimbs", "fourlimbs"})
     {
-      expect_scores(jm["per_class"][c]["psb"], {"nn", "ft", "st", "e", "dcg"}, m + ".per_class." + c + ".psb");
-      expect_scores(jm["per_class"][c]["paper"], {"nn", "ft", "st", "e"}, m + ".per_class." + c + ".paper");
+      expect_scores(jm.at("per_class").at(c).at("psb"), {"nn", "ft", "st", "e", "dcg"}, m + ".per_class." + c + ".psb");
+      expect_scores(jm.at("per_class").at(c).at("paper"), {"nn", "ft", "st", "e"}, m + ".per_class." + c + ".paper");
     }
     for(const char* k : {"descriptors", "vocabulary", "matching"})
     {
-      ASSERT_EQ(jm["seconds"][k].type, Json::NUMBER) << m << ".seconds." << k;
-      EXPECT_GE(jm["seconds"][k].number, 0) << m << ".seconds." << k;
+      ASSERT_TRUE(jm.at("seconds").at(k).is_number()) << m << ".seconds." << k;
+      EXPECT_GE(jm.at("seconds").at(k).get<double>(), 0) << m << ".seconds." << k;
     }
     expect_psb_matrix(out / (m + ".matrix"), 6);
   }
@@ -605,6 +481,23 @@ TEST_F(BenchmarkCli, TinyRunWritesResultsJsonAndMatricesAsInDesign)
     EXPECT_GT(fs::file_size(out / f), 0u) << f;
   }
   EXPECT_FALSE(fs::exists(out / "evaluated.cla")); // nothing was skipped
+}
+
+// Names are written by a JSON library: a control character is escaped (and read back as itself),
+// bytes that are not UTF-8 are replaced by U+FFFD, so results.json always parses.
+TEST_F(BenchmarkCli, ResultsJsonIsValidUtf8WithControlCharactersEscaped)
+{
+  const std::string odd = std::string("odd\x01name\xC3\x28");
+  const fs::path d = make_dataset(odd, procedural_models(3, 1), cla_text({{"twolimbs", ids(1, 3)}, {"fourlimbs", ids(4, 4)}}));
+  const fs::path out = dir_ / "out";
+  const Run_result r = run("--dataset " + shell_quote(d.string()) + " --methods shapedna --quiet --out " + shell_quote(out.string()));
+  ASSERT_TRUE(r.exited) << "killed by signal " << r.code << "\n" << r.output;
+  ASSERT_EQ(r.code, 0) << r.output;
+  const std::string text = read_text(out / "results.json");
+  EXPECT_TRUE(contains(text, "odd\\u0001name")) << "the control character is not escaped";
+  Json j;
+  ASSERT_NO_THROW(j = Json::parse(text)) << text;
+  EXPECT_EQ(j.at("dataset").get<std::string>(), "odd\x01name\xEF\xBF\xBD(");
 }
 
 // --combined: per query, the first 5 results of every method next to the first ranks of the two
@@ -619,38 +512,38 @@ TEST_F(BenchmarkCli, CombinedQueriesReportTheirTop5AndWriteTheFigure)
   ASSERT_TRUE(r.exited) << "killed by signal " << r.code << "\n" << r.output;
   ASSERT_EQ(r.code, 0) << r.output;
   Json j;
-  ASSERT_NO_THROW(j = Json_parser(read_text(out / "results.json")).parse()) << read_text(out / "results.json");
-  const Json& combined = j["combined"];
-  ASSERT_EQ(combined.type, Json::ARRAY);
-  ASSERT_EQ(combined.items.size(), 2u) << "one query per class";
-  for(const Json& q : combined.items)
+  ASSERT_NO_THROW(j = Json::parse(read_text(out / "results.json"))) << read_text(out / "results.json");
+  const Json& combined = j.at("combined");
+  ASSERT_TRUE(combined.is_array());
+  ASSERT_EQ(combined.size(), 2u) << "one query per class";
+  for(const Json& q : combined)
   {
-    SCOPED_TRACE(q["query"].string);
-    ASSERT_EQ(q["classes"].items.size(), 2u);
-    const std::string ca = q["classes"].items[0].string, cb = q["classes"].items[1].string;
+    SCOPED_TRACE(q.at("query").get<std::string>());
+    ASSERT_EQ(q.at("classes").size(), 2u);
+    const std::string ca = q.at("classes").at(0).get<std::string>(), cb = q.at("classes").at(1).get<std::string>();
     EXPECT_NE(ca, cb);
     for(const std::string& m : methods)
     {
       SCOPED_TRACE(m);
-      const Json& top = q["top5"][m];
-      ASSERT_EQ(top.type, Json::ARRAY);
-      ASSERT_EQ(top.items.size(), 5u);
+      const Json& top = q.at("top5").at(m);
+      ASSERT_TRUE(top.is_array());
+      ASSERT_EQ(top.size(), 5u);
       std::vector<std::string> names, classes;
-      for(const Json& t : top.items)
+      for(const Json& t : top)
       {
-        ASSERT_EQ(t["model"].type, Json::STRING);
-        EXPECT_FALSE(t["model"].string.empty());
-        EXPECT_TRUE(t["class"].string == "twolimbs" || t["class"].string == "fourlimbs") << t["class"].string;
-        EXPECT_EQ(std::count(names.begin(), names.end(), t["model"].string), 0) << "listed twice: " << t["model"].string;
-        names.push_back(t["model"].string);
-        classes.push_back(t["class"].string);
+        ASSERT_TRUE(t.at("model").is_string());
+        EXPECT_FALSE(t.at("model").get<std::string>().empty());
+        EXPECT_TRUE(t.at("class").get<std::string>() == "twolimbs" || t.at("class").get<std::string>() == "fourlimbs") << t.at("class").get<std::string>();
+        EXPECT_EQ(std::count(names.begin(), names.end(), t.at("model").get<std::string>()), 0) << "listed twice: " << t.at("model").get<std::string>();
+        names.push_back(t.at("model").get<std::string>());
+        classes.push_back(t.at("class").get<std::string>());
       }
-      const Json& ranks = q["first_rank"][m];
-      ASSERT_EQ(ranks.items.size(), 2u);
+      const Json& ranks = q.at("first_rank").at(m);
+      ASSERT_EQ(ranks.size(), 2u);
       for(int c = 0; c < 2; ++c)
       {
         const std::string& cls = c == 0 ? ca : cb;
-        const std::size_t rank = static_cast<std::size_t>(ranks.items[static_cast<std::size_t>(c)].number);
+        const std::size_t rank = static_cast<std::size_t>(ranks.at(static_cast<std::size_t>(c)).get<double>());
         ASSERT_GE(rank, 1u);
         if(rank > 5) continue;
         EXPECT_EQ(classes[rank - 1], cls) << "rank " << rank;
@@ -678,11 +571,11 @@ TEST_F(BenchmarkCli, IccRunWritesItsScoresAndMatrix)
   if(r.code != 0 && contains(r.output, "not available in this build")) GTEST_SKIP() << r.output;
   ASSERT_EQ(r.code, 0) << r.output;
   Json j;
-  ASSERT_NO_THROW(j = Json_parser(read_text(out / "results.json")).parse());
-  expect_scores(j["methods"]["icc"]["psb"], {"nn", "ft", "st", "e", "dcg"}, "icc.psb");
-  expect_scores(j["methods"]["icc"]["paper"], {"nn", "ft", "st", "e"}, "icc.paper");
+  ASSERT_NO_THROW(j = Json::parse(read_text(out / "results.json")));
+  expect_scores(j.at("methods").at("icc").at("psb"), {"nn", "ft", "st", "e", "dcg"}, "icc.psb");
+  expect_scores(j.at("methods").at("icc").at("paper"), {"nn", "ft", "st", "e"}, "icc.paper");
   for(const char* k : {"descriptors", "vocabulary", "matching"})
-    EXPECT_EQ(j["methods"]["icc"]["seconds"][k].type, Json::NUMBER) << "icc.seconds." << k;
+    EXPECT_TRUE(j.at("methods").at("icc").at("seconds").at(k).is_number()) << "icc.seconds." << k;
   expect_psb_matrix(out / "icc.matrix", 6);
 }
 
@@ -714,11 +607,11 @@ TEST_F(BenchmarkCli, ClassesCsvOverSharedDataMeshesRuns)
   ASSERT_TRUE(r.exited) << "killed by signal " << r.code << "\n" << r.output;
   ASSERT_EQ(r.code, 0) << r.output;
   Json j;
-  ASSERT_NO_THROW(j = Json_parser(read_text(out / "results.json")).parse());
-  EXPECT_EQ(j["models"].number, 6);
-  EXPECT_TRUE(contains(j["classification"].string, "classes.csv"));
-  EXPECT_EQ(j["methods"]["shapedna"]["per_class"].keys, (std::vector<std::string>{"pliers", "snakes"}));
-  expect_scores(j["methods"]["shapedna"]["psb"], {"nn", "ft", "st", "e", "dcg"}, "shapedna.psb");
+  ASSERT_NO_THROW(j = Json::parse(read_text(out / "results.json")));
+  EXPECT_EQ(j.at("models").get<double>(), 6);
+  EXPECT_TRUE(contains(j.at("classification").get<std::string>(), "classes.csv"));
+  EXPECT_EQ(keys(j.at("methods").at("shapedna").at("per_class")), (std::vector<std::string>{"pliers", "snakes"}));
+  expect_scores(j.at("methods").at("shapedna").at("psb"), {"nn", "ft", "st", "e", "dcg"}, "shapedna.psb");
   expect_psb_matrix(out / "shapedna.matrix", 6);
 }
 
@@ -760,16 +653,16 @@ TEST_F(BenchmarkCli, ResumedRunGivesResultsIdenticalToAnUninterruptedOne)
     SCOPED_TRACE(when);
     for(const std::string& m : methods)
       EXPECT_EQ(read_text(a / (m + ".matrix")), read_text(b / (m + ".matrix"))) << m << ".matrix differs";
-    const Json ja = Json_parser(read_text(a / "results.json")).parse();
-    const Json jb = Json_parser(read_text(b / "results.json")).parse();
+    const Json ja = Json::parse(read_text(a / "results.json"));
+    const Json jb = Json::parse(read_text(b / "results.json"));
     for(const std::string& m : methods)
       for(const char* k : {"nn", "ft", "st", "e", "dcg"})
       {
-        EXPECT_EQ(ja["methods"][m]["psb"][k].number, jb["methods"][m]["psb"][k].number) << m << " " << k;
-        EXPECT_EQ(ja["partial"]["ball"]["0.20"]["methods"][m]["psb"][k].number,
-                  jb["partial"]["ball"]["0.20"]["methods"][m]["psb"][k].number) << "partial " << m << " " << k;
+        EXPECT_EQ(ja.at("methods").at(m).at("psb").at(k).get<double>(), jb.at("methods").at(m).at("psb").at(k).get<double>()) << m << " " << k;
+        EXPECT_EQ(ja.at("partial").at("ball").at("0.20").at("methods").at(m).at("psb").at(k).get<double>(),
+                  jb.at("partial").at("ball").at("0.20").at("methods").at(m).at("psb").at(k).get<double>()) << "partial " << m << " " << k;
       }
-    EXPECT_EQ(ja["partial"]["ball"]["0.20"]["queries"].number, jb["partial"]["ball"]["0.20"]["queries"].number);
+    EXPECT_EQ(ja.at("partial").at("ball").at("0.20").at("queries").get<double>(), jb.at("partial").at("ball").at("0.20").at("queries").get<double>());
     return jb;
   };
 
@@ -778,13 +671,13 @@ TEST_F(BenchmarkCli, ResumedRunGivesResultsIdenticalToAnUninterruptedOne)
   EXPECT_TRUE(contains(rc.output, entries[2].filename().string())) << "the damaged entry is not named:\n" << rc.output;
   EXPECT_TRUE(contains(rc.output, "checksum")) << rc.output;
   const Json jc = expect_same_results("after the interruption");
-  const Json& cc = jc["cache"];
-  EXPECT_TRUE(cc["resumed"].boolean);
-  EXPECT_EQ(cc["corrupt_entries"].number, 1);
-  EXPECT_EQ(cc["eigenbases_read"].number, 6);
-  EXPECT_EQ(cc["curves_read"].number, 2);     // the 2 intact ones
-  EXPECT_GE(cc["curves_computed"].number, 4); // the damaged one, the 3 missing ones (and the queries')
-  EXPECT_EQ(cc["methods_read"].number, 0);
+  const Json& cc = jc.at("cache");
+  EXPECT_TRUE(cc.at("resumed").get<bool>());
+  EXPECT_EQ(cc.at("corrupt_entries").get<double>(), 1);
+  EXPECT_EQ(cc.at("eigenbases_read").get<double>(), 6);
+  EXPECT_EQ(cc.at("curves_read").get<double>(), 2);     // the 2 intact ones
+  EXPECT_GE(cc.at("curves_computed").get<double>(), 4); // the damaged one, the 3 missing ones (and the queries')
+  EXPECT_EQ(cc.at("methods_read").get<double>(), 0);
   {
     // One line per query and method: its class, its nearest model, the rank of the first model of its class.
     std::istringstream in(read_text(b / "queries_ball_0.20.tsv"));
@@ -805,26 +698,26 @@ TEST_F(BenchmarkCli, ResumedRunGivesResultsIdenticalToAnUninterruptedOne)
       EXPECT_EQ(f[2] == f[4], f[5] == "1") << line;
     }
     for(const std::string& m : methods)
-      EXPECT_EQ(lines[m], jc["partial"]["ball"]["0.20"]["queries"].number) << m;
+      EXPECT_EQ(lines[m], jc.at("partial").at("ball").at("0.20").at("queries").get<double>()) << m;
   }
 
   const Run_result rd = run(common + " --threads 2 --out " + shell_quote(b.string()) + " --resume");
   ASSERT_TRUE(rd.exited && rd.code == 0) << rd.output;
   const Json jd = expect_same_results("after a complete run");
-  const Json& cd = jd["cache"];
-  EXPECT_EQ(cd["corrupt_entries"].number, 0);
-  EXPECT_EQ(cd["eigenbases_computed"].number, 0);
-  EXPECT_EQ(cd["curves_computed"].number, 0);
-  EXPECT_EQ(cd["methods_computed"].number, 0);
-  EXPECT_EQ(cd["methods_read"].number, 6); // 3 methods on the database, 3 on database + partial queries
+  const Json& cd = jd.at("cache");
+  EXPECT_EQ(cd.at("corrupt_entries").get<double>(), 0);
+  EXPECT_EQ(cd.at("eigenbases_computed").get<double>(), 0);
+  EXPECT_EQ(cd.at("curves_computed").get<double>(), 0);
+  EXPECT_EQ(cd.at("methods_computed").get<double>(), 0);
+  EXPECT_EQ(cd.at("methods_read").get<double>(), 6); // 3 methods on the database, 3 on database + partial queries
 
   // Without --resume the cache is rewritten, never read.
   const Run_result re = run(common + " --threads 2 --out " + shell_quote(b.string()));
   ASSERT_TRUE(re.exited && re.code == 0) << re.output;
   const Json je = expect_same_results("without --resume");
-  EXPECT_FALSE(je["cache"]["resumed"].boolean);
-  EXPECT_EQ(je["cache"]["eigenbases_read"].number, 0);
-  EXPECT_GE(je["cache"]["eigenbases_computed"].number, 6);
+  EXPECT_FALSE(je.at("cache").at("resumed").get<bool>());
+  EXPECT_EQ(je.at("cache").at("eigenbases_read").get<double>(), 0);
+  EXPECT_GE(je.at("cache").at("eigenbases_computed").get<double>(), 6);
 }
 
 // --fill-holes: the spectral descriptors of each partial query come from a second eigenbasis, of
@@ -838,25 +731,25 @@ TEST_F(BenchmarkCli, FillHolesGivesTheQueriesASecondEigenbasisAndKeepsTheirCurve
   ASSERT_TRUE(ra.exited && ra.code == 0) << ra.output;
   const Run_result rb = run(common + " --fill-holes --out " + shell_quote(b.string()));
   ASSERT_TRUE(rb.exited && rb.code == 0) << rb.output;
-  const Json ja = Json_parser(read_text(a / "results.json")).parse();
-  const Json jb = Json_parser(read_text(b / "results.json")).parse();
-  EXPECT_EQ(jb["partial"].keys, (std::vector<std::string>{"ball-filled"}));
+  const Json ja = Json::parse(read_text(a / "results.json"));
+  const Json jb = Json::parse(read_text(b / "results.json"));
+  EXPECT_EQ(keys(jb.at("partial")), (std::vector<std::string>{"ball-filled"}));
   EXPECT_TRUE(fs::exists(b / "queries_ball-filled_0.20.tsv"));
-  const Json& qa = ja["partial"]["ball"]["0.20"];
-  const Json& qb = jb["partial"]["ball-filled"]["0.20"];
-  ASSERT_EQ(qa["queries"].number, 6);
-  ASSERT_EQ(qb["queries"].number, 6);
+  const Json& qa = ja.at("partial").at("ball").at("0.20");
+  const Json& qb = jb.at("partial").at("ball-filled").at("0.20");
+  ASSERT_EQ(qa.at("queries").get<double>(), 6);
+  ASSERT_EQ(qb.at("queries").get<double>(), 6);
   for(const char* k : {"nn", "ft", "st", "e", "dcg"})
-    EXPECT_EQ(qa["methods"]["bof:hks=0"]["psb"][k].number, qb["methods"]["bof:hks=0"]["psb"][k].number)
+    EXPECT_EQ(qa.at("methods").at("bof:hks=0").at("psb").at(k).get<double>(), qb.at("methods").at("bof:hks=0").at("psb").at(k).get<double>())
         << k << ": the curves of a query are those of its cut mesh";
   // 6 database models and 6 queries; with --fill-holes 6 more: the queries with their cut closed.
-  EXPECT_EQ(ja["cache"]["eigenbases_computed"].number, 12);
-  EXPECT_EQ(jb["cache"]["eigenbases_computed"].number, 18);
-  EXPECT_EQ(jb["cache"]["curves_computed"].number, 12);
-  EXPECT_GE(qb["holes"]["found"].number, 6);
-  EXPECT_EQ(qb["holes"]["filled"].number, qb["holes"]["found"].number);
-  EXPECT_EQ(qb["holes"]["left_open"].number, 0);
-  EXPECT_FALSE(qa.has("holes")) << "no hole count without --fill-holes";
+  EXPECT_EQ(ja.at("cache").at("eigenbases_computed").get<double>(), 12);
+  EXPECT_EQ(jb.at("cache").at("eigenbases_computed").get<double>(), 18);
+  EXPECT_EQ(jb.at("cache").at("curves_computed").get<double>(), 12);
+  EXPECT_GE(qb.at("holes").at("found").get<double>(), 6);
+  EXPECT_EQ(qb.at("holes").at("filled").get<double>(), qb.at("holes").at("found").get<double>());
+  EXPECT_EQ(qb.at("holes").at("left_open").get<double>(), 0);
+  EXPECT_FALSE(qa.contains("holes")) << "no hole count without --fill-holes";
 }
 
 TEST_F(BenchmarkCli, ResumeWithoutCacheIsAUsageError)
@@ -865,6 +758,24 @@ TEST_F(BenchmarkCli, ResumeWithoutCacheIsAUsageError)
   ASSERT_TRUE(r.exited) << r.output;
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_TRUE(contains(r.output, "--no-cache")) << r.output;
+}
+
+TEST_F(BenchmarkCli, OptionsTakeTheirValueAfterAnEqualsSignAndBadValuesAreUsageErrors)
+{
+  const fs::path d = make_dataset("tiny", procedural_models(3, 1), cla_text({{"twolimbs", ids(1, 3)}, {"fourlimbs", ids(4, 4)}}));
+  const fs::path out = dir_ / "out";
+  const Run_result r = run("--dataset=" + shell_quote(d.string()) + " --methods=shapedna --threads=2 --quiet --out=" +
+                           shell_quote(out.string()));
+  ASSERT_TRUE(r.exited) << r.output;
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(Json::parse(read_text(out / "results.json")).at("threads").get<int>(), 2);
+  for(const char* bad : {"--threads=-1", "--threads=two", "--partial-mode=cube", "--frobnicate"})
+  {
+    const Run_result rb = run(std::string(bad) + " --quiet --out " + shell_quote((dir_ / "bad").string()));
+    ASSERT_TRUE(rb.exited) << bad << "\n" << rb.output;
+    EXPECT_EQ(rb.code, 2) << bad << "\n" << rb.output;
+    EXPECT_TRUE(contains(rb.output, "--help")) << bad << "\n" << rb.output;
+  }
 }
 
 TEST_F(BenchmarkCli, FillHolesWithoutPartialIsAUsageError)

@@ -44,20 +44,22 @@ using CGAL_bof::Srv_matrix;
 
 const std::size_t T = 100;
 
-Srv_matrix level_curve_like(std::mt19937& rng)
+Srv_matrix level_curve_like(bi::Random& rng)
 {
-  std::uniform_real_distribution<double> u(0, 1);
-  const double f = u(rng);
+  const double f = rng.uniform();
   const int family = f < 0.45 ? 0 : (f < 0.8 ? 1 : 2);
   const bi::Fourier_closed_curve c = bi::random_level_curve(rng, family);
-  const int crossings = 16 + int(rng() % 65);
-  std::normal_distribution<double> jitter(0, 0.004);
+  const int crossings = 16 + int(rng.below(65));
   std::vector<Eigen::Vector3d> p;
-  const double phase = u(rng);
+  const double phase = rng.uniform();
   for(int i = 0; i < crossings; ++i)
-    p.push_back(c.point((double(i) + phase) / double(crossings)) + Eigen::Vector3d(jitter(rng), jitter(rng), jitter(rng)));
+  {
+    const double x = rng.normal(0, 0.004), y = rng.normal(0, 0.004), z = rng.normal(0, 0.004);
+    p.push_back(c.point((double(i) + phase) / double(crossings)) + Eigen::Vector3d(x, y, z));
+  }
   const CGAL_bof::Closed_curve_3 r = bi::resample_closed_polyline(p, T, "benchmark curve");
-  Srv_matrix q = CGAL_bof::curve_to_srv(bi::random_rotation(rng) * CGAL_bof::circular_shift(r.samples(), Eigen::Index(rng() % T)));
+  const Eigen::Matrix3d R = bi::random_rotation(rng);
+  Srv_matrix q = CGAL_bof::curve_to_srv(R * CGAL_bof::circular_shift(r.samples(), Eigen::Index(rng.below(T))));
   CGAL_bof::normalize_srv(q);
   return q;
 }
@@ -70,12 +72,12 @@ struct Pair_set
 
 Pair_set make_pairs(unsigned seed, std::size_t curves, std::size_t pairs)
 {
-  std::mt19937 rng(seed);
+  bi::Random rng(seed);
   Pair_set s;
   for(std::size_t i = 0; i < curves; ++i) s.srv.push_back(level_curve_like(rng));
   while(s.pairs.size() < pairs)
   {
-    const std::size_t a = rng() % curves, b = rng() % curves;
+    const std::size_t a = rng.below(curves), b = rng.below(curves);
     if(a != b) s.pairs.emplace_back(a, b);
   }
   return s;

@@ -3,11 +3,14 @@
 #ifndef CGAL_BOF_INTERNAL_RANDOM_H
 #define CGAL_BOF_INTERNAL_RANDOM_H
 
-// A small, fully specified pseudo-random generator (splitmix64 seeding + xoshiro256**), so that
-// every random choice of the library is the same on every platform and standard library for a
-// given seed (std::uniform_*_distribution are implementation-defined).
+// The one pseudo-random generator of CGAL_bof: splitmix64 seeding + xoshiro256** (Blackman &
+// Vigna), with uniform, integer, sign and normal draws written out here, so that every random
+// choice of the library is the same on every platform and standard library for a given seed
+// (std::*_distribution are implementation-defined). Doubles are (x >> 11) * 2^-53.
 
+#include <cmath>
 #include <cstdint>
+#include <initializer_list>
 
 namespace CGAL_bof {
 namespace internal {
@@ -40,12 +43,50 @@ public:
   double uniform(double a, double b) { return a + (b - a) * uniform(); }
   // Uniform integer in [0, n).
   std::uint64_t below(std::uint64_t n) { return n == 0 ? 0 : next() % n; }
+  // +1 or -1 with probability 1/2 (the top bit).
+  double sign() { return (next() >> 63) ? 1.0 : -1.0; }
+  // Standard normal (Marsaglia's polar method; the second value of each pair is kept for the
+  // next call), fully specified, unlike std::normal_distribution.
+  double normal()
+  {
+    if(m_has_spare)
+    {
+      m_has_spare = false;
+      return m_spare;
+    }
+    double u, v, s;
+    do
+    {
+      u = 2 * uniform() - 1;
+      v = 2 * uniform() - 1;
+      s = u * u + v * v;
+    } while(s >= 1 || s == 0);
+    const double f = std::sqrt(-2 * std::log(s) / s);
+    m_spare = v * f;
+    m_has_spare = true;
+    return u * f;
+  }
+  // Normal with mean m and standard deviation sd.
+  double normal(double m, double sd) { return m + sd * normal(); }
 
   // A seed derived from (seed, stream): independent streams for restarts, threads, models.
   static std::uint64_t derive(std::uint64_t seed, std::uint64_t stream)
   {
     std::uint64_t x = seed ^ (0x9E3779B97F4A7C15ULL * (stream + 1));
     return splitmix64(x);
+  }
+
+  // A seed that hashes several words (splitmix64 chained from a fixed constant), for streams
+  // named by a tuple such as (seed, purpose, class, model).
+  static std::uint64_t hash(std::initializer_list<std::uint64_t> words)
+  {
+    std::uint64_t h = 0x243F6A8885A308D3ULL;
+    for(std::uint64_t w : words)
+    {
+      h ^= w;
+      h = splitmix64(h);
+    }
+    return h;
   }
 
 private:
@@ -58,6 +99,8 @@ private:
     return z ^ (z >> 31);
   }
   std::uint64_t m_s[4];
+  double m_spare = 0;
+  bool m_has_spare = false;
 };
 
 } // namespace internal

@@ -7,17 +7,19 @@
 // benchmark: smooth Fourier curves c(t) = Σ_k a_k cos 2πkt + b_k sin 2πkt, t ∈ [0, 1), in
 // families that resemble the level curves of articulated shapes (near-circular, slightly
 // non-planar limb sections; elongated and bent loops around a body), plus a trefoil knot, and
-// random smooth circle diffeomorphisms.
+// random smooth circle diffeomorphisms. Random draws come from internal::Random, in a fixed order
+// (never two draws in one argument list, whose evaluation order C++ leaves unspecified), so the
+// curves are the same with every compiler and standard library.
 
 #include <CGAL_bof/Closed_curve_3.h>
 #include <CGAL_bof/Curve_distance/internal/resample_closed_polyline.h>
+#include <CGAL_bof/internal/random.h>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cmath>
-#include <random>
 #include <vector>
 
 namespace CGAL_bof {
@@ -80,20 +82,19 @@ inline Fourier_closed_curve trefoil_curve()
   return c;
 }
 
-inline Eigen::Matrix3d random_rotation(std::mt19937& rng)
+inline Eigen::Matrix3d random_rotation(Random& rng)
 {
-  std::normal_distribution<double> n(0, 1);
-  Eigen::Quaterniond q(n(rng), n(rng), n(rng), n(rng));
+  const double w = rng.normal(), x = rng.normal(), y = rng.normal(), z = rng.normal();
+  Eigen::Quaterniond q(w, x, y, z);
   q.normalize();
   return q.toRotationMatrix();
 }
 
 // A smooth random loop: ellipse (rx, ry) with harmonics 2..K of relative amplitude `wobble`,
 // out-of-plane harmonics 1..3 of relative amplitude `lift`, and a saddle bend.
-inline Fourier_closed_curve random_loop(std::mt19937& rng, double rx, double ry, double wobble, double lift,
+inline Fourier_closed_curve random_loop(Random& rng, double rx, double ry, double wobble, double lift,
                                         double bend, int K = 5)
 {
-  std::normal_distribution<double> n(0, 1);
   Fourier_closed_curve c = ellipse_curve(rx, ry);
   c.a.resize(std::size_t(K), Eigen::Vector3d::Zero());
   c.b.resize(std::size_t(K), Eigen::Vector3d::Zero());
@@ -101,13 +102,14 @@ inline Fourier_closed_curve random_loop(std::mt19937& rng, double rx, double ry,
   for(int k = 2; k <= K; ++k)
   {
     const double s = wobble * r / double(k * k);
-    c.a[std::size_t(k - 1)] += s * Eigen::Vector3d(n(rng), n(rng), 0);
-    c.b[std::size_t(k - 1)] += s * Eigen::Vector3d(n(rng), n(rng), 0);
+    const double a0 = rng.normal(), a1 = rng.normal(), b0 = rng.normal(), b1 = rng.normal();
+    c.a[std::size_t(k - 1)] += s * Eigen::Vector3d(a0, a1, 0);
+    c.b[std::size_t(k - 1)] += s * Eigen::Vector3d(b0, b1, 0);
   }
   for(int k = 1; k <= 3 && k <= K; ++k)
   {
-    c.a[std::size_t(k - 1)][2] += lift * r * n(rng) / double(k);
-    c.b[std::size_t(k - 1)][2] += lift * r * n(rng) / double(k);
+    c.a[std::size_t(k - 1)][2] += lift * r * rng.normal() / double(k);
+    c.b[std::size_t(k - 1)][2] += lift * r * rng.normal() / double(k);
   }
   if(K >= 2) c.a[1][2] += bend * r;
   return c;
@@ -115,14 +117,14 @@ inline Fourier_closed_curve random_loop(std::mt19937& rng, double rx, double ry,
 
 // Level-curve-like families: 0 = limb section (near circular, slightly non-planar),
 // 1 = elongated / bent body loop, 2 = generic smooth random curve.
-inline Fourier_closed_curve random_level_curve(std::mt19937& rng, int family)
+inline Fourier_closed_curve random_level_curve(Random& rng, int family)
 {
-  std::uniform_real_distribution<double> u(0, 1);
+  const double u1 = rng.uniform(), u2 = rng.uniform(), u3 = rng.uniform(), u4 = rng.uniform();
   switch(family)
   {
-    case 0: return random_loop(rng, 1.0, 1.0 + 0.4 * u(rng), 0.15 * u(rng), 0.06 * u(rng), 0.05 * u(rng));
-    case 1: return random_loop(rng, 1.0, 1.5 + 1.5 * u(rng), 0.25 * u(rng), 0.1 * u(rng), 0.4 * u(rng));
-    default: return random_loop(rng, 1.0, 1.0 + u(rng), 0.6, 0.3, 0.3 * u(rng), 6);
+    case 0: return random_loop(rng, 1.0, 1.0 + 0.4 * u1, 0.15 * u2, 0.06 * u3, 0.05 * u4);
+    case 1: return random_loop(rng, 1.0, 1.5 + 1.5 * u1, 0.25 * u2, 0.1 * u3, 0.4 * u4);
+    default: return random_loop(rng, 1.0, 1.0 + u1, 0.6, 0.3, 0.3 * u2, 6);
   }
 }
 
@@ -133,16 +135,15 @@ struct Random_circle_diffeomorphism
   std::vector<double> alpha, phase;
   double offset = 0;
 
-  Random_circle_diffeomorphism(std::mt19937& rng, double strength, double offset_ = 0, int K = 3) : offset(offset_)
+  Random_circle_diffeomorphism(Random& rng, double strength, double offset_ = 0, int K = 3) : offset(offset_)
   {
-    std::uniform_real_distribution<double> u(0, 1);
     std::vector<double> w(static_cast<std::size_t>(K));
     double sum = 0;
-    for(double& x : w) sum += (x = u(rng) + 0.1);
+    for(double& x : w) sum += (x = rng.uniform() + 0.1);
     for(int k = 0; k < K; ++k)
     {
       alpha.push_back(strength * w[std::size_t(k)] / sum);
-      phase.push_back(2 * 3.14159265358979323846 * u(rng));
+      phase.push_back(2 * 3.14159265358979323846 * rng.uniform());
     }
   }
   double operator()(double t) const
