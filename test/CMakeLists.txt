@@ -59,6 +59,10 @@ else()
   cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL bof_wire_benchmark_cli_test)
 endif()
 
+# Every *_impl.h is compiled exactly once into CGAL_bof::compiled (include/CGAL_bof/config.h).
+add_test(NAME EveryImplementationFileIsCompiledOnceInTheLibrary
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_separate_compilation.cmake)
+
 # The installed package works for a consumer project (find_package + target_link_libraries).
 add_test(NAME InstalledPackageBuildsConsumer
   COMMAND ${CMAKE_COMMAND}

@@ -1,0 +1,23 @@
+# Every internal/*_impl.h of include/CGAL_bof is included by exactly one source file of src/ (the
+# library CGAL_bof::compiled): a missing one is an undefined symbol in separate-compilation builds,
+# a repeated one a multiple definition. Run as: cmake -DSOURCE_DIR=... -P check_separate_compilation.cmake
+file(GLOB_RECURSE impls RELATIVE ${SOURCE_DIR}/include ${SOURCE_DIR}/include/CGAL_bof/*_impl.h)
+file(GLOB sources ${SOURCE_DIR}/src/*.cpp)
+set(text "")
+foreach(s IN LISTS sources)
+  file(READ ${s} t)
+  string(APPEND text "${t}\n")
+endforeach()
+set(errors "")
+foreach(i IN LISTS impls)
+  string(REGEX MATCHALL "#include <${i}>" hits "${text}")
+  list(LENGTH hits n)
+  if(NOT n EQUAL 1)
+    string(APPEND errors "  ${i}: included ${n} times by src/*.cpp (expected once)\n")
+  endif()
+endforeach()
+if(errors)
+  message(FATAL_ERROR "separate compilation:\n${errors}")
+endif()
+list(LENGTH impls n)
+message(STATUS "${n} implementation files, each compiled once")
