@@ -11,6 +11,7 @@
 /// excluded (c = 1 is the source point alone, c = 0 are the feature points). Level 1 is the small
 /// loop around the source; deeper levels split into one loop per limb.
 
+#include <CGAL_bof/config.h>
 #include <CGAL_bof/Level_curves/Marching_triangles_extractor.h>
 #include <CGAL_bof/parameters.h>
 
@@ -20,12 +21,7 @@ namespace CGAL_bof {
 
 /// \ingroup PkgCGAL_bofLevelCurves
 /// The iso-values `c_ℓ = 1 − ℓ/(L+1)`, ℓ = 1..L.
-inline std::vector<double> uniform_levels(std::size_t L)
-{
-  std::vector<double> c(L);
-  for(std::size_t l = 1; l <= L; ++l) c[l - 1] = 1.0 - double(l) / double(L + 1);
-  return c;
-}
+CGAL_BOF_INLINE std::vector<double> uniform_levels(std::size_t L);
 
 /// \ingroup PkgCGAL_bofLevelCurves
 /// Extracts the closed level curves of the normalised function `value_map` of `tm` at the
@@ -55,5 +51,9 @@ OutputIterator extract_level_curves(const TriangleMesh& tm, VertexValueMap value
 }
 
 } // namespace CGAL_bof
+
+#if CGAL_BOF_HEADER_ONLY
+#include <CGAL_bof/Level_curves/internal/extract_level_curves_impl.h>
+#endif
 
 #endif // CGAL_BOF_LEVEL_CURVES_EXTRACT_LEVEL_CURVES_H

@@ -28,6 +28,7 @@
 /// nothing left to measure from the cuts, and the boundaries are ignored: the level sets are then
 /// arcs that reach the boundary, dropped and counted in `Level_curve_statistics`.
 
+#include <CGAL_bof/config.h>
 #include <CGAL_bof/exceptions.h>
 #include <CGAL_bof/internal/check_finite.h>
 #include <CGAL_bof/parameters.h>
@@ -37,10 +38,7 @@
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 
-#include <cmath>
-#include <limits>
 #include <set>
-#include <string>
 #include <vector>
 
 namespace CGAL_bof {
@@ -52,6 +50,17 @@ enum class Mapping_aggregation
   MINIMUM, ///< distance to the nearest feature point (default)
   MAXIMUM  ///< distance to the farthest feature point (the literal eq. 3)
 };
+
+namespace internal {
+
+// The part of `Closest_feature_point_mapping::compute()` that does not depend on the distance:
+// the minimum (`minimum`) or maximum over the feature rows of the distances in the embedding `e`
+// of the `n` vertex rows, divided by its largest value; returns the row of that value (the source).
+CGAL_BOF_INLINE std::size_t aggregate_feature_distances(const Spectral_embedding& e, Eigen::Index n,
+                                                        const std::vector<std::size_t>& features, bool minimum,
+                                                        Eigen::VectorXd& values);
+
+} // namespace internal
 
 /// \ingroup PkgCGAL_bofMappingFunction
 /// `F(v) = min_i d(v, V_i)` (or max), normalised by its value at the source (see the file
@@ -82,26 +91,7 @@ public:
     internal::debug_check_finite(basis.eigenvalues(), "mapping function", "an eigenvalue of the eigenbasis", "mesh");
     internal::debug_check_finite(basis.eigenvectors(), "mapping function", "an eigenvector entry of the eigenbasis", "mesh");
     const Spectral_embedding e(basis, m_distance);
-    const bool minimum = m_aggregation == Mapping_aggregation::MINIMUM;
-    values.setConstant(n, minimum ? std::numeric_limits<double>::infinity() : 0.0);
-    Eigen::VectorXd d;
-    for(std::size_t f : features)
-    {
-      if(f >= static_cast<std::size_t>(n)) throw Invalid_input("mesh", "a feature point is not a vertex row of the basis");
-      e.distances_from(f, d);
-      // Checked before the min/max, which would hide a NaN.
-      if(!d.allFinite())
-        internal::check_finite(d, "mapping function",
-                               "the spectral distance to feature point (vertex row " + std::to_string(f) + ")", "mesh");
-      if(minimum) values = values.cwiseMin(d);
-      else values = values.cwiseMax(d);
-    }
-    Eigen::Index s = 0;
-    const double top = values.maxCoeff(&s);
-    if(!(top > 0) || !std::isfinite(top))
-      throw Invalid_input("mesh", "the mapping function is constant (zero everywhere): no level curve can be extracted");
-    values /= top;
-    return static_cast<std::size_t>(s);
+    return internal::aggregate_feature_distances(e, n, features, m_aggregation == Mapping_aggregation::MINIMUM, values);
   }
 
   /// Writes `F(v)/F(s)` for every vertex of `tm` to `value_map` and returns the source vertex.
@@ -196,5 +186,9 @@ compute_mapping_function(const TriangleMesh& tm, const Laplace_beltrami_eigenbas
 }
 
 } // namespace CGAL_bof
+
+#if CGAL_BOF_HEADER_ONLY
+#include <CGAL_bof/Mapping_function/internal/compute_mapping_function_impl.h>
+#endif
 
 #endif // CGAL_BOF_MAPPING_FUNCTION_COMPUTE_MAPPING_FUNCTION_H

@@ -8,10 +8,10 @@
 /// `Eigen::GeneralizedSelfAdjointEigenSolver` (O(n³) time, O(n²) memory): a reference for tests
 /// and a solver for very small meshes (a few thousand vertices at most).
 
+#include <CGAL_bof/config.h>
 #include <CGAL_bof/Spectral/Eigensolver_report.h>
 
 #include <Eigen/Core>
-#include <Eigen/Eigenvalues>
 #include <Eigen/SparseCore>
 
 #include <string>
@@ -36,36 +36,13 @@ public:
 
   /// Same contract as `Spectra_traits::solve_generalized_eigenproblem()`.
   bool solve_generalized_eigenproblem(const Sparse_matrix& S, const Sparse_matrix& M, std::size_t k, Vector& values,
-                                      Matrix& vectors, Eigensolver_report* report = nullptr) const
-  {
-    Eigensolver_report local;
-    Eigensolver_report& r = report ? *report : local;
-    r = Eigensolver_report();
-    r.requested = k;
-    r.attempts = 1;
-    const Eigen::Index n = S.rows();
-    if(k == 0 || static_cast<Eigen::Index>(k) > n)
-    {
-      r.message = "cannot compute " + std::to_string(k) + " eigenpairs of a " + std::to_string(n) + "x" +
-                  std::to_string(n) + " problem";
-      return false;
-    }
-    const Eigen::MatrixXd A = Eigen::MatrixXd(S);
-    const Eigen::MatrixXd B = Eigen::MatrixXd(M);
-    Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(A, B);
-    if(es.info() != Eigen::Success)
-    {
-      r.message = "the dense generalised eigensolver failed (M not positive definite?)";
-      return false;
-    }
-    values = es.eigenvalues().head(static_cast<Eigen::Index>(k));
-    vectors = es.eigenvectors().leftCols(static_cast<Eigen::Index>(k));
-    r.computed = static_cast<std::size_t>(n);
-    r.converged = true;
-    return true;
-  }
+                                      Matrix& vectors, Eigensolver_report* report = nullptr) const;
 };
 
 } // namespace CGAL_bof
+
+#if CGAL_BOF_HEADER_ONLY
+#include <CGAL_bof/Spectral/internal/Dense_eigen_traits_impl.h>
+#endif
 
 #endif // CGAL_BOF_SPECTRAL_DENSE_EIGEN_TRAITS_H

@@ -7,6 +7,7 @@
 /// Stage 1 entry point: `compute_laplace_beltrami_eigenbasis()` (conventions in
 /// `Laplace_beltrami_eigenbasis.h`).
 
+#include <CGAL_bof/config.h>
 #include <CGAL_bof/Spectral/Eigenbasis_cache.h>
 #include <CGAL_bof/Spectral/Laplace_beltrami_eigenbasis.h>
 #include <CGAL_bof/Spectral/Spectra_traits.h>
@@ -21,38 +22,31 @@ namespace CGAL_bof {
 
 namespace internal {
 
+// The checks of `solve_eigenbasis()` before the eigensolve (`n` vertices, `k` pairs, total
+// `area`); with `normalize`, M becomes M/area (the unit-area problem).
+CGAL_BOF_INLINE void prepare_eigenproblem(std::size_t n, std::size_t k, double area, bool normalize,
+                                          Eigen::SparseMatrix<double>& M, const std::string& source);
+
+// The checks of `solve_eigenbasis()` after the eigensolve (`solved` is what the solver returned),
+// and the basis: the eigenpairs, the row sums of M, the length scale and the report.
+CGAL_BOF_INLINE Laplace_beltrami_eigenbasis make_eigenbasis(bool solved, const Eigen::VectorXd& values,
+                                                            const Eigen::MatrixXd& vectors,
+                                                            const Eigen::SparseMatrix<double>& M, double area,
+                                                            bool normalize, const Eigensolver_report& report,
+                                                            const std::string& source);
+
 // Solves for the basis from assembled matrices; `area` is the total area of the mesh.
 template <class SpectralTraits>
 Laplace_beltrami_eigenbasis solve_eigenbasis(const Eigen::SparseMatrix<double>& S, Eigen::SparseMatrix<double> M,
                                              double area, std::size_t k, bool normalize,
                                              const SpectralTraits& traits, const std::string& source)
 {
-  const std::size_t n = static_cast<std::size_t>(S.rows());
-  if(k + 1 > n)
-    throw Invalid_input(source, "cannot compute " + std::to_string(k) + " eigenpairs of a mesh with " +
-                                    std::to_string(n) + " vertices (at least k+1 vertices are needed)");
-  if(!(area > 0) || !std::isfinite(area)) throw Invalid_input(source, "the mesh has zero or non-finite area");
-  // Solving on M/A gives λ·A and φ·√A directly: the unit-area problem.
-  const double a = normalize ? area : 1.0;
-  if(normalize) M /= a;
+  prepare_eigenproblem(static_cast<std::size_t>(S.rows()), k, area, normalize, M, source);
   typename SpectralTraits::Vector values;
   typename SpectralTraits::Matrix vectors;
   Eigensolver_report report;
-  if(!traits.solve_generalized_eigenproblem(S, M, k, values, vectors, &report))
-    throw Numerical_error(source + ": the eigensolver failed after " + std::to_string(report.attempts) +
-                          " attempt(s): " + report.message);
-  if(!values.allFinite() || !vectors.allFinite())
-    throw Numerical_error(source + ": the eigensolver returned non-finite values");
-  if(values.size() > 1 && !(values[1] > 1e-10 * std::abs(values[values.size() - 1])))
-    throw Numerical_error(source + ": the second eigenvalue is zero: the mesh is not connected "
-                                   "(prepare it with prepare_triangle_mesh(), which keeps the largest component)");
-  Eigen::VectorXd mass(M.rows());
-  mass.setZero();
-  for(Eigen::Index c = 0; c < M.outerSize(); ++c)
-    for(Eigen::SparseMatrix<double>::InnerIterator it(M, c); it; ++it) mass[it.row()] += it.value();
-  Laplace_beltrami_eigenbasis basis(values, vectors, mass, normalize ? 1.0 / std::sqrt(area) : 1.0);
-  basis.set_solver_report(report);
-  return basis;
+  const bool solved = traits.solve_generalized_eigenproblem(S, M, k, values, vectors, &report);
+  return make_eigenbasis(solved, values, vectors, M, area, normalize, report, source);
 }
 
 } // namespace internal
@@ -105,5 +99,9 @@ Laplace_beltrami_eigenbasis compute_laplace_beltrami_eigenbasis(
 }
 
 } // namespace CGAL_bof
+
+#if CGAL_BOF_HEADER_ONLY
+#include <CGAL_bof/Spectral/internal/compute_laplace_beltrami_eigenbasis_impl.h>
+#endif
 
 #endif // CGAL_BOF_SPECTRAL_COMPUTE_LAPLACE_BELTRAMI_EIGENBASIS_H

@@ -21,6 +21,7 @@
 /// (2-D Green's function); truncated to k pairs it is finite with a nearly constant offset, so
 /// compare shapes only with the same k.
 
+#include <CGAL_bof/config.h>
 #include <CGAL_bof/Spectral/Laplace_beltrami_eigenbasis.h>
 #include <CGAL_bof/internal/check_finite.h>
 
@@ -110,23 +111,10 @@ public:
   }
 
   /// The distances from the vertex row `source` to every vertex, in `out` (size n).
-  void distances_from(std::size_t source, Eigen::VectorXd& out) const
-  {
-    const Eigen::Index n = m_coordinates.rows();
-    out.resize(n);
-    const auto s = m_coordinates.row(static_cast<Eigen::Index>(source));
-    for(Eigen::Index v = 0; v < n; ++v) out[v] = (m_coordinates.row(v) - s).norm();
-  }
+  void distances_from(std::size_t source, Eigen::VectorXd& out) const;
 
   /// The vertex row farthest from `source` (smallest row on ties).
-  std::size_t farthest_from(std::size_t source) const
-  {
-    Eigen::VectorXd d;
-    distances_from(source, d);
-    Eigen::Index best = 0;
-    d.maxCoeff(&best);
-    return static_cast<std::size_t>(best);
-  }
+  std::size_t farthest_from(std::size_t source) const;
 
 private:
   Matrix m_coordinates;
@@ -154,45 +142,24 @@ Eigen::MatrixXd distances_from_sources(const Laplace_beltrami_eigenbasis& basis,
 /// \ingroup PkgCGAL_bofSpectral
 /// The time range of the heat kernel signature of Sun, Ovsjanikov & Guibas (2009) for a basis:
 /// `[4 ln 10 / λ_k, 4 ln 10 / λ_2]`.
-inline std::pair<double, double> heat_kernel_signature_time_range(const Laplace_beltrami_eigenbasis& basis)
-{
-  const double c = 4.0 * std::log(10.0);
-  return {c / basis.eigenvalue(basis.size() - 1), c / basis.eigenvalue(1)};
-}
+CGAL_BOF_INLINE std::pair<double, double> heat_kernel_signature_time_range(const Laplace_beltrami_eigenbasis& basis);
 
 /// \ingroup PkgCGAL_bofSpectral
 /// `m` times spaced logarithmically over `[t_min, t_max]` (both included; `m ≥ 2`).
-inline std::vector<double> logarithmic_times(double t_min, double t_max, std::size_t m)
-{
-  std::vector<double> t(m);
-  for(std::size_t i = 0; i < m; ++i)
-  {
-    const double s = m > 1 ? double(i) / double(m - 1) : 0.0;
-    t[i] = std::exp(std::log(t_min) + s * (std::log(t_max) - std::log(t_min)));
-  }
-  return t;
-}
+CGAL_BOF_INLINE std::vector<double> logarithmic_times(double t_min, double t_max, std::size_t m);
 
 /// \ingroup PkgCGAL_bofSpectral
 /// Heat kernel signatures of every vertex at the given times: entry (r, j) is `K(t_j, r, r)`,
 /// divided by the heat trace `Σ_i e^{−λ_i t_j}` when `normalize_by_trace` (the scale-normalised
 /// HKS of Sun et al.). O(n·k) per time.
-inline Eigen::MatrixXd heat_kernel_signatures(const Laplace_beltrami_eigenbasis& basis, const std::vector<double>& times,
-                                              bool normalize_by_trace = true)
-{
-  const Eigen::Index n = static_cast<Eigen::Index>(basis.number_of_vertices());
-  Eigen::MatrixXd out(n, static_cast<Eigen::Index>(times.size()));
-  const Eigen::MatrixXd sq = basis.eigenvectors().array().square().matrix();
-  for(std::size_t j = 0; j < times.size(); ++j)
-  {
-    const Eigen::VectorXd w = (-basis.eigenvalues().array() * times[j]).exp().matrix();
-    out.col(static_cast<Eigen::Index>(j)) = sq * w;
-    if(normalize_by_trace) out.col(static_cast<Eigen::Index>(j)) /= w.sum();
-  }
-  internal::check_finite(out, "heat kernel signatures", "the signature (vertex row, time)");
-  return out;
-}
+CGAL_BOF_INLINE Eigen::MatrixXd heat_kernel_signatures(const Laplace_beltrami_eigenbasis& basis,
+                                                       const std::vector<double>& times,
+                                                       bool normalize_by_trace = true);
 
 } // namespace CGAL_bof
+
+#if CGAL_BOF_HEADER_ONLY
+#include <CGAL_bof/Spectral/internal/spectral_distances_impl.h>
+#endif
 
 #endif // CGAL_BOF_SPECTRAL_SPECTRAL_DISTANCES_H

@@ -8,6 +8,7 @@
 // extractor (which also keeps where each sample lies) and by resample_closed_polyline() of
 // Curve_distance/internal (which validates a user polyline and normalises the result).
 
+#include <CGAL_bof/config.h>
 #include <Eigen/Core>
 
 #include <cmath>
@@ -19,42 +20,18 @@ namespace internal {
 // Returns T samples of the closed polygon P (3 x m, m >= 2, closing segment implicit).
 // For sample k, segment[k] is the index i of the segment [P_i, P_{i+1 mod m}] it lies on and
 // fraction[k] its position in [0, 1) along that segment.
-inline Eigen::Matrix<double, 3, Eigen::Dynamic> resample_closed_polyline(const Eigen::Matrix<double, 3, Eigen::Dynamic>& P,
-                                                                         std::size_t T, std::vector<std::size_t>* segment = nullptr,
-                                                                         std::vector<double>* fraction = nullptr)
-{
-  const Eigen::Index m = P.cols();
-  std::vector<double> cum(static_cast<std::size_t>(m) + 1, 0.0);
-  for(Eigen::Index i = 0; i < m; ++i)
-    cum[static_cast<std::size_t>(i) + 1] = cum[static_cast<std::size_t>(i)] + (P.col((i + 1) % m) - P.col(i)).norm();
-  const double total = cum.back();
-  Eigen::Matrix<double, 3, Eigen::Dynamic> out(3, static_cast<Eigen::Index>(T));
-  if(segment) segment->assign(T, 0);
-  if(fraction) fraction->assign(T, 0.0);
-  std::size_t i = 0;
-  for(std::size_t k = 0; k < T; ++k)
-  {
-    const double target = total * double(k) / double(T);
-    while(i + 1 < static_cast<std::size_t>(m) && cum[i + 1] <= target) ++i;
-    const double len = cum[i + 1] - cum[i];
-    const double s = len > 0 ? std::min(1.0, std::max(0.0, (target - cum[i]) / len)) : 0.0;
-    const Eigen::Index a = static_cast<Eigen::Index>(i), b = (a + 1) % m;
-    out.col(static_cast<Eigen::Index>(k)) = (1 - s) * P.col(a) + s * P.col(b);
-    if(segment) (*segment)[k] = i;
-    if(fraction) (*fraction)[k] = s;
-  }
-  return out;
-}
+CGAL_BOF_INLINE Eigen::Matrix<double, 3, Eigen::Dynamic> resample_closed_polyline(
+    const Eigen::Matrix<double, 3, Eigen::Dynamic>& P, std::size_t T, std::vector<std::size_t>* segment = nullptr,
+    std::vector<double>* fraction = nullptr);
 
 // Length of the closed polygon.
-inline double closed_polyline_length(const Eigen::Matrix<double, 3, Eigen::Dynamic>& P)
-{
-  double l = 0;
-  for(Eigen::Index i = 0; i < P.cols(); ++i) l += (P.col((i + 1) % P.cols()) - P.col(i)).norm();
-  return l;
-}
+CGAL_BOF_INLINE double closed_polyline_length(const Eigen::Matrix<double, 3, Eigen::Dynamic>& P);
 
 } // namespace internal
 } // namespace CGAL_bof
+
+#if CGAL_BOF_HEADER_ONLY
+#include <CGAL_bof/internal/resample_closed_polygon_impl.h>
+#endif
 
 #endif // CGAL_BOF_INTERNAL_RESAMPLE_CLOSED_POLYGON_H
