@@ -223,7 +223,9 @@ TEST(LevelCurves, MeshWhoseAreaOverflowsIsAnErrorNotAnEmptyResult)
   std::vector<CGAL_bof::Closed_curve_3> curves;
   bof_test::expect_numerical_error(
       [&] { CGAL_bof::Marching_triangles_extractor()(tm, f, std::vector<double>{0.0, 0.5}, std::back_inserter(curves)); },
-      {"level curves", "area of the mesh", "+inf"});
+      // The value is +inf or NaN depending on whether the compiler contracts the cross
+      // product into FMAs (-march): the message names the cause, not the value.
+      {"level curves", "area of the mesh", "coordinates too large"});
   EXPECT_TRUE(curves.empty());
 }
 
