@@ -65,6 +65,7 @@
 /// unmatched curves make the number of curves of a level count, which the nearest-curve matching
 /// ignores.
 
+#include <CGAL_bof/config.h>
 #include <CGAL_bof/Closed_curve_3.h>
 #include <CGAL_bof/Curve_distance/Elastic_closed_curve_distance.h>
 #include <CGAL_bof/Curve_distance/Square_root_velocity.h>
@@ -76,10 +77,6 @@
 
 #include <Eigen/Core>
 
-#include <algorithm>
-#include <cmath>
-#include <limits>
-#include <numeric>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -113,97 +110,10 @@ namespace internal {
 // Dijkstra-like search over reduced costs finds the cheapest alternating path from the new row
 // to a free column, the potentials are raised along the search tree, and the matching is
 // flipped along the path. O(n² m). `match` (optional) receives for each row its column (or −1).
-inline double min_cost_assignment(const Eigen::MatrixXd& C, std::vector<int>* match = nullptr)
-{
-  const Eigen::Index n = C.rows(), m = C.cols();
-  if(match) match->assign(static_cast<std::size_t>(n), -1);
-  if(n == 0 || m == 0) return 0;
-  if(n > m)
-  {
-    std::vector<int> by_column;
-    const double total = min_cost_assignment(C.transpose(), &by_column);
-    if(match)
-      for(Eigen::Index j = 0; j < m; ++j) (*match)[static_cast<std::size_t>(by_column[static_cast<std::size_t>(j)])] = int(j);
-    return total;
-  }
-  const double inf = std::numeric_limits<double>::infinity();
-  const std::size_t rows = static_cast<std::size_t>(n), cols = static_cast<std::size_t>(m);
-  // Rows are numbered 1..n and columns 1..m; column 0 is a virtual column holding the row being
-  // inserted. owner[j] = row matched to column j (0: free); from[j] = previous column of j on
-  // the search tree.
-  std::vector<double> u(rows + 1, 0.0), v(cols + 1, 0.0), slack(cols + 1);
-  std::vector<std::size_t> owner(cols + 1, 0), from(cols + 1, 0);
-  std::vector<char> in_tree(cols + 1);
-  for(std::size_t r = 1; r <= rows; ++r)
-  {
-    owner[0] = r;
-    std::size_t col = 0;
-    std::fill(slack.begin(), slack.end(), inf);
-    std::fill(in_tree.begin(), in_tree.end(), char(0));
-    while(owner[col] != 0) // grow the tree until it reaches a free column
-    {
-      in_tree[col] = 1;
-      const std::size_t row = owner[col];
-      double delta = inf;
-      std::size_t closest = 0;
-      for(std::size_t j = 1; j <= cols; ++j)
-      {
-        if(in_tree[j]) continue;
-        const double reduced = C(Eigen::Index(row - 1), Eigen::Index(j - 1)) - u[row] - v[j];
-        if(reduced < slack[j])
-        {
-          slack[j] = reduced;
-          from[j] = col;
-        }
-        if(slack[j] < delta)
-        {
-          delta = slack[j];
-          closest = j;
-        }
-      }
-      for(std::size_t j = 0; j <= cols; ++j)
-      {
-        if(in_tree[j])
-        {
-          u[owner[j]] += delta;
-          v[j] -= delta;
-        }
-        else
-          slack[j] -= delta;
-      }
-      col = closest;
-    }
-    while(col != 0) // flip the matching along the path back to the virtual column
-    {
-      const std::size_t previous = from[col];
-      owner[col] = owner[previous];
-      col = previous;
-    }
-  }
-  std::vector<int> row_to_col(rows, -1);
-  for(std::size_t j = 1; j <= cols; ++j)
-    if(owner[j] != 0) row_to_col[owner[j] - 1] = int(j - 1);
-  double total = 0;
-  for(std::size_t i = 0; i < rows; ++i) total += C(Eigen::Index(i), Eigen::Index(row_to_col[i]));
-  if(match) *match = std::move(row_to_col);
-  return total;
-}
+CGAL_BOF_INLINE double min_cost_assignment(const Eigen::MatrixXd& C, std::vector<int>* match = nullptr);
 
 // d_ℓ for a level where both models have curves; C(i, j) = d(a_i, b_j) (see the file documentation).
-inline double icc_level_dissimilarity(const Eigen::MatrixXd& C, Icc_curve_matching matching, double penalty)
-{
-  const Eigen::Index na = C.rows(), nb = C.cols();
-  if(na == 0 || nb == 0) return penalty;
-  if(matching == Icc_curve_matching::NEAREST)
-  {
-    double sa = 0, sb = 0;
-    for(Eigen::Index i = 0; i < na; ++i) sa += C.row(i).minCoeff();
-    for(Eigen::Index j = 0; j < nb; ++j) sb += C.col(j).minCoeff();
-    return 0.5 * (sa / double(na) + sb / double(nb));
-  }
-  const Eigen::Index larger = std::max(na, nb), smaller = std::min(na, nb);
-  return (min_cost_assignment(C) + double(larger - smaller) * penalty) / double(larger);
-}
+CGAL_BOF_INLINE double icc_level_dissimilarity(const Eigen::MatrixXd& C, Icc_curve_matching matching, double penalty);
 
 // The curves of one model grouped by level: `levels` sorted and distinct, the curves of
 // levels[k] are curves[offsets[k] .. offsets[k+1]) (indices given by the caller, input order
@@ -216,26 +126,7 @@ struct Icc_model_levels
 };
 
 // Groups curves (their levels, and the index each one is known by) by level.
-inline Icc_model_levels group_curves_by_level(const std::vector<int>& level_of_curve, std::size_t first_index)
-{
-  std::vector<std::size_t> order(level_of_curve.size());
-  std::iota(order.begin(), order.end(), std::size_t(0));
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::size_t a, std::size_t b) { return level_of_curve[a] < level_of_curve[b]; });
-  Icc_model_levels g;
-  for(std::size_t k = 0; k < order.size(); ++k)
-  {
-    const int l = level_of_curve[order[k]];
-    if(g.levels.empty() || g.levels.back() != l)
-    {
-      g.levels.push_back(l);
-      g.offsets.push_back(k);
-    }
-    g.curves.push_back(first_index + order[k]);
-  }
-  g.offsets.push_back(order.size());
-  return g;
-}
+CGAL_BOF_INLINE Icc_model_levels group_curves_by_level(const std::vector<int>& level_of_curve, std::size_t first_index);
 
 // D(A, B) with cost(i, j) the curve distance between the curves known by indices i (of A) and j
 // (of B). Levels are visited in increasing order, so that D(A, B) and D(B, A) perform the same
@@ -275,11 +166,7 @@ double icc_model_dissimilarity(const Icc_model_levels& A, const Icc_model_levels
   return count == 0 ? 0.0 : sum / double(count);
 }
 
-inline void check_icc_penalty(double penalty)
-{
-  if(!std::isfinite(penalty) || penalty < 0)
-    throw Invalid_input("ICC", "empty_level_penalty must be finite and non-negative (got " + std::to_string(penalty) + ")");
-}
+CGAL_BOF_INLINE void check_icc_penalty(double penalty);
 
 template <class Distance>
 struct Is_elastic_curve_distance : std::is_same<std::decay_t<Distance>, Elastic_closed_curve_distance>
@@ -328,6 +215,43 @@ std::vector<int> levels_of(const CurveRange& curves)
   for(const auto& c : curves) l.push_back(curve_ref(c).level);
   return l;
 }
+
+// The N x N matrix of D(A, B) over the models; `make_cost()` makes the cost functor of one pair.
+template <class MakeCost>
+Eigen::MatrixXd icc_matrix_of(const std::vector<Icc_model_levels>& models, const MakeCost& make_cost,
+                              Icc_curve_matching matching, double penalty, std::size_t threads,
+                              const Progress_function& progress)
+{
+  auto row_progress = [&progress](std::size_t done, std::size_t total) {
+    if(progress) progress(done, total);
+  };
+  return compute_distance_matrix(
+      models, parameters::histogram_distance([&](const Icc_model_levels& A, const Icc_model_levels& B) {
+                return icc_model_dissimilarity(A, B, make_cost(), matching, penalty);
+              })
+                  .number_of_threads(threads)
+                  .progress_callback(row_progress));
+}
+
+// The named parameters of `compute_icc_distance_matrix()` (but the curve distance).
+struct Icc_matrix_options
+{
+  Icc_distance_mode mode = Icc_distance_mode::TANGENT_APPROXIMATION;
+  Icc_curve_matching matching = Icc_curve_matching::NEAREST;
+  double penalty = 0;
+  const Curve_tangent_embedding* tangent_embedding = nullptr;
+  std::size_t karcher_sample_size = 500;
+  unsigned seed = 0;
+  std::size_t number_of_threads = 0;
+  Progress_function progress;
+};
+
+// The body of `compute_icc_distance_matrix()` with `Elastic_closed_curve_distance` (both modes), on
+// all the curves (model by model) and the models' levels.
+CGAL_BOF_INLINE Eigen::MatrixXd elastic_icc_distance_matrix(const Elastic_closed_curve_distance& d,
+                                                            const std::vector<const Closed_curve_3*>& all,
+                                                            const std::vector<Icc_model_levels>& models,
+                                                            const Icc_matrix_options& o);
 
 } // namespace internal
 /// \endcond
@@ -471,52 +395,36 @@ Eigen::MatrixXd compute_icc_distance_matrix(const ModelRange& curves_per_model,
     for(const auto& c : m) all.push_back(&internal::curve_ref(c));
     models.push_back(internal::group_curves_by_level(internal::levels_of(m), first));
   }
-  auto row_progress = [&progress](std::size_t done, std::size_t total) {
-    if(progress) progress(done, total);
-  };
-  auto matrix_of = [&](const auto& make_cost) {
-    return compute_distance_matrix(
-        models, parameters::histogram_distance([&](const internal::Icc_model_levels& A, const internal::Icc_model_levels& B) {
-                  return internal::icc_model_dissimilarity(A, B, make_cost(), matching, penalty);
-                })
-                    .number_of_threads(threads)
-                    .progress_callback(row_progress));
-  };
 
-  if(mode == Icc_distance_mode::EXACT)
+  if constexpr(elastic)
   {
-    const internal::Icc_exact_costs<Curve_distance> costs(d, all);
-    return matrix_of([&costs]() { return costs.cost(); });
+    internal::Icc_matrix_options o;
+    o.mode = mode;
+    o.matching = matching;
+    o.penalty = penalty;
+    o.tangent_embedding = given;
+    o.karcher_sample_size = sample_size;
+    o.seed = seed;
+    o.number_of_threads = threads;
+    o.progress = progress;
+    return internal::elastic_icc_distance_matrix(d, all, models, o);
   }
-
-  if constexpr(!elastic)
-    throw Invalid_input("ICC", "the tangent approximation needs Elastic_closed_curve_distance as the curve distance; "
-                               "use icc_distance_mode(Icc_distance_mode::EXACT) with another curve distance");
   else
   {
-    Curve_tangent_embedding computed;
-    const Curve_tangent_embedding* e = given;
-    if(!e && !all.empty())
+    if(mode == Icc_distance_mode::EXACT)
     {
-      computed = compute_curve_tangent_embedding(all, parameters::curve_distance(d)
-                                                          .karcher_sample_size(sample_size)
-                                                          .random_seed(seed)
-                                                          .number_of_threads(threads)
-                                                          .progress_callback(progress));
-      e = &computed;
+      const internal::Icc_exact_costs<Curve_distance> costs(d, all);
+      return internal::icc_matrix_of(models, [&costs]() { return costs.cost(); }, matching, penalty, threads, progress);
     }
-    if(e && (e->vectors.rows() != static_cast<Eigen::Index>(all.size()) || e->vectors.cols() != 3 * e->number_of_samples()))
-      throw Invalid_input("ICC", "the tangent embedding has " + std::to_string(e->vectors.rows()) +
-                                     " rows, the models have " + std::to_string(all.size()) + " curves");
-    if(!e) return matrix_of([]() { return [](std::size_t, std::size_t) { return 0.0; }; }); // no curve at all
-    const internal::Row_matrix& V = e->vectors;
-    const double scale = 1.0 / std::sqrt(double(e->number_of_samples()));
-    return matrix_of([&V, scale]() {
-      return [&V, scale](std::size_t i, std::size_t j) { return scale * (V.row(Eigen::Index(i)) - V.row(Eigen::Index(j))).norm(); };
-    });
+    throw Invalid_input("ICC", "the tangent approximation needs Elastic_closed_curve_distance as the curve distance; "
+                               "use icc_distance_mode(Icc_distance_mode::EXACT) with another curve distance");
   }
 }
 
 } // namespace CGAL_bof
+
+#if CGAL_BOF_HEADER_ONLY
+#include <CGAL_bof/Baselines/internal/icc_distance_impl.h>
+#endif
 
 #endif // CGAL_BOF_BASELINES_ICC_DISTANCE_H

@@ -16,14 +16,14 @@
 /// linear growth of λ (Weyl's law); else it is kept. With the defaults the descriptor is that of
 /// `../shared/reference/shapedna_shrec10_nonrigid.matrix` (the project's external fixture).
 
-#include <CGAL_bof/exceptions.h>
+#include <CGAL_bof/config.h>
 #include <CGAL_bof/internal/check_finite.h>
 #include <CGAL_bof/parameters.h>
 #include <CGAL_bof/Spectral/Laplace_beltrami_eigenbasis.h>
 
 #include <Eigen/Core>
 
-#include <string>
+#include <cstddef>
 
 namespace CGAL_bof {
 
@@ -35,6 +35,16 @@ enum class Eigenvalue_normalization
   FIRST_NONZERO, ///< λ/λ_2
   NONE           ///< as computed
 };
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+
+// The body of `compute_shapedna()`.
+CGAL_BOF_INLINE Eigen::VectorXd shapedna_descriptor(const Laplace_beltrami_eigenbasis& basis, std::size_t m,
+                                                    Eigenvalue_normalization norm, bool reweight);
+
+} // namespace internal
+/// \endcond
 
 /// \ingroup PkgCGAL_bofBaselines
 /// The ShapeDNA descriptor of a mesh from its eigenbasis (see the file documentation).
@@ -57,17 +67,7 @@ Eigen::VectorXd compute_shapedna(const Laplace_beltrami_eigenbasis& basis,
   const Eigenvalue_normalization norm =
       choose_parameter(get_parameter(np, internal_np::eigenvalue_normalization), Eigenvalue_normalization::AREA);
   const bool reweight = choose_parameter(get_parameter(np, internal_np::eigenvalue_reweighting), true);
-  if(basis.size() < m + 1)
-    throw Invalid_input("ShapeDNA", "needs " + std::to_string(m + 1) + " eigenpairs, the basis has " +
-                                        std::to_string(basis.size()));
-  Eigen::VectorXd d(static_cast<Eigen::Index>(m));
-  const double factor = norm == Eigenvalue_normalization::AREA ? basis.area()
-                        : norm == Eigenvalue_normalization::FIRST_NONZERO ? 1.0 / basis.eigenvalue(1)
-                                                                          : 1.0;
-  for(std::size_t i = 0; i < m; ++i)
-    d[static_cast<Eigen::Index>(i)] = factor * basis.eigenvalue(i + 1) / (reweight ? double(i + 2) : 1.0);
-  internal::check_finite(d, "ShapeDNA", "an entry of the descriptor");
-  return d;
+  return internal::shapedna_descriptor(basis, m, norm, reweight);
 }
 
 /// \ingroup PkgCGAL_bofBaselines
@@ -84,5 +84,9 @@ struct Shapedna_distance
 };
 
 } // namespace CGAL_bof
+
+#if CGAL_BOF_HEADER_ONLY
+#include <CGAL_bof/Baselines/internal/shapedna_impl.h>
+#endif
 
 #endif // CGAL_BOF_BASELINES_SHAPEDNA_H

@@ -20,22 +20,19 @@
 /// Deterministic for a seed and independent of the number of threads (each curve is aligned
 /// independently; the Karcher mean reduces in input order).
 
+#include <CGAL_bof/config.h>
 #include <CGAL_bof/Closed_curve_3.h>
 #include <CGAL_bof/Curve_distance/Elastic_closed_curve_distance.h>
 #include <CGAL_bof/Curve_distance/Square_root_velocity.h>
-#include <CGAL_bof/Curve_distance/karcher_mean.h>
 #include <CGAL_bof/exceptions.h>
-#include <CGAL_bof/internal/check_finite.h>
 #include <CGAL_bof/internal/kmeans.h>
-#include <CGAL_bof/internal/parallel_for.h>
-#include <CGAL_bof/internal/random.h>
 #include <CGAL_bof/parameters.h>
 
 #include <Eigen/Core>
 
-#include <algorithm>
+#include <cstddef>
+#include <cstdint>
 #include <functional>
-#include <mutex>
 #include <type_traits>
 #include <vector>
 
@@ -82,20 +79,7 @@ public:
   Eigen::Index number_of_samples() const { return mean.cols(); }
 
   /// The tangent vector at μ of one more curve (3T values), using the caller's workspace.
-  void embed(const Closed_curve_3& c, double* out, Elastic_alignment_workspace& ws, double* distance_out = nullptr) const
-  {
-    const Srv_matrix q = srv_of_closed_curve(c);
-    if(q.cols() != mean.cols())
-      throw Invalid_input("curve", "the curve has " + std::to_string(q.cols()) + " samples, the vocabulary " +
-                                       std::to_string(mean.cols()));
-    Curve_alignment a;
-    distance.align_to(mean, q, a, ws);
-    const Srv_matrix v = srv_log_map(mean, a.aligned_srv);
-    internal::check_finite(v, "tangent embedding", "an entry of the tangent vector of a curve (coordinate, sample)", "curve");
-    for(Eigen::Index j = 0; j < v.cols(); ++j)
-      for(int k = 0; k < 3; ++k) out[3 * j + k] = v(k, j);
-    if(distance_out) *distance_out = a.distance;
-  }
+  void embed(const Closed_curve_3& c, double* out, Elastic_alignment_workspace& ws, double* distance_out = nullptr) const;
 
   /// The tangent vectors of `curves` (one row each), computed on `threads` threads (0: all
   /// cores); `progress(done, total)` is called from time to time if set.
@@ -104,25 +88,34 @@ public:
                                  const internal::Progress_function& progress = internal::Progress_function(),
                                  std::vector<double>* distances = nullptr) const
   {
-    const std::vector<const Closed_curve_3*> cs = internal::curve_pointers(curves);
-    internal::Row_matrix V(static_cast<Eigen::Index>(cs.size()), 3 * mean.cols());
-    if(distances) distances->assign(cs.size(), 0.0);
-    std::mutex mutex;
-    std::size_t done = 0;
-    internal::parallel_chunks(cs.size(), threads, [&](std::size_t begin, std::size_t end) {
-      Elastic_alignment_workspace ws;
-      for(std::size_t i = begin; i < end; ++i)
-      {
-        embed(*cs[i], V.data() + static_cast<Eigen::Index>(i) * V.cols(), ws, distances ? &(*distances)[i] : nullptr);
-        if(!progress) continue;
-        std::lock_guard<std::mutex> lock(mutex);
-        ++done;
-        if(done % 256 == 0 || done == cs.size()) progress(done, cs.size());
-      }
-    });
-    return V;
+    return embed_pointers(internal::curve_pointers(curves), threads, progress, distances);
   }
+
+private:
+  // The body of `embed_all()`, on pointers to the curves.
+  internal::Row_matrix embed_pointers(const std::vector<const Closed_curve_3*>& cs, std::size_t threads,
+                                      const internal::Progress_function& progress, std::vector<double>* distances) const;
 };
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+
+// The named parameters of `compute_curve_tangent_embedding()`.
+struct Curve_tangent_embedding_options
+{
+  Elastic_closed_curve_distance distance;
+  std::size_t karcher_sample_size = 500;
+  std::uint64_t seed = 0;
+  std::size_t number_of_threads = 0; // as given (0: all cores)
+  Progress_function progress;
+};
+
+// The body of `compute_curve_tangent_embedding()`, on pointers to the curves.
+CGAL_BOF_INLINE Curve_tangent_embedding compute_curve_tangent_embedding_of_pointers(const std::vector<const Closed_curve_3*>& cs,
+                                                                                    const Curve_tangent_embedding_options& o);
+
+} // namespace internal
+/// \endcond
 
 /// \ingroup PkgCGAL_bofVocabulary
 /// Computes the tangent-space embedding of `curves` (a range of `Closed_curve_3` or of pointers
@@ -145,33 +138,19 @@ Curve_tangent_embedding compute_curve_tangent_embedding(const CurveRange& curves
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
   const std::vector<const Closed_curve_3*> cs = internal::curve_pointers(curves);
-  if(cs.empty()) throw Invalid_input("vocabulary", "no curve to build a vocabulary from");
-  Curve_tangent_embedding e;
-  e.distance = choose_parameter(get_parameter(np, internal_np::curve_distance), Elastic_closed_curve_distance());
-  const std::size_t sample_size = choose_parameter(get_parameter(np, internal_np::karcher_sample_size), std::size_t(500));
-  const std::uint64_t seed = choose_parameter(get_parameter(np, CGAL::internal_np::random_seed), 0u);
-  const std::size_t threads = internal::resolve_threads(choose_parameter(get_parameter(np, internal_np::number_of_threads), std::size_t(0)));
-  const internal::Progress_function progress =
-      choose_parameter(get_parameter(np, internal_np::progress_callback), internal::Progress_function());
-
-  // Sample (a partial Fisher-Yates shuffle, then sorted so that the order follows the input).
-  std::vector<std::size_t> idx(cs.size());
-  for(std::size_t i = 0; i < idx.size(); ++i) idx[i] = i;
-  const std::size_t m = std::min(sample_size == 0 ? cs.size() : sample_size, cs.size());
-  internal::Random rng(internal::Random::derive(seed, 0x6b61726368ULL));
-  for(std::size_t i = 0; i < m; ++i) std::swap(idx[i], idx[i + static_cast<std::size_t>(rng.below(cs.size() - i))]);
-  idx.resize(m);
-  std::sort(idx.begin(), idx.end());
-  std::vector<Srv_matrix> sample;
-  sample.reserve(m);
-  for(std::size_t i : idx) sample.push_back(srv_of_closed_curve(*cs[i], "curve " + std::to_string(i)));
-  const Karcher_mean_result km =
-      karcher_mean(sample, parameters::curve_distance(e.distance).number_of_threads(static_cast<unsigned>(threads)));
-  e.mean = km.mean;
-  e.vectors = e.embed_all(cs, threads, progress, &e.distances_to_mean);
-  return e;
+  internal::Curve_tangent_embedding_options o;
+  o.distance = choose_parameter(get_parameter(np, internal_np::curve_distance), Elastic_closed_curve_distance());
+  o.karcher_sample_size = choose_parameter(get_parameter(np, internal_np::karcher_sample_size), std::size_t(500));
+  o.seed = choose_parameter(get_parameter(np, CGAL::internal_np::random_seed), 0u);
+  o.number_of_threads = choose_parameter(get_parameter(np, internal_np::number_of_threads), std::size_t(0));
+  o.progress = choose_parameter(get_parameter(np, internal_np::progress_callback), internal::Progress_function());
+  return internal::compute_curve_tangent_embedding_of_pointers(cs, o);
 }
 
 } // namespace CGAL_bof
+
+#if CGAL_BOF_HEADER_ONLY
+#include <CGAL_bof/Vocabulary/internal/Curve_tangent_embedding_impl.h>
+#endif
 
 #endif // CGAL_BOF_VOCABULARY_CURVE_TANGENT_EMBEDDING_H

@@ -33,17 +33,17 @@
 /// **Assignment.** Hard: the nearest word. Soft: `w_k ∝ exp(−d_k² / (2 s²))` (normalised over the
 /// words), s the median distance of the training curves to their nearest word.
 
+#include <CGAL_bof/config.h>
 #include <CGAL_bof/Closed_curve_3.h>
 #include <CGAL_bof/Curve_distance/Square_root_velocity.h>
 #include <CGAL_bof/Vocabulary/Curve_tangent_embedding.h>
-#include <CGAL_bof/exceptions.h>
-#include <CGAL_bof/internal/check_finite.h>
 #include <CGAL_bof/internal/kmeans.h>
 
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <cmath>
-#include <limits>
+#include <cstddef>
 #include <vector>
 
 namespace CGAL_bof {
@@ -113,140 +113,55 @@ public:
   Eigen::Index dimension() const { return centers.cols(); }
 
   /// The word-space coordinates of a curve (k-means methods), with the caller's workspace.
-  Eigen::RowVectorXd features(const Closed_curve_3& c, Elastic_alignment_workspace& ws) const
-  {
-    if(method == Clustering_method::ELASTIC_KMEDOIDS)
-      throw Invalid_input("vocabulary", "an elastic k-medoids vocabulary has no word-space coordinates");
-    Eigen::VectorXd v;
-    raw_vector(c, v, ws);
-    return project(v, c);
-  }
+  Eigen::RowVectorXd features(const Closed_curve_3& c, Elastic_alignment_workspace& ws) const;
 
   /// Word-space coordinates of many curves, one row each (k-means methods).
   template <class CurveRange>
   internal::Row_matrix features(const CurveRange& curves, std::size_t threads = 0,
                                 const internal::Progress_function& progress = internal::Progress_function()) const
   {
-    const std::vector<const Closed_curve_3*> cs = internal::curve_pointers(curves);
-    internal::Row_matrix raw;
-    if(method == Clustering_method::TANGENT_KMEANS)
-      raw = embedding.embed_all(cs, threads, progress);
-    else
-    {
-      raw.resize(static_cast<Eigen::Index>(cs.size()), 3 * static_cast<Eigen::Index>(cs.empty() ? 0 : cs[0]->size()));
-      for(std::size_t i = 0; i < cs.size(); ++i) raw.row(static_cast<Eigen::Index>(i)) = literal_vector(*cs[i]).transpose();
-    }
-    internal::Row_matrix y = project_rows(raw, cs);
-    internal::check_finite(y, "vocabulary", "a word-space coordinate (curve, coordinate)");
-    return y;
+    return features_of_pointers(internal::curve_pointers(curves), threads, progress);
   }
 
   /// Squared distances of a curve to every word: Euclidean in word space, or squared elastic
   /// distances for `ELASTIC_KMEDOIDS`.
-  Eigen::VectorXd squared_word_distances(const Closed_curve_3& c, Elastic_alignment_workspace& ws) const
-  {
-    if(method == Clustering_method::ELASTIC_KMEDOIDS)
-    {
-      const Srv_matrix q = srv_of_closed_curve(c);
-      Eigen::VectorXd d(static_cast<Eigen::Index>(medoids.size()));
-      for(std::size_t k = 0; k < medoids.size(); ++k)
-      {
-        const double x = embedding.distance.distance(medoids[k], q, ws);
-        d[static_cast<Eigen::Index>(k)] = x * x;
-      }
-      internal::check_finite(d, "vocabulary", "the squared distance of a curve to a word", "curve");
-      return d;
-    }
-    return squared_word_distances(features(c, ws));
-  }
+  Eigen::VectorXd squared_word_distances(const Closed_curve_3& c, Elastic_alignment_workspace& ws) const;
 
   /// Squared distances of word-space coordinates `y` to every word.
-  Eigen::VectorXd squared_word_distances(const Eigen::RowVectorXd& y) const
-  {
-    Eigen::VectorXd d = (centers.rowwise() - y).rowwise().squaredNorm();
-    internal::check_finite(d, "vocabulary", "the squared distance of a curve to a word", "curve");
-    return d;
-  }
+  Eigen::VectorXd squared_word_distances(const Eigen::RowVectorXd& y) const;
 
   /// The nearest word of a curve.
-  std::size_t nearest(const Closed_curve_3& c) const
-  {
-    Elastic_alignment_workspace ws;
-    Eigen::Index k = 0;
-    squared_word_distances(c, ws).minCoeff(&k);
-    return static_cast<std::size_t>(k);
-  }
+  std::size_t nearest(const Closed_curve_3& c) const;
 
   /// The soft-assignment weights (sum 1) from the squared distances to the words.
-  Eigen::VectorXd soft_weights(const Eigen::VectorXd& squared_distances) const
-  {
-    const double m = squared_distances.minCoeff();
-    Eigen::VectorXd w = (-(squared_distances.array() - m) / (2 * soft_bandwidth * soft_bandwidth)).exp().matrix();
-    return w / w.sum();
-  }
+  Eigen::VectorXd soft_weights(const Eigen::VectorXd& squared_distances) const;
 
   /// The soft-assignment weights of a curve (sum 1).
-  void weights(const Closed_curve_3& c, Eigen::VectorXd& out) const
-  {
-    Elastic_alignment_workspace ws;
-    out = soft_weights(squared_word_distances(c, ws));
-  }
+  void weights(const Closed_curve_3& c, Eigen::VectorXd& out) const;
 
   /// \cond SKIP_IN_MANUAL
   // The vector before PCA: tangent vector (TANGENT_KMEANS) or flattened samples (LITERAL_KMEANS).
-  void raw_vector(const Closed_curve_3& c, Eigen::VectorXd& v, Elastic_alignment_workspace& ws) const
-  {
-    if(method == Clustering_method::TANGENT_KMEANS)
-    {
-      v.resize(3 * embedding.number_of_samples());
-      embedding.embed(c, v.data(), ws);
-    }
-    else
-      v = literal_vector(c);
-  }
+  void raw_vector(const Closed_curve_3& c, Eigen::VectorXd& v, Elastic_alignment_workspace& ws) const;
 
-  static Eigen::VectorXd literal_vector(const Closed_curve_3& c)
-  {
-    Eigen::VectorXd v(3 * static_cast<Eigen::Index>(c.size()));
-    for(std::size_t j = 0; j < c.size(); ++j)
-      for(int k = 0; k < 3; ++k) v[3 * static_cast<Eigen::Index>(j) + k] = c.samples()(k, static_cast<Eigen::Index>(j));
-    return v;
-  }
+  static Eigen::VectorXd literal_vector(const Closed_curve_3& c);
 
   double log_size(const Closed_curve_3& c) const { return std::log(std::max(1e-12, c.relative_length)); }
 
-  Eigen::RowVectorXd project(const Eigen::VectorXd& v, const Closed_curve_3& c) const
-  {
-    const Eigen::Index d = pca_axes.cols() > 0 ? pca_axes.cols() : v.size();
-    const Eigen::Index extra = (size_weight != 0 ? 1 : 0) + (level_weight != 0 ? 1 : 0);
-    Eigen::RowVectorXd y(d + extra);
-    if(pca_axes.cols() > 0) y.head(d) = (pca_axes.transpose() * (v - pca_mean)).transpose();
-    else y.head(d) = v.transpose();
-    Eigen::Index e = d;
-    if(size_weight != 0) y[e++] = size_weight * shape_spread * (log_size(c) - size_mean) / size_std;
-    if(level_weight != 0) y[e++] = level_weight * shape_spread * (double(c.level) - level_mean) / level_std;
-    return y;
-  }
+  Eigen::RowVectorXd project(const Eigen::VectorXd& v, const Closed_curve_3& c) const;
 
-  internal::Row_matrix project_rows(const internal::Row_matrix& raw, const std::vector<const Closed_curve_3*>& cs) const
-  {
-    const Eigen::Index d = pca_axes.cols() > 0 ? pca_axes.cols() : raw.cols();
-    const Eigen::Index extra = (size_weight != 0 ? 1 : 0) + (level_weight != 0 ? 1 : 0);
-    internal::Row_matrix Y(raw.rows(), d + extra);
-    if(pca_axes.cols() > 0) Y.leftCols(d) = (raw.rowwise() - pca_mean.transpose()) * pca_axes;
-    else Y.leftCols(d) = raw;
-    for(Eigen::Index i = 0; i < raw.rows(); ++i)
-    {
-      Eigen::Index e = d;
-      const Closed_curve_3& c = *cs[static_cast<std::size_t>(i)];
-      if(size_weight != 0) Y(i, e++) = size_weight * shape_spread * (log_size(c) - size_mean) / size_std;
-      if(level_weight != 0) Y(i, e++) = level_weight * shape_spread * (double(c.level) - level_mean) / level_std;
-    }
-    return Y;
-  }
+  internal::Row_matrix project_rows(const internal::Row_matrix& raw, const std::vector<const Closed_curve_3*>& cs) const;
   /// \endcond
+
+private:
+  // The body of the range overload of `features()`, on pointers to the curves.
+  internal::Row_matrix features_of_pointers(const std::vector<const Closed_curve_3*>& cs, std::size_t threads,
+                                            const internal::Progress_function& progress) const;
 };
 
 } // namespace CGAL_bof
+
+#if CGAL_BOF_HEADER_ONLY
+#include <CGAL_bof/Vocabulary/internal/Keyshape_vocabulary_impl.h>
+#endif
 
 #endif // CGAL_BOF_VOCABULARY_KEYSHAPE_VOCABULARY_H

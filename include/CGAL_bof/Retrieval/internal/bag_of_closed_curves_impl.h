@@ -1,0 +1,210 @@
+// Copyright (c) 2026 CGAL_bof contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+#ifndef CGAL_BOF_RETRIEVAL_INTERNAL_BAG_OF_CLOSED_CURVES_IMPL_H
+#define CGAL_BOF_RETRIEVAL_INTERNAL_BAG_OF_CLOSED_CURVES_IMPL_H
+
+// Definitions of the non-template functions declared in <CGAL_bof/Retrieval/bag_of_closed_curves.h>: included by it in
+// header-only mode, compiled once into CGAL_bof::compiled with CGAL_BOF_SEPARATE_COMPILATION.
+
+#include <CGAL_bof/Retrieval/bag_of_closed_curves.h>
+
+#include <CGAL_bof/exceptions.h>
+#include <CGAL_bof/internal/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <exception>
+#include <sstream>
+
+namespace CGAL_bof {
+
+CGAL_BOF_INLINE Bof_configuration Bof_configuration::library_default()
+{
+  Bof_configuration c;
+  c.histogram.soft_assignment = true;
+  c.histogram.number_of_level_bands = 25;
+  c.histogram.normalization = Histogram_normalization::NONE;
+  c.size_weight = 0.35;
+  c.hks_fusion = 1;
+  return c;
+}
+
+CGAL_BOF_INLINE std::string Bof_configuration::describe() const
+{
+  std::ostringstream s;
+  s << (clustering == Clustering_method::LITERAL_KMEANS ? "literal k-means" : "tangent k-means") << ", K=" << keyshapes
+    << ", PCA " << pca_dimension << ", " << restarts << " restarts, DP " << (reparametrization ? "on" : "off") << "; "
+    << (histogram.soft_assignment ? "soft" : "hard") << ", " << histogram.number_of_level_bands << " level band(s), "
+    << (histogram.normalization == Histogram_normalization::L1 ? "L1-normalised" : "raw counts") << (tf_idf ? ", tf-idf" : "")
+    << ", size weight " << size_weight << ", level weight " << level_weight << "; " << (chi_squared ? "chi2" : "L1")
+    << " distance";
+  if(hks_fusion > 0) s << "; late fusion with the HKS bag of features (weight " << hks_fusion << ")";
+  if(hks_fusion > 0 && hks_time_scale_range > 1) s << ", time scales searched up to " << hks_time_scale_range;
+  if(hks_fusion > 0 && hks_partial_tolerance > 0) s << ", partial tolerance " << hks_partial_tolerance;
+  return s.str();
+}
+
+CGAL_BOF_INLINE std::string Bof_configuration::apply_overrides(const std::string& overrides)
+{
+  Bof_configuration c = *this;
+  const std::string error = c.apply_overrides_in_place(overrides);
+  if(error.empty()) *this = c;
+  return error;
+}
+
+CGAL_BOF_INLINE std::string Bof_configuration::apply_overrides_in_place(const std::string& overrides)
+{
+  std::stringstream ss(overrides);
+  std::string item;
+  while(std::getline(ss, item, ':'))
+  {
+    if(item.empty()) continue;
+    const std::size_t eq = item.find('=');
+    if(eq == std::string::npos) return "expected key=value, got '" + item + "'";
+    const std::string k = item.substr(0, eq), v = item.substr(eq + 1);
+    const bool on = v == "1" || v == "on" || v == "true";
+    try
+    {
+      if(k == "k") keyshapes = std::stoi(v);
+      else if(k == "pca") pca_dimension = std::stoi(v);
+      else if(k == "restarts") restarts = std::stoi(v);
+      else if(k == "dp") reparametrization = on;
+      else if(k == "bands") histogram.number_of_level_bands = std::stoul(v);
+      else if(k == "soft") histogram.soft_assignment = on;
+      else if(k == "norm" && (v == "l1" || v == "none"))
+        histogram.normalization = v == "none" ? Histogram_normalization::NONE : Histogram_normalization::L1;
+      else if(k == "tfidf") tf_idf = on;
+      else if(k == "size") size_weight = std::stod(v);
+      else if(k == "level") level_weight = std::stod(v);
+      else if(k == "hks") hks_fusion = std::stod(v);
+      else if(k == "hscale") hks_time_scale_range = std::stod(v);
+      else if(k == "htol") hks_partial_tolerance = std::stod(v);
+      else if(k == "dist" && (v == "l1" || v == "chi2")) chi_squared = v == "chi2";
+      else if(k == "clustering" && (v == "tangent" || v == "literal"))
+        clustering = v == "literal" ? Clustering_method::LITERAL_KMEANS : Clustering_method::TANGENT_KMEANS;
+      else return "unknown key or value '" + item + "'";
+    }
+    catch(const std::exception&)
+    {
+      return "bad value in '" + item + "'";
+    }
+  }
+  if(keyshapes < 1 || histogram.number_of_level_bands < 1) return "k and bands must be positive";
+  if(!(hks_time_scale_range >= 1) || !std::isfinite(hks_time_scale_range)) return "hscale must be a finite number >= 1";
+  if(!(hks_partial_tolerance >= 0 && hks_partial_tolerance <= 1)) return "htol must be in [0, 1]";
+  return std::string();
+}
+
+namespace internal {
+
+CGAL_BOF_INLINE double median_off_diagonal(const Eigen::MatrixXd& D)
+{
+  std::vector<double> v;
+  for(Eigen::Index i = 0; i < D.rows(); ++i)
+    for(Eigen::Index j = i + 1; j < D.cols(); ++j) v.push_back(D(i, j));
+  if(v.empty()) return 1;
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+  return v[v.size() / 2] > 0 ? v[v.size() / 2] : 1;
+}
+
+CGAL_BOF_INLINE double seconds_since(std::chrono::steady_clock::time_point t)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+CGAL_BOF_INLINE Eigen::MatrixXd compute_bof_distance_matrix_with_options(const std::vector<std::vector<Closed_curve_3>>& curves,
+                                                                         const std::vector<const Laplace_beltrami_eigenbasis*>& bases,
+                                                                         const Bof_configuration& configuration,
+                                                                         const Bof_distance_matrix_options& o,
+                                                                         Bof_shared_work* shared, Bof_timings* timings)
+{
+  const unsigned seed = o.seed;
+  const std::size_t threads = o.number_of_threads;
+  const internal::Progress_function& progress = o.progress;
+  Bof_shared_work local;
+  Bof_shared_work& work = shared ? *shared : local;
+  Bof_timings t_local;
+  Bof_timings& t = timings ? *timings : t_local;
+  const Bof_configuration& cfg = configuration;
+
+  std::vector<const Closed_curve_3*> all;
+  std::vector<std::size_t> first(curves.size() + 1, 0);
+  for(std::size_t m = 0; m < curves.size(); ++m)
+  {
+    if(curves[m].empty()) throw Invalid_input("shape " + std::to_string(m), "has no closed curve");
+    first[m] = all.size();
+    for(const auto& c : curves[m]) all.push_back(&c);
+  }
+  first[curves.size()] = all.size();
+
+  auto t0 = std::chrono::steady_clock::now();
+  const auto voc_np = parameters::number_of_keyshapes(cfg.keyshapes)
+                          .pca_dimension(cfg.pca_dimension)
+                          .number_of_restarts(cfg.restarts)
+                          .clustering_method(cfg.clustering)
+                          .size_weight(cfg.size_weight)
+                          .level_weight(cfg.level_weight)
+                          .random_seed(seed)
+                          .number_of_threads(threads);
+  Keyshape_vocabulary voc;
+  if(cfg.clustering == Clustering_method::TANGENT_KMEANS)
+  {
+    auto it = work.embeddings.find(cfg.reparametrization);
+    if(it == work.embeddings.end())
+    {
+      const Elastic_closed_curve_distance distance(parameters::use_reparametrization(cfg.reparametrization));
+      it = work.embeddings
+               .emplace(cfg.reparametrization,
+                        compute_curve_tangent_embedding(all, parameters::curve_distance(distance)
+                                                                 .random_seed(seed)
+                                                                 .number_of_threads(threads)
+                                                                 .progress_callback(progress)))
+               .first;
+    }
+    voc = build_keyshape_vocabulary(all, it->second, voc_np);
+  }
+  else
+    voc = build_keyshape_vocabulary(all, voc_np);
+  t.vocabulary = internal::seconds_since(t0);
+
+  t0 = std::chrono::steady_clock::now();
+  std::vector<Eigen::VectorXd> h(curves.size());
+  internal::parallel_for(curves.size(), threads, [&](std::size_t m) {
+    std::vector<int> levels;
+    for(std::size_t i = first[m]; i < first[m + 1]; ++i) levels.push_back(all[i]->level);
+    h[m] = bag_of_features_from_features(
+        voc.training_features.middleRows(static_cast<Eigen::Index>(first[m]), static_cast<Eigen::Index>(first[m + 1] - first[m])),
+        levels, voc, cfg.histogram);
+  });
+  if(cfg.tf_idf) apply_tf_idf(h);
+  const std::pair<double, double> hks_key(cfg.hks_time_scale_range, cfg.hks_partial_tolerance);
+  if(cfg.hks_fusion > 0 && !work.hks_distances.count(hks_key))
+  {
+    if(bases.size() != curves.size())
+      throw Invalid_input("bag of closed curves", "the fusion with the HKS bag of features needs the eigenbasis of every shape");
+    const Hks_vocabulary hv = build_hks_vocabulary(bases, parameters::random_seed(seed).number_of_threads(threads));
+    work.hks_distances[hks_key] = compute_hks_distance_matrix(
+        bases, hv,
+        parameters::time_scale_range(cfg.hks_time_scale_range).partial_tolerance(cfg.hks_partial_tolerance).number_of_threads(threads));
+  }
+  t.descriptors = internal::seconds_since(t0);
+
+  t0 = std::chrono::steady_clock::now();
+  Eigen::MatrixXd D =
+      cfg.chi_squared
+          ? compute_distance_matrix(h, parameters::histogram_distance(Chi_squared_histogram_distance()).number_of_threads(threads))
+          : compute_distance_matrix(h, parameters::histogram_distance(L1_histogram_distance()).number_of_threads(threads));
+  if(cfg.hks_fusion > 0)
+  {
+    const Eigen::MatrixXd& H = work.hks_distances.at(hks_key);
+    D = D / internal::median_off_diagonal(D) + cfg.hks_fusion * H / internal::median_off_diagonal(H);
+  }
+  t.matching = internal::seconds_since(t0);
+  return D;
+}
+
+} // namespace internal
+} // namespace CGAL_bof
+
+#endif // CGAL_BOF_RETRIEVAL_INTERNAL_BAG_OF_CLOSED_CURVES_IMPL_H
