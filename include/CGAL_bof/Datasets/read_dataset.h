@@ -33,13 +33,13 @@
 /// it, no classification file, an ambiguous choice, a malformed file, an empty class, a duplicated
 /// id, an id without a mesh.
 
+#include <CGAL_bof/config.h>
 #include <CGAL_bof/Datasets/read_classification.h>
 #include <CGAL_bof/exceptions.h>
 
 #include <algorithm>
 #include <cstddef>
 #include <filesystem>
-#include <map>
 #include <string>
 #include <system_error>
 #include <vector>
@@ -72,88 +72,29 @@ struct Dataset
   /// Number of classes.
   std::size_t number_of_classes() const { return class_names.size(); }
   /// The class index of each model.
-  std::vector<std::size_t> class_indices() const
-  {
-    std::vector<std::size_t> out;
-    for(const Dataset_model& m : models) out.push_back(m.class_index);
-    return out;
-  }
+  std::vector<std::size_t> class_indices() const;
   /// The class name of each model: the labels for `evaluate_retrieval()`.
-  std::vector<std::string> class_labels() const
-  {
-    std::vector<std::string> out;
-    for(const Dataset_model& m : models) out.push_back(class_names[m.class_index]);
-    return out;
-  }
+  std::vector<std::string> class_labels() const;
   /// The number of models of each class.
-  std::vector<std::size_t> class_sizes() const
-  {
-    std::vector<std::size_t> out(class_names.size(), 0);
-    for(const Dataset_model& m : models) ++out[m.class_index];
-    return out;
-  }
+  std::vector<std::size_t> class_sizes() const;
   /// The indices (into `models`) of the models of class `c`.
-  std::vector<std::size_t> models_of_class(std::size_t c) const
-  {
-    std::vector<std::size_t> out;
-    for(std::size_t i = 0; i < models.size(); ++i)
-      if(models[i].class_index == c) out.push_back(i);
-    return out;
-  }
+  std::vector<std::size_t> models_of_class(std::size_t c) const;
   /// The index of the model with id (or mesh stem) `id`, or `models.size()` if there is none.
-  std::size_t find_model(const std::string& id) const
-  {
-    for(std::size_t i = 0; i < models.size(); ++i)
-      if(models[i].id == id) return i;
-    for(std::size_t i = 0; i < models.size(); ++i)
-      if(models[i].name == id) return i;
-    return models.size();
-  }
+  std::size_t find_model(const std::string& id) const;
   /// The classification (ids grouped by class, in order), e.g. for `write_cla()`.
-  Classification classification() const
-  {
-    Classification c;
-    c.file = classification_file;
-    for(const std::string& n : class_names) c.add_class(n, {});
-    for(const Dataset_model& m : models) c.classes[m.class_index].models.push_back(m.id);
-    return c;
-  }
+  Classification classification() const;
 };
 
 /// \cond SKIP_IN_MANUAL
 namespace internal {
 
-inline bool is_mesh_extension(const std::filesystem::path& p)
-{
-  const std::string e = lowercase(p.extension().string());
-  return e == ".off" || e == ".obj" || e == ".ply" || e == ".stl";
-}
+CGAL_BOF_INLINE bool is_mesh_extension(const std::filesystem::path& p);
 
-inline bool path_is_directory(const std::filesystem::path& p)
-{
-  std::error_code ec;
-  return std::filesystem::is_directory(p, ec);
-}
+CGAL_BOF_INLINE bool path_is_directory(const std::filesystem::path& p);
 
-inline bool path_is_file(const std::filesystem::path& p)
-{
-  std::error_code ec;
-  return std::filesystem::is_regular_file(p, ec);
-}
+CGAL_BOF_INLINE bool path_is_file(const std::filesystem::path& p);
 
-inline std::string folder_name(const std::filesystem::path& folder)
-{
-  std::filesystem::path p = folder.lexically_normal();
-  if(p.filename().empty()) p = p.parent_path();
-  std::string name = p.filename().string();
-  if(name.empty() || name == "." || name == "..")
-  {
-    std::error_code ec;
-    const std::filesystem::path c = std::filesystem::weakly_canonical(folder, ec);
-    if(!ec && !c.filename().empty()) name = c.filename().string();
-  }
-  return name;
-}
+CGAL_BOF_INLINE std::string folder_name(const std::filesystem::path& folder);
 
 // Sorted list of the entries of `dir` accepted by `keep`.
 template <class Keep>
@@ -172,40 +113,9 @@ std::vector<std::filesystem::path> list_files(const std::filesystem::path& dir, 
   return out;
 }
 
-inline bool has_no_digit(const std::string& s)
-{
-  for(char c : s)
-    if(c >= '0' && c <= '9') return false;
-  return true;
-}
+CGAL_BOF_INLINE bool has_no_digit(const std::string& s);
 
-inline std::filesystem::path choose_classification_file(const std::filesystem::path& folder, const std::string& given)
-{
-  namespace fs = std::filesystem;
-  if(!given.empty())
-  {
-    const fs::path p(given);
-    if(path_is_file(p)) return p;
-    if(p.is_relative() && path_is_file(folder / p)) return folder / p;
-    throw Invalid_input(given, p.is_relative() ? "the classification file does not exist (looked here and in " +
-                                                     folder.string() + ")"
-                                               : "the classification file does not exist");
-  }
-  const std::vector<fs::path> clas = list_files(folder, [](const fs::path& p) { return lowercase(p.extension().string()) == ".cla"; });
-  const std::string name = folder_name(folder);
-  for(const fs::path& c : clas)
-    if(c.stem().string() == name) return c;
-  if(clas.size() == 1) return clas.front();
-  if(clas.size() > 1)
-  {
-    std::string list;
-    for(const fs::path& c : clas) list += (list.empty() ? "" : ", ") + c.filename().string();
-    throw Invalid_input(folder.string(), "holds several .cla files (" + list + ") and none is named " + name +
-                                             ".cla: pass the one to use explicitly (bof_benchmark --cla FILE)");
-  }
-  if(path_is_file(folder / "classes.csv")) return folder / "classes.csv";
-  throw Invalid_input(folder.string(), "holds no classification file: expected a PSB .cla file or classes.csv beside meshes/");
-}
+CGAL_BOF_INLINE std::filesystem::path choose_classification_file(const std::filesystem::path& folder, const std::string& given);
 
 } // namespace internal
 /// \endcond
@@ -219,106 +129,12 @@ inline std::filesystem::path choose_classification_file(const std::filesystem::p
 ///        current directory, or relative to `folder`); empty: chosen as documented
 /// \throws Invalid_input naming the folder or file and the reason (with a line number for a
 ///         problem in the classification file)
-inline Dataset read_dataset(const std::string& folder, const std::string& classification_file = std::string())
-{
-  namespace fs = std::filesystem;
-  const fs::path dir(folder);
-  {
-    std::error_code ec;
-    if(!fs::exists(dir, ec)) throw Invalid_input(folder, "the dataset folder does not exist");
-  }
-  if(!internal::path_is_directory(dir)) throw Invalid_input(folder, "is not a folder (a dataset is a folder holding meshes/)");
-  const fs::path mesh_dir = dir / "meshes";
-  if(!internal::path_is_directory(mesh_dir))
-    throw Invalid_input(folder, "has no meshes/ subfolder (a dataset folder holds meshes/*.off and a .cla file or classes.csv)");
-
-  const fs::path cla = internal::choose_classification_file(dir, classification_file);
-  const Classification classification = read_classification(cla.string());
-
-  const std::vector<fs::path> meshes = internal::list_files(mesh_dir, internal::is_mesh_extension);
-  if(meshes.empty()) throw Invalid_input(mesh_dir.string(), "holds no mesh file (.off, .obj, .ply or .stl)");
-  std::map<std::string, std::vector<std::size_t>> by_stem, by_suffix;
-  for(std::size_t i = 0; i < meshes.size(); ++i)
-  {
-    const std::string stem = meshes[i].stem().string();
-    by_stem[stem].push_back(i);
-    // every id that `stem` = non-digit prefix + id maps here
-    for(std::size_t k = 1; k < stem.size() && !(stem[k - 1] >= '0' && stem[k - 1] <= '9'); ++k)
-      by_suffix[stem.substr(k)].push_back(i);
-  }
-
-  Dataset d;
-  d.folder = folder;
-  d.name = internal::folder_name(dir);
-  d.classification_file = cla.string();
-  std::vector<std::size_t> mesh_owner(meshes.size(), static_cast<std::size_t>(-1));
-  std::vector<std::string> missing;
-  std::string first_missing;
-  for(std::size_t c = 0; c < classification.classes.size(); ++c)
-  {
-    const Classification::Class& k = classification.classes[c];
-    d.class_names.push_back(k.name);
-    for(std::size_t i = 0; i < k.models.size(); ++i)
-    {
-      const std::string& id = k.models[i];
-      const std::size_t line = i < k.model_lines.size() ? k.model_lines[i] : 0;
-      const std::string where = line > 0 ? "line " + std::to_string(line) + ": " : std::string();
-      const std::vector<std::size_t>* found = nullptr;
-      auto s = by_stem.find(id);
-      if(s != by_stem.end()) found = &s->second;
-      else
-      {
-        auto p = by_suffix.find(id);
-        if(p != by_suffix.end()) found = &p->second;
-      }
-      if(found == nullptr)
-      {
-        if(missing.empty())
-          first_missing = where + "model id '" + id + "' of class '" + k.name + "' has no mesh file in " + mesh_dir.string() +
-                          " (expected " + id + ".off, or a prefix without digits followed by the id such as T" + id +
-                          ".off; extensions .off, .obj, .ply, .stl)";
-        missing.push_back(id);
-        continue;
-      }
-      if(found->size() > 1)
-      {
-        std::string list;
-        for(std::size_t m : *found) list += (list.empty() ? "" : ", ") + meshes[m].filename().string();
-        throw Invalid_input(cla.string(), where + "model id '" + id + "' matches several mesh files (" + list +
-                                              "): the mapping is ambiguous");
-      }
-      const std::size_t m = found->front();
-      if(mesh_owner[m] != static_cast<std::size_t>(-1))
-      {
-        const Dataset_model& other = d.models[mesh_owner[m]];
-        throw Invalid_input(cla.string(), where + "model ids '" + other.id + "'" +
-                                              (other.line > 0 ? " (line " + std::to_string(other.line) + ")" : std::string()) +
-                                              " and '" + id + "' both map to " + meshes[m].filename().string());
-      }
-      mesh_owner[m] = d.models.size();
-      Dataset_model dm;
-      dm.id = id;
-      dm.name = meshes[m].stem().string();
-      dm.mesh_file = meshes[m].string();
-      dm.class_index = c;
-      dm.line = line;
-      d.models.push_back(dm);
-    }
-  }
-  if(!missing.empty())
-  {
-    std::string reason = first_missing;
-    if(missing.size() > 1)
-    {
-      reason += "; " + std::to_string(missing.size() - 1) + " more id(s) without a mesh:";
-      for(std::size_t i = 1; i < missing.size() && i <= 10; ++i) reason += " " + missing[i];
-      if(missing.size() > 11) reason += " ...";
-    }
-    throw Invalid_input(cla.string(), reason);
-  }
-  return d;
-}
+CGAL_BOF_INLINE Dataset read_dataset(const std::string& folder, const std::string& classification_file = std::string());
 
 } // namespace CGAL_bof
+
+#if CGAL_BOF_HEADER_ONLY
+#include <CGAL_bof/Datasets/internal/read_dataset_impl.h>
+#endif
 
 #endif // CGAL_BOF_DATASETS_READ_DATASET_H

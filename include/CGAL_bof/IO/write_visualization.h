@@ -15,6 +15,7 @@
 /// - `write_points_xyz()`: points (feature points, sources) as `x y z` lines.
 /// Colour map: a perceptually ordered blue → cyan → yellow → red ramp over [min, max] of the values.
 
+#include <CGAL_bof/config.h>
 #include <CGAL_bof/Closed_curve_3.h>
 #include <CGAL_bof/exceptions.h>
 #include <CGAL_bof/parameters.h>
@@ -34,18 +35,7 @@ namespace CGAL_bof {
 
 /// \ingroup PkgCGAL_bofIO
 /// The colour (8-bit RGB) of `t` in [0, 1] on the ramp of the file documentation.
-inline std::array<unsigned char, 3> ramp_color(double t)
-{
-  t = std::min(1.0, std::max(0.0, std::isfinite(t) ? t : 0.0));
-  static const double stops[5][3] = {{0.19, 0.27, 0.67}, {0.25, 0.68, 0.85}, {0.55, 0.85, 0.55}, {0.99, 0.80, 0.25}, {0.84, 0.19, 0.15}};
-  const double x = t * 4.0;
-  const int i = std::min(3, static_cast<int>(x));
-  const double f = x - i;
-  std::array<unsigned char, 3> c;
-  for(int k = 0; k < 3; ++k)
-    c[static_cast<std::size_t>(k)] = static_cast<unsigned char>(std::lround(255.0 * ((1 - f) * stops[i][k] + f * stops[i + 1][k])));
-  return c;
-}
+CGAL_BOF_INLINE std::array<unsigned char, 3> ramp_color(double t);
 
 /// \ingroup PkgCGAL_bofIO
 /// Writes `tm` as an ASCII PLY whose vertices are coloured by `value_map` (a
@@ -171,5 +161,9 @@ void write_points_xyz(const std::string& file, const TriangleMesh& tm, const Ver
 }
 
 } // namespace CGAL_bof
+
+#if CGAL_BOF_HEADER_ONLY
+#include <CGAL_bof/IO/internal/write_visualization_impl.h>
+#endif
 
 #endif // CGAL_BOF_IO_WRITE_VISUALIZATION_H

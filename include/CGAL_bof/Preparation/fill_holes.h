@@ -23,6 +23,7 @@
 /// and the failure is counted. The patch is an approximation: its area is not the area that was
 /// removed, and nothing is known about the removed part's shape beyond its rim.
 
+#include <CGAL_bof/config.h>
 #include <CGAL_bof/exceptions.h>
 #include <CGAL_bof/parameters.h>
 
@@ -34,7 +35,6 @@
 
 #include <cstddef>
 #include <iterator>
-#include <sstream>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -59,16 +59,7 @@ struct Hole_filling_report
       Vertices added inside the patches. */
 
   /// One line ("" when the mesh had no boundary).
-  std::string summary() const
-  {
-    if(holes_found == 0) return std::string();
-    std::ostringstream s;
-    s << holes_filled << " of " << holes_found << " holes filled (" << faces_added << " faces, " << vertices_added
-      << " vertices added)";
-    if(holes_left_open) s << "; " << holes_left_open << " left open";
-    if(fairing_failures) s << "; " << fairing_failures << " not faired";
-    return s.str();
-  }
+  std::string summary() const;
 };
 
 /// \ingroup PkgCGAL_bofPreparation
@@ -142,5 +133,9 @@ Hole_filling_report fill_holes(TriangleMesh& tm, const NamedParameters& np = CGA
 }
 
 } // namespace CGAL_bof
+
+#if CGAL_BOF_HEADER_ONLY
+#include <CGAL_bof/Preparation/internal/fill_holes_impl.h>
+#endif
 
 #endif // CGAL_BOF_PREPARATION_FILL_HOLES_H

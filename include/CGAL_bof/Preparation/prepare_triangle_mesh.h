@@ -25,6 +25,7 @@
 /// scaled uniformly to unit total area; the scale factor is recorded in the report. After this
 /// stage every parameter of the later stages is scale free.
 
+#include <CGAL_bof/config.h>
 #include <CGAL_bof/exceptions.h>
 #include <CGAL_bof/parameters.h>
 
@@ -39,7 +40,6 @@
 
 #include <cmath>
 #include <cstddef>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -99,26 +99,7 @@ struct Mesh_preparation_report
   double translation[3] = {0, 0, 0};
 
   /// One line per non-trivial item, for logs ("" when nothing was changed).
-  std::string summary() const
-  {
-    std::ostringstream s;
-    auto item = [&s](std::size_t n, const char* what) {
-      if(n != 0) s << (s.tellp() > 0 ? "; " : "") << n << ' ' << what;
-    };
-    item(polygons_triangulated, "polygons triangulated");
-    item(invalid_polygons_removed, "invalid or duplicate polygons removed");
-    item(duplicate_points_merged, "duplicate points merged");
-    item(polygons_reoriented, "polygons reoriented consistently");
-    item(non_manifold_points_duplicated, "points duplicated to make the mesh manifold");
-    item(isolated_vertices_removed, "isolated vertices removed");
-    if(components_dropped != 0)
-      s << (s.tellp() > 0 ? "; " : "") << components_dropped << " of " << components
-        << " components dropped (" << faces_dropped << " faces)";
-    if(orientation_reversed) s << (s.tellp() > 0 ? "; " : "") << "orientation reversed";
-    item(degenerate_faces, "zero-area faces");
-    item(boundary_edges, "boundary edges");
-    return s.str();
-  }
+  std::string summary() const;
 };
 
 namespace internal {
@@ -192,6 +173,10 @@ double signed_volume(const TriangleMesh& tm, const VPM& vpm)
 // Bound on (longest edge) / sqrt(total area): at unit area, squared lengths and the products of
 // Heron's formula stay far from the overflow of double (1e308).
 constexpr double max_edge_to_sqrt_area = 1e30;
+
+// Throws Invalid_input naming `input_name` when longest / sqrt(area) is not at most
+// max_edge_to_sqrt_area (a degenerate sliver).
+CGAL_BOF_INLINE void check_edge_to_area_ratio(const std::string& input_name, double longest, double area);
 
 template <class TriangleMesh, class NamedParameters>
 Mesh_preparation_report prepare_triangle_mesh_impl(TriangleMesh& tm, const std::string& input_name,
@@ -317,14 +302,7 @@ Mesh_preparation_report prepare_triangle_mesh_impl(TriangleMesh& tm, const std::
                                                CGAL::to_double(p.y()) - CGAL::to_double(q.y()),
                                                CGAL::to_double(p.z()) - CGAL::to_double(q.z())));
     }
-    const double ratio = longest / std::sqrt(area);
-    if(!(ratio <= max_edge_to_sqrt_area))
-    {
-      std::ostringstream s;
-      s << "degenerate mesh: its longest edge is " << ratio << " times the square root of its area (more than "
-        << max_edge_to_sqrt_area << "), too thin a sliver for double precision";
-      throw Invalid_input(input_name, s.str());
-    }
+    check_edge_to_area_ratio(input_name, longest, area);
   }
   for(double a : areas)
     if(a <= 1e-12 * max_face) ++report.degenerate_faces;
@@ -385,5 +363,9 @@ Mesh_preparation_report prepare_triangle_mesh(TriangleMesh& tm,
 }
 
 } // namespace CGAL_bof
+
+#if CGAL_BOF_HEADER_ONLY
+#include <CGAL_bof/Preparation/internal/prepare_triangle_mesh_impl.h>
+#endif
 
 #endif // CGAL_BOF_PREPARATION_PREPARE_TRIANGLE_MESH_H

@@ -27,6 +27,7 @@
 /// | non-manifold edges or vertices, inconsistent orientations | `CGAL::Polygon_mesh_processing::orient_polygon_soup()` orients the soup consistently (the polygons whose orientation disagreed are counted) and duplicates the points where no manifold orientation exists (counted) |
 /// Then the rules of `prepare_triangle_mesh()` apply.
 
+#include <CGAL_bof/config.h>
 #include <CGAL_bof/Preparation/internal/mesh_file_checks.h>
 #include <CGAL_bof/Preparation/prepare_triangle_mesh.h>
 
@@ -38,42 +39,29 @@
 
 #include <algorithm>
 #include <array>
-#include <cctype>
-#include <cstdint>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
 namespace CGAL_bof {
 namespace internal {
 
-inline std::string lowercase_extension(const std::string& file)
-{
-  const std::size_t dot = file.find_last_of('.');
-  const std::size_t slash = file.find_last_of("/\\");
-  if(dot == std::string::npos || (slash != std::string::npos && dot < slash)) return std::string();
-  std::string ext = file.substr(dot + 1);
-  for(char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext;
-}
+CGAL_BOF_INLINE std::string lowercase_extension(const std::string& file);
 
 // After a parse failure: does the (text) file contain a "nan" or "inf" token, which CGAL's text
 // readers do not parse? Used only to give a precise reason.
-inline bool text_has_non_finite_number(const std::string& file)
-{
-  std::ifstream in(file);
-  std::string token;
-  std::size_t guard = 0;
-  while(in >> token && ++guard < 50000000)
-  {
-    std::string t;
-    for(char c : token) t += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    if(!t.empty() && (t[0] == '-' || t[0] == '+')) t.erase(0, 1);
-    if(t == "nan" || t == "inf" || t == "infinity" || t.rfind("nan(", 0) == 0) return true;
-  }
-  return false;
-}
+CGAL_BOF_INLINE bool text_has_non_finite_number(const std::string& file);
+
+// The checks of `file` before it is read: a supported extension (returned, lowercase), a file
+// that opens and is not empty, and for PLY the structure that CGAL's reader trusts
+// (check_ply_structure()). Throws Invalid_input with the reason.
+CGAL_BOF_INLINE std::string check_mesh_file(const std::string& file);
+
+// Ear clipping of one simple polygon projected on the plane orthogonal to its Newell normal, the
+// coordinates of its vertices given in order (xyz[i] for poly[i]); appends triangles of indices of
+// `poly` to `out`. Falls back to a fan when no ear is found (self-intersecting polygon).
+CGAL_BOF_INLINE void triangulate_polygon_coordinates(const std::vector<std::size_t>& poly,
+                                                     const std::vector<std::array<double, 3>>& xyz,
+                                                     std::vector<std::vector<std::size_t>>& out);
 
 // Ear clipping of one simple polygon (indices into `pts`) projected on the plane orthogonal to
 // its Newell normal. Falls back to a fan when no ear is found (self-intersecting polygon).
@@ -81,62 +69,13 @@ template <class Point>
 void triangulate_polygon(const std::vector<std::size_t>& poly, const std::vector<Point>& pts,
                          std::vector<std::vector<std::size_t>>& out)
 {
-  const std::size_t m = poly.size();
-  double nx = 0, ny = 0, nz = 0;
-  for(std::size_t i = 0; i < m; ++i)
-  {
-    const Point& a = pts[poly[i]];
-    const Point& b = pts[poly[(i + 1) % m]];
-    const double ax = CGAL::to_double(a.x()), ay = CGAL::to_double(a.y()), az = CGAL::to_double(a.z());
-    const double bx = CGAL::to_double(b.x()), by = CGAL::to_double(b.y()), bz = CGAL::to_double(b.z());
-    nx += (ay - by) * (az + bz);
-    ny += (az - bz) * (ax + bx);
-    nz += (ax - bx) * (ay + by);
-  }
-  // Drop the coordinate of largest normal component.
-  int drop = 2;
-  if(std::abs(nx) >= std::abs(ny) && std::abs(nx) >= std::abs(nz)) drop = 0;
-  else if(std::abs(ny) >= std::abs(nz)) drop = 1;
-  const double sign = (drop == 0 ? nx : drop == 1 ? ny : nz) >= 0 ? 1.0 : -1.0;
-  std::vector<std::array<double, 2>> uv(m);
-  for(std::size_t i = 0; i < m; ++i)
+  std::vector<std::array<double, 3>> xyz(poly.size());
+  for(std::size_t i = 0; i < poly.size(); ++i)
   {
     const Point& p = pts[poly[i]];
-    const double c[3] = {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
-    uv[i] = {c[(drop + 1) % 3], c[(drop + 2) % 3]};
+    xyz[i] = {{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}};
   }
-  auto cross = [&](std::size_t a, std::size_t b, std::size_t c) {
-    return sign * ((uv[b][0] - uv[a][0]) * (uv[c][1] - uv[a][1]) - (uv[b][1] - uv[a][1]) * (uv[c][0] - uv[a][0]));
-  };
-  std::vector<std::size_t> ring(m);
-  for(std::size_t i = 0; i < m; ++i) ring[i] = i;
-  std::size_t guard = 0;
-  while(ring.size() > 3 && guard < 4 * m * m)
-  {
-    bool clipped = false;
-    const std::size_t r = ring.size();
-    for(std::size_t i = 0; i < r; ++i, ++guard)
-    {
-      const std::size_t a = ring[(i + r - 1) % r], b = ring[i], c = ring[(i + 1) % r];
-      if(cross(a, b, c) <= 0) continue; // reflex or flat
-      bool inside = false;
-      for(std::size_t j = 0; j < r && !inside; ++j)
-      {
-        const std::size_t p = ring[j];
-        if(p == a || p == b || p == c) continue;
-        inside = cross(a, b, p) >= 0 && cross(b, c, p) >= 0 && cross(c, a, p) >= 0;
-      }
-      if(inside) continue;
-      out.push_back({poly[a], poly[b], poly[c]});
-      ring.erase(ring.begin() + static_cast<std::ptrdiff_t>(i));
-      clipped = true;
-      break;
-    }
-    if(!clipped) break;
-  }
-  // Fan on what is left (a triangle, or a polygon without ears).
-  for(std::size_t i = 1; i + 1 < ring.size(); ++i)
-    out.push_back({poly[ring[0]], poly[ring[i]], poly[ring[i + 1]]});
+  triangulate_polygon_coordinates(poly, xyz, out);
 }
 
 // Counts the polygons whose orientation orient_polygon_soup() reverses.
@@ -167,21 +106,7 @@ Mesh_preparation_report read_triangle_mesh(const std::string& file, TriangleMesh
   typedef typename boost::property_traits<
       typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::type>::value_type Point;
 
-  const std::string ext = internal::lowercase_extension(file);
-  if(ext != "off" && ext != "obj" && ext != "ply" && ext != "stl")
-    throw Invalid_input(file, "unsupported file extension '" + ext + "' (expected .off, .obj, .ply or .stl)");
-  {
-    std::ifstream probe(file, std::ios::binary | std::ios::ate);
-    if(!probe) throw Invalid_input(file, "cannot open the file (missing or unreadable)");
-    const std::streamoff end = probe.tellg();
-    if(end <= 0) throw Invalid_input(file, "the file is empty");
-  }
-  if(ext == "ply")
-  {
-    // CGAL's PLY reader trusts the header and the list lengths: check them first.
-    const std::string problem = internal::check_ply_structure(file);
-    if(!problem.empty()) throw Invalid_input(file, problem);
-  }
+  const std::string ext = internal::check_mesh_file(file);
 
   std::vector<Point> points;
   std::vector<std::vector<std::size_t>> polygons;
@@ -273,5 +198,9 @@ Mesh_preparation_report read_triangle_mesh(const std::string& file, TriangleMesh
 }
 
 } // namespace CGAL_bof
+
+#if CGAL_BOF_HEADER_ONLY
+#include <CGAL_bof/Preparation/internal/read_triangle_mesh_impl.h>
+#endif
 
 #endif // CGAL_BOF_PREPARATION_READ_TRIANGLE_MESH_H

@@ -6,74 +6,31 @@
 // Shared by the SVG writers of IO/: text escaping, colours, numbers and the document around a
 // drawing. Colour channels are in [0, 1] (clamped) and written as 8-bit hex triplets.
 
+#include <CGAL_bof/config.h>
 #include <CGAL_bof/exceptions.h>
 
-#include <algorithm>
-#include <cmath>
-#include <fstream>
-#include <iomanip>
-#include <sstream>
 #include <string>
 
 namespace CGAL_bof {
 namespace internal {
 
-inline std::string xml_escape(const std::string& s)
-{
-  std::string out;
-  for(char c : s)
-  {
-    switch(c)
-    {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
+CGAL_BOF_INLINE std::string xml_escape(const std::string& s);
 
-inline std::string svg_hex_color(double r, double g, double b)
-{
-  static const char digits[] = "0123456789abcdef";
-  std::string s = "#";
-  for(double x : {r, g, b})
-  {
-    const int v = int(std::lround(255 * std::min(1.0, std::max(0.0, std::isfinite(x) ? x : 0.0))));
-    s += digits[v / 16];
-    s += digits[v % 16];
-  }
-  return s;
-}
+CGAL_BOF_INLINE std::string svg_hex_color(double r, double g, double b);
 
 // A number with `digits` digits after the decimal point (SVG coordinates, tick labels).
-inline std::string fixed(double v, int digits = 2)
-{
-  std::ostringstream s;
-  s << std::fixed << std::setprecision(digits) << v;
-  return s.str();
-}
+CGAL_BOF_INLINE std::string fixed(double v, int digits = 2);
 
 // Writes `body` as a W x H pixel SVG document on a white background (sans-serif text of
 // `font_size`); Invalid_input naming `file` if it cannot be written (`what`: "the heat maps", ...).
-inline void write_svg_document(const std::string& file, double width, double height, int font_size, const std::string& body,
-                               const std::string& what)
-{
-  std::ofstream out(file, std::ios::binary | std::ios::trunc);
-  if(!out) throw Invalid_input(file, "cannot open the file for writing");
-  out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << fixed(width, 0) << "\" height=\"" << fixed(height, 0)
-      << "\" viewBox=\"0 0 " << fixed(width, 0) << ' ' << fixed(height, 0) << "\" font-family=\"sans-serif\" font-size=\""
-      << font_size << "\">\n"
-      << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
-      << body << "</svg>\n";
-  out.flush();
-  if(!out) throw Invalid_input(file, "writing " + what + " failed");
-}
+CGAL_BOF_INLINE void write_svg_document(const std::string& file, double width, double height, int font_size, const std::string& body,
+                               const std::string& what);
 
 } // namespace internal
 } // namespace CGAL_bof
+
+#if CGAL_BOF_HEADER_ONLY
+#include <CGAL_bof/IO/internal/svg_utilities_impl.h>
+#endif
 
 #endif // CGAL_BOF_IO_INTERNAL_SVG_UTILITIES_H
