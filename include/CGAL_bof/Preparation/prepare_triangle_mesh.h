@@ -36,7 +36,6 @@
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
 #include <CGAL/Polygon_mesh_processing/manifoldness.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
-#include <CGAL/Polygon_mesh_processing/repair.h>
 
 #include <cmath>
 #include <cstddef>
@@ -114,6 +113,22 @@ template <class P>
 void collect_garbage_if_any(CGAL::Surface_mesh<P>& sm)
 {
   if(sm.has_garbage()) sm.collect_garbage();
+}
+
+// Removes the vertices without incident halfedge and returns their number: what
+// CGAL::Polygon_mesh_processing::remove_isolated_vertices() does (same test, same order), whose
+// header (Polygon_mesh_processing/repair.h, with the repair of self-intersections) is one of the
+// most expensive of CGAL to compile.
+template <class TriangleMesh>
+std::size_t remove_isolated_vertices(TriangleMesh& tm)
+{
+  typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
+  std::vector<vertex_descriptor> to_be_removed;
+  for(vertex_descriptor v : vertices(tm))
+    if(CGAL::halfedges_around_target(v, tm).first == CGAL::halfedges_around_target(v, tm).second)
+      to_be_removed.push_back(v);
+  for(vertex_descriptor v : to_be_removed) remove_vertex(v, tm);
+  return to_be_removed.size();
 }
 
 template <class Point>
@@ -225,7 +240,7 @@ Mesh_preparation_report prepare_triangle_mesh_impl(TriangleMesh& tm, const std::
     }
   }
 
-  report.isolated_vertices_removed += PMP::remove_isolated_vertices(tm);
+  report.isolated_vertices_removed += internal::remove_isolated_vertices(tm);
   report.non_manifold_points_duplicated += PMP::duplicate_non_manifold_vertices(tm, CGAL::parameters::vertex_point_map(vpm));
 
   // Connected components; keep the one of largest area.
@@ -242,7 +257,7 @@ Mesh_preparation_report prepare_triangle_mesh_impl(TriangleMesh& tm, const std::
           PMP::keep_largest_connected_components(tm, 1, CGAL::parameters::face_size_map(farea));
       report.components_dropped = removed_cc;
       report.faces_dropped = before - faces(tm).size();
-      report.isolated_vertices_removed += PMP::remove_isolated_vertices(tm);
+      report.isolated_vertices_removed += internal::remove_isolated_vertices(tm);
     }
   }
 
