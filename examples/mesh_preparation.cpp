@@ -15,6 +15,8 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/bounding_box.h>
 
+#include <Eigen/Eigenvalues>
+
 #include <array>
 #include <filesystem>
 #include <fstream>

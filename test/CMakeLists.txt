@@ -70,4 +70,6 @@ add_test(NAME InstalledPackageBuildsConsumer
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_check
     -DGENERATOR=${CMAKE_GENERATOR}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/check_consumer.cmake)
-set_tests_properties(InstalledPackageBuildsConsumer PROPERTIES TIMEOUT 600)
+# COST: ctest -j starts it first, so that its two minutes of compiling overlap the other tests
+# instead of ending the run alone.
+set_tests_properties(InstalledPackageBuildsConsumer PROPERTIES TIMEOUT 600 COST 10000)
