@@ -27,6 +27,7 @@
 #include <CGAL_bof/Closed_curve_3.h>
 #include <CGAL_bof/Level_curves/Marching_triangles_extractor.h>
 #include <CGAL_bof/Spectral/Eigenbasis_cache.h>
+#include <CGAL_bof/internal/binary_io.h>
 
 #include <Eigen/Core>
 
@@ -51,70 +52,10 @@ namespace cache_format {
 constexpr std::uint32_t curves_version = 1;
 constexpr std::uint32_t method_version = 1;
 
-// Appends plain values to a byte string.
-class Writer
-{
-public:
-  template <class T>
-  void put(const T& v) { m_bytes.append(reinterpret_cast<const char*>(&v), sizeof(T)); }
-  void put_bytes(const void* p, std::size_t n)
-  {
-    if(n != 0) m_bytes.append(static_cast<const char*>(p), n); // p may be null when n == 0
-  }
-  // The bytes followed by their FNV-1a checksum.
-  std::string finish() const
-  {
-    CGAL_bof::internal::Fnv1a h;
-    h.add(m_bytes.data(), m_bytes.size());
-    const std::uint64_t c = h.value();
-    std::string out = m_bytes;
-    out.append(reinterpret_cast<const char*>(&c), 8);
-    return out;
-  }
-
-private:
-  std::string m_bytes;
-};
-
-// Reads plain values from a byte string, never past its end (get() returns false instead).
-class Reader
-{
-public:
-  Reader(const char* data, std::size_t size) : m_p(data), m_end(data + size) {}
-  template <class T>
-  bool get(T& v)
-  {
-    if(remaining() < sizeof(T)) return false;
-    std::memcpy(&v, m_p, sizeof(T));
-    m_p += sizeof(T);
-    return true;
-  }
-  bool get_bytes(void* out, std::size_t n)
-  {
-    if(n == 0) return true; // out may be null (an empty matrix or string)
-    if(remaining() < n) return false;
-    std::memcpy(out, m_p, n);
-    m_p += n;
-    return true;
-  }
-  std::size_t remaining() const { return static_cast<std::size_t>(m_end - m_p); }
-
-private:
-  const char* m_p;
-  const char* m_end;
-};
-
-// Checks the trailing checksum of `bytes`; on success `payload` is the size without it.
-inline bool checksum_ok(const std::string& bytes, std::size_t& payload)
-{
-  if(bytes.size() < 8) return false;
-  payload = bytes.size() - 8;
-  CGAL_bof::internal::Fnv1a h;
-  h.add(bytes.data(), payload);
-  std::uint64_t c;
-  std::memcpy(&c, bytes.data() + payload, 8);
-  return c == h.value();
-}
+// The byte strings of the library (internal/binary_io.h).
+using Writer = CGAL_bof::internal::Byte_writer;
+using Reader = CGAL_bof::internal::Byte_reader;
+using CGAL_bof::internal::checksum_ok;
 
 // The header of an entry: the magic (8 bytes), the format version, a zero word, the key.
 inline void put_header(Writer& w, const char* magic, std::uint32_t version, std::uint64_t key)

@@ -6,6 +6,7 @@
 #   fuzz_classification                                          read_cla / read_classes_csv / read_dataset
 #   fuzz_eigenbasis_cache                                        read_eigenbasis / Eigenbasis_cache
 #   fuzz_run_cache                                               bof_benchmark run cache: curves and method entries
+#   fuzz_index                                                   Shape_index::load (the index file)
 #   make_seed_corpus                                             writes the seed corpora and dictionaries
 # CGAL and Eigen assertions stay ON (no NDEBUG, no CGAL_NDEBUG): they signal bugs.
 cmake_minimum_required(VERSION 3.16)
@@ -55,7 +56,7 @@ foreach(format off ply obj stl)
   bof_fuzz_link(fuzz_mesh_${format})
 endforeach()
 
-foreach(target fuzz_classification fuzz_eigenbasis_cache fuzz_run_cache)
+foreach(target fuzz_classification fuzz_eigenbasis_cache fuzz_run_cache fuzz_index)
   add_executable(${target} ${target}.cpp)
   target_compile_options(${target} PRIVATE ${bof_common_options} ${bof_sanitize_compile} -fsanitize=fuzzer)
   target_link_options(${target} PRIVATE ${bof_sanitize_link} -fsanitize=fuzzer)

@@ -9,6 +9,8 @@
 // Seeds are named seed_<what>; existing files of a corpus folder (inputs the fuzzer added) are kept.
 #include "../benchmark/bof_benchmark_cache.h"
 
+#include <CGAL_bof/Index/Shape_index.h>
+#include <CGAL_bof/Index/describe_shape.h>
 #include <CGAL_bof/Spectral/Eigenbasis_cache.h>
 #include <CGAL_bof/Spectral/compute_laplace_beltrami_eigenbasis.h>
 
@@ -576,16 +578,19 @@ void classification_seeds(Writer& w)
              "18446744073709551615"});
 }
 
+// The mesh of a soup of triangles.
+Mesh mesh_of(const Soup& s)
+{
+  Mesh tm;
+  std::vector<Mesh::Vertex_index> v;
+  for(const auto& p : s.points) v.push_back(tm.add_vertex(K::Point_3(p[0], p[1], p[2])));
+  for(const auto& f : s.faces) tm.add_face(v[f[0]], v[f[1]], v[f[2]]);
+  return tm;
+}
+
 void eigenbasis_seeds(Writer& w)
 {
   const std::string t = "fuzz_eigenbasis_cache";
-  auto to_mesh = [](const Soup& s) {
-    Mesh tm;
-    std::vector<Mesh::Vertex_index> v;
-    for(const auto& p : s.points) v.push_back(tm.add_vertex(K::Point_3(p[0], p[1], p[2])));
-    for(const auto& f : s.faces) tm.add_face(v[f[0]], v[f[1]], v[f[2]]);
-    return tm;
-  };
   auto bytes_of = [](const CGAL_bof::Laplace_beltrami_eigenbasis& b, std::uint64_t fp) {
     std::ostringstream out(std::ios::binary);
     CGAL_bof::write_eigenbasis(out, b, fp);
@@ -594,11 +599,11 @@ void eigenbasis_seeds(Writer& w)
   auto with_mode = [](std::uint8_t mode, const std::string& bytes) { return std::string(1, static_cast<char>(mode)) + bytes; };
   const std::uint64_t seed_fingerprint = 0x0123456789abcdefULL; // as in fuzz_eigenbasis_cache.cpp
 
-  const Mesh oct = to_mesh(octahedron());
+  const Mesh oct = mesh_of(octahedron());
   const auto np = bp::number_of_eigenpairs(std::size_t(3));
   const std::uint64_t key = CGAL_bof::eigenbasis_fingerprint(oct, np);
   const CGAL_bof::Laplace_beltrami_eigenbasis b_oct = CGAL_bof::compute_laplace_beltrami_eigenbasis(oct, np);
-  const Mesh ico = to_mesh(icosphere(1));
+  const Mesh ico = mesh_of(icosphere(1));
   const CGAL_bof::Laplace_beltrami_eigenbasis b_ico =
       CGAL_bof::compute_laplace_beltrami_eigenbasis(ico, bp::number_of_eigenpairs(std::size_t(5)));
   const CGAL_bof::Laplace_beltrami_eigenbasis b_small(Eigen::VectorXd::Constant(1, 0.0), Eigen::MatrixXd::Constant(1, 1, 1.0),
@@ -690,6 +695,57 @@ void run_cache_seeds(Writer& w)
              std::string("\xff\xff\xff\xff\xff\xff\xff\xff", 8), std::string("\x08\x00\x00\x00\x00\x00\x00\x00", 8)});
 }
 
+
+void index_seeds(Writer& w)
+{
+  const std::string t = "fuzz_index";
+  auto with_mode = [](std::uint8_t mode, const std::string& bytes) { return std::string(1, static_cast<char>(mode)) + bytes; };
+  std::vector<CGAL_bof::Shape_description> d;
+  for(int level : {2, 3})
+  {
+    Mesh tm = mesh_of(icosphere(level));
+    CGAL_bof::prepare_triangle_mesh(tm);
+    d.push_back(CGAL_bof::describe_shape(tm, "ico" + std::to_string(level), bp::number_of_eigenpairs(std::size_t(60))));
+  }
+  const std::string file = (w.root / "index_seed.bofidx").string();
+  auto bytes_of = [&](const CGAL_bof::Shape_index& index) {
+    index.save(file);
+    std::ifstream in(file, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+  };
+  const std::string small = bytes_of(CGAL_bof::Shape_index::build(d, {"hks-bof", "shapedna"}, {"a", "b"}));
+  w.seed(t, "hks_shapedna", with_mode(0, small));
+  w.seed(t, "hks_shapedna_fix", with_mode(1, small));
+  w.seed(t, "truncated", with_mode(0, truncated(small, 0.6)));
+  std::string version = small;
+  version[8] = 2;
+  w.seed(t, "other_version", with_mode(0, version));
+  std::string count = small;
+  const std::uint64_t huge = 0x4000000000000001ULL;
+  std::memcpy(&count[16 + 12 + 8 + 5], &huge, 8); // INFO: after the version string "0.1.0"
+  w.seed(t, "huge_count", with_mode(1, count));
+  bool curves = true;
+  for(const auto& x : d) curves = curves && !x.curves.empty();
+  if(curves)
+  {
+    try
+    {
+      w.seed(t, "bof", with_mode(1, bytes_of(CGAL_bof::Shape_index::build(d, {"bof:dp=0", "bof-paper:clustering=literal"}))));
+    }
+    catch(const std::exception&)
+    {
+      // the spheres give too few curves for a vocabulary: the other seeds remain
+    }
+  }
+  std::filesystem::remove(file);
+  w.seed(t, "empty", std::string(1, '\0'));
+  w.dict(t, {"CGALBOFX", "INFO", "NAME", "METH", "VECS", "END ", "bof", "bof-paper", "hks-bof", "shapedna",
+             std::string("\x01\x00\x00\x00", 4), std::string("\x00\x00\xc0\x7f", 4),
+             std::string("\xff\xff\xff\xff\xff\xff\xff\xff", 8)});
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -706,6 +762,7 @@ int main(int argc, char** argv)
     classification_seeds(w);
     eigenbasis_seeds(w);
     run_cache_seeds(w);
+    index_seeds(w);
     std::cout << "make_seed_corpus: " << w.files << " seeds in " << (w.root / "corpus").string() << "\n";
   }
   catch(const std::exception& e)

@@ -10,7 +10,7 @@
 #   --timeout SECONDS    an input running longer is reported as a hang (default 10)
 #   --no-build           use the targets already in build/fuzz
 #   TARGET...            a subset of: fuzz_mesh_off fuzz_mesh_ply fuzz_mesh_obj fuzz_mesh_stl
-#                        fuzz_classification fuzz_eigenbasis_cache fuzz_run_cache (default: all)
+#                        fuzz_classification fuzz_eigenbasis_cache fuzz_run_cache fuzz_index (default: all)
 # Environment: BOF_FUZZ_BUILD_JOBS (default 1), BOF_FUZZ_DIR (default build/fuzz).
 # Everything is written under build/fuzz: corpus/<target> (seeds + what the fuzzer adds),
 # artifacts/<target>/ (crash-*, timeout-*, leak-*, oom-*), logs/<target>.log, tmp/ (scratch files).
@@ -19,7 +19,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-all_targets=(fuzz_mesh_off fuzz_mesh_ply fuzz_mesh_obj fuzz_mesh_stl fuzz_classification fuzz_eigenbasis_cache fuzz_run_cache)
+all_targets=(fuzz_mesh_off fuzz_mesh_ply fuzz_mesh_obj fuzz_mesh_stl fuzz_classification fuzz_eigenbasis_cache fuzz_run_cache fuzz_index)
 seconds=60
 rss_limit=2048
 timeout=10

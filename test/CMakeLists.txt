@@ -44,13 +44,19 @@ bof_add_test(test_benchmark_cli test_benchmark_cli.cpp)
 find_package(nlohmann_json 3 REQUIRED CONFIG)
 target_link_libraries(test_benchmark_cli PRIVATE nlohmann_json::nlohmann_json)
 bof_add_test(test_fuzz_regressions test_fuzz_regressions.cpp)
-# test_benchmark_cli runs bof_benchmark (BOF_BENCHMARK_EXE; its tests skip without it). The top
-# level adds benchmark/ after test/, so whether that target exists is known only at the end of the
+bof_add_test(test_index test_index.cpp)
+target_link_libraries(test_index PRIVATE nlohmann_json::nlohmann_json)
+# test_benchmark_cli runs bof_benchmark (BOF_BENCHMARK_EXE; its tests skip without it), test_index
+# runs bof (BOF_EXE). The top level adds benchmark/ and tools/ after test/, so whether that target exists is known only at the end of the
 # configuration: the wiring is deferred to then (CMake >= 3.19).
 function(bof_wire_benchmark_cli_test)
   if(TARGET bof_benchmark AND TARGET test_benchmark_cli)
     target_compile_definitions(test_benchmark_cli PRIVATE BOF_BENCHMARK_EXE="$<TARGET_FILE:bof_benchmark>")
     add_dependencies(test_benchmark_cli bof_benchmark)
+  endif()
+  if(TARGET bof AND TARGET test_index)
+    target_compile_definitions(test_index PRIVATE BOF_EXE="$<TARGET_FILE:bof>")
+    add_dependencies(test_index bof)
   endif()
 endfunction()
 if(CMAKE_VERSION VERSION_LESS 3.19)

@@ -13,6 +13,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "test_process.h"
+
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -157,27 +159,13 @@ std::string cla_text(const std::vector<std::pair<std::string, std::vector<std::s
   return s.str();
 }
 
-std::string shell_quote(const std::string& s)
-{
-  std::string out = "'";
-  for(char c : s)
-  {
-    if(c == '\'') out += "'\\''";
-    else out += c;
-  }
-  return out + "'";
-}
+using bof_test::shell_quote;
 
 bool contains(const std::string& text, const std::string& what) { return text.find(what) != std::string::npos; }
 
 // ------------------------------------------------------------------ the fixture
 
-struct Run_result
-{
-  bool exited = false; // false: killed by a signal (a crash)
-  int code = -1;       // exit code, or the signal number when !exited
-  std::string output;  // stdout and stderr
-};
+using bof_test::Run_result;
 
 class BenchmarkCli : public ::testing::Test
 {
@@ -233,20 +221,7 @@ protected:
     return v;
   }
 
-  Run_result run(const std::string& arguments) const
-  {
-    Run_result r;
-    const std::string command = shell_quote(exe_) + " " + arguments + " 2>&1";
-    FILE* p = popen(command.c_str(), "r");
-    if(p == nullptr) { r.output = "popen failed"; return r; }
-    std::array<char, 4096> buffer;
-    std::size_t n;
-    while((n = std::fread(buffer.data(), 1, buffer.size(), p)) > 0) r.output.append(buffer.data(), n);
-    const int status = pclose(p);
-    r.exited = WIFEXITED(status);
-    r.code = r.exited ? WEXITSTATUS(status) : (WIFSIGNALED(status) ? WTERMSIG(status) : -1);
-    return r;
-  }
+  Run_result run(const std::string& arguments) const { return bof_test::run_program(exe_, arguments); }
 
   std::string exe_;
   fs::path dir_;

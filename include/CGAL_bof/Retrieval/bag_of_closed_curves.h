@@ -109,9 +109,9 @@ struct Bof_shared_work
 /// Timings of `compute_bof_distance_matrix()` (seconds, wall clock).
 struct Bof_timings
 {
-  /// Tangent embedding (if computed by this call), PCA and k-means.
+  /// Tangent embedding (if computed by this call), PCA, k-means and the curve histograms.
   double vocabulary = 0;
-  /// Histograms, and the HKS bag of features for the fusion (if computed by this call).
+  /// The HKS bag of features for the fusion (if computed by this call).
   double descriptors = 0;
   /// Distance matrix and fusion.
   double matching = 0;
@@ -131,6 +131,21 @@ struct Bof_distance_matrix_options
   std::size_t number_of_threads = 0;
   Progress_function progress;
 };
+
+// What the curve half of a configuration learns from a collection: the vocabulary, the histogram
+// of every shape (tf-idf applied) and the tf-idf weights (empty without tf-idf).
+struct Bof_curve_training
+{
+  Keyshape_vocabulary vocabulary;
+  std::vector<Eigen::VectorXd> histograms;
+  Eigen::VectorXd tf_idf_weights;
+};
+
+// The vocabulary and the histograms of the shapes whose curves are `curves[i]` (shared by
+// `compute_bof_distance_matrix()` and the index's `Bof_encoder`).
+CGAL_BOF_INLINE Bof_curve_training train_bof_curves(const std::vector<const std::vector<Closed_curve_3>*>& curves,
+                                                    const Bof_configuration& configuration,
+                                                    const Bof_distance_matrix_options& o, Bof_shared_work& work);
 
 // The body of `compute_bof_distance_matrix()`.
 CGAL_BOF_INLINE Eigen::MatrixXd compute_bof_distance_matrix_with_options(const std::vector<std::vector<Closed_curve_3>>& curves,

@@ -113,32 +113,22 @@ CGAL_BOF_INLINE double seconds_since(std::chrono::steady_clock::time_point t)
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
 
-CGAL_BOF_INLINE Eigen::MatrixXd compute_bof_distance_matrix_with_options(const std::vector<std::vector<Closed_curve_3>>& curves,
-                                                                         const std::vector<const Laplace_beltrami_eigenbasis*>& bases,
-                                                                         const Bof_configuration& configuration,
-                                                                         const Bof_distance_matrix_options& o,
-                                                                         Bof_shared_work* shared, Bof_timings* timings)
+CGAL_BOF_INLINE Bof_curve_training train_bof_curves(const std::vector<const std::vector<Closed_curve_3>*>& curves,
+                                                    const Bof_configuration& cfg, const Bof_distance_matrix_options& o,
+                                                    Bof_shared_work& work)
 {
   const unsigned seed = o.seed;
   const std::size_t threads = o.number_of_threads;
-  const internal::Progress_function& progress = o.progress;
-  Bof_shared_work local;
-  Bof_shared_work& work = shared ? *shared : local;
-  Bof_timings t_local;
-  Bof_timings& t = timings ? *timings : t_local;
-  const Bof_configuration& cfg = configuration;
-
   std::vector<const Closed_curve_3*> all;
   std::vector<std::size_t> first(curves.size() + 1, 0);
   for(std::size_t m = 0; m < curves.size(); ++m)
   {
-    if(curves[m].empty()) throw Invalid_input("shape " + std::to_string(m), "has no closed curve");
+    if(curves[m]->empty()) throw Invalid_input("shape " + std::to_string(m), "has no closed curve");
     first[m] = all.size();
-    for(const auto& c : curves[m]) all.push_back(&c);
+    for(const auto& c : *curves[m]) all.push_back(&c);
   }
   first[curves.size()] = all.size();
 
-  auto t0 = std::chrono::steady_clock::now();
   const auto voc_np = parameters::number_of_keyshapes(cfg.keyshapes)
                           .pca_dimension(cfg.pca_dimension)
                           .number_of_restarts(cfg.restarts)
@@ -147,7 +137,8 @@ CGAL_BOF_INLINE Eigen::MatrixXd compute_bof_distance_matrix_with_options(const s
                           .level_weight(cfg.level_weight)
                           .random_seed(seed)
                           .number_of_threads(threads);
-  Keyshape_vocabulary voc;
+  Bof_curve_training out;
+  Keyshape_vocabulary& voc = out.vocabulary;
   if(cfg.clustering == Clustering_method::TANGENT_KMEANS)
   {
     auto it = work.embeddings.find(cfg.reparametrization);
@@ -159,17 +150,16 @@ CGAL_BOF_INLINE Eigen::MatrixXd compute_bof_distance_matrix_with_options(const s
                         compute_curve_tangent_embedding(all, parameters::curve_distance(distance)
                                                                  .random_seed(seed)
                                                                  .number_of_threads(threads)
-                                                                 .progress_callback(progress)))
+                                                                 .progress_callback(o.progress)))
                .first;
     }
     voc = build_keyshape_vocabulary(all, it->second, voc_np);
   }
   else
     voc = build_keyshape_vocabulary(all, voc_np);
-  t.vocabulary = internal::seconds_since(t0);
 
-  t0 = std::chrono::steady_clock::now();
-  std::vector<Eigen::VectorXd> h(curves.size());
+  std::vector<Eigen::VectorXd>& h = out.histograms;
+  h.resize(curves.size());
   internal::parallel_for(curves.size(), threads, [&](std::size_t m) {
     std::vector<int> levels;
     for(std::size_t i = first[m]; i < first[m + 1]; ++i) levels.push_back(all[i]->level);
@@ -177,7 +167,31 @@ CGAL_BOF_INLINE Eigen::MatrixXd compute_bof_distance_matrix_with_options(const s
         voc.training_features.middleRows(static_cast<Eigen::Index>(first[m]), static_cast<Eigen::Index>(first[m + 1] - first[m])),
         levels, voc, cfg.histogram);
   });
-  if(cfg.tf_idf) apply_tf_idf(h);
+  if(cfg.tf_idf) out.tf_idf_weights = apply_tf_idf(h);
+  return out;
+}
+
+CGAL_BOF_INLINE Eigen::MatrixXd compute_bof_distance_matrix_with_options(const std::vector<std::vector<Closed_curve_3>>& curves,
+                                                                         const std::vector<const Laplace_beltrami_eigenbasis*>& bases,
+                                                                         const Bof_configuration& configuration,
+                                                                         const Bof_distance_matrix_options& o,
+                                                                         Bof_shared_work* shared, Bof_timings* timings)
+{
+  const unsigned seed = o.seed;
+  const std::size_t threads = o.number_of_threads;
+  Bof_shared_work local;
+  Bof_shared_work& work = shared ? *shared : local;
+  Bof_timings t_local;
+  Bof_timings& t = timings ? *timings : t_local;
+  const Bof_configuration& cfg = configuration;
+
+  std::vector<const std::vector<Closed_curve_3>*> per_shape;
+  for(const auto& c : curves) per_shape.push_back(&c);
+  auto t0 = std::chrono::steady_clock::now();
+  const std::vector<Eigen::VectorXd> h = train_bof_curves(per_shape, cfg, o, work).histograms;
+  t.vocabulary = internal::seconds_since(t0);
+
+  t0 = std::chrono::steady_clock::now();
   const std::pair<double, double> hks_key(cfg.hks_time_scale_range, cfg.hks_partial_tolerance);
   if(cfg.hks_fusion > 0 && !work.hks_distances.count(hks_key))
   {

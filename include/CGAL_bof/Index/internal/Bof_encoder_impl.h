@@ -1,0 +1,202 @@
+// Copyright (c) 2026 CGAL_bof contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// The definitions of Bof_encoder (Index/Bof_encoder.h).
+#ifndef CGAL_BOF_INDEX_INTERNAL_BOF_ENCODER_IMPL_H
+#define CGAL_BOF_INDEX_INTERNAL_BOF_ENCODER_IMPL_H
+
+#include <CGAL_bof/Index/Bof_encoder.h>
+#include <CGAL_bof/Index/internal/hks_vocabulary_io.h>
+#include <CGAL_bof/Index/internal/matrix_io.h>
+
+#include <cstdint>
+
+namespace CGAL_bof {
+
+CGAL_BOF_INLINE Bof_configuration Bof_encoder::configuration(const std::string& specification)
+{
+  const std::size_t colon = specification.find(':');
+  const std::string preset = specification.substr(0, colon);
+  Bof_configuration cfg;
+  if(preset == "bof") cfg = Bof_configuration::library_default();
+  else if(preset == "bof-paper") cfg = Bof_configuration::paper();
+  else throw Invalid_input(specification, "not a bag of closed curves (bof or bof-paper, with :key=value options)");
+  if(colon != std::string::npos)
+  {
+    const std::string e = cfg.apply_overrides(specification.substr(colon + 1));
+    if(!e.empty()) throw Invalid_input(specification, e);
+  }
+  if(cfg.chi_squared)
+    throw Invalid_input(specification, "dist=chi2 is not a vector metric; an index needs L1 (use bof_benchmark for chi2)");
+  if(cfg.hks_fusion > 0 && (cfg.hks_time_scale_range != 1 || cfg.hks_partial_tolerance != 0))
+    throw Invalid_input(specification, "the HKS scale search (hscale > 1 or htol > 0) is a pairwise distance, not a vector "
+                                       "metric; an index needs hscale=1 and htol=0 (use bof_benchmark for the search)");
+  if(cfg.clustering == Clustering_method::ELASTIC_KMEDOIDS)
+    throw Invalid_input(specification, "an elastic k-medoids vocabulary has no vector form");
+  return cfg;
+}
+
+CGAL_BOF_INLINE std::shared_ptr<const Bof_encoder> Bof_encoder::train(const std::vector<const Shape_description*>& training,
+                                                                       const std::string& specification,
+                                                                       const Training_options& options)
+{
+  auto e = std::make_shared<Bof_encoder>();
+  e->m_configuration = configuration(specification);
+  e->m_specification = specification;
+  e->m_method = specification.substr(0, specification.find(':'));
+  const Bof_configuration& cfg = e->m_configuration;
+  if(training.empty()) throw Invalid_input(specification, "training needs at least one model");
+
+  std::vector<const std::vector<Closed_curve_3>*> curves;
+  for(const Shape_description* d : training)
+  {
+    if(d->curves.empty()) throw Invalid_input(d->name, "has no closed curve (" + specification + " cannot describe it)");
+    curves.push_back(&d->curves);
+  }
+  internal::Bof_distance_matrix_options o;
+  o.seed = options.seed;
+  o.number_of_threads = options.number_of_threads;
+  o.progress = options.progress;
+  Bof_shared_work work;
+  internal::Bof_curve_training t = internal::train_bof_curves(curves, cfg, o, work);
+  e->m_vocabulary = std::move(t.vocabulary);
+  e->m_tf_idf = std::move(t.tf_idf_weights);
+  // What the vocabulary keeps only for training: not needed to encode.
+  e->m_vocabulary.training_features = internal::Row_matrix();
+  e->m_vocabulary.training_words.clear();
+  e->m_vocabulary.embedding.vectors = internal::Row_matrix();
+  e->m_vocabulary.embedding.distances_to_mean.clear();
+
+  std::vector<Eigen::VectorXd> g;
+  if(cfg.hks_fusion > 0)
+  {
+    std::vector<const Laplace_beltrami_eigenbasis*> bases;
+    for(const Shape_description* d : training) bases.push_back(&d->basis);
+    e->m_hks = build_hks_vocabulary(bases, parameters::random_seed(options.seed).number_of_threads(options.number_of_threads));
+    g.resize(bases.size());
+    internal::parallel_for(bases.size(), options.number_of_threads, [&](std::size_t i) { g[i] = e->m_hks.histogram(*bases[i]); });
+    const std::size_t threads = options.number_of_threads;
+    const double mc = internal::median_off_diagonal(
+        compute_distance_matrix(t.histograms, parameters::histogram_distance(L1_histogram_distance()).number_of_threads(threads)));
+    const double mh = internal::median_off_diagonal(
+        compute_distance_matrix(g, parameters::histogram_distance(L1_histogram_distance()).number_of_threads(threads)));
+    e->m_curve_scale = 1 / mc;
+    e->m_hks_scale = cfg.hks_fusion / mh;
+  }
+  e->m_training_vectors.resize(training.size());
+  for(std::size_t i = 0; i < training.size(); ++i)
+  {
+    // t.histograms are the batch method's histograms, tf-idf applied
+    std::vector<float>& x = e->m_training_vectors[i];
+    const Eigen::VectorXd& h = t.histograms[i];
+    x.resize(e->dimension());
+    for(Eigen::Index k = 0; k < h.size(); ++k) x[std::size_t(k)] = float(h[k] * e->m_curve_scale);
+    if(cfg.hks_fusion > 0)
+      for(Eigen::Index k = 0; k < g[i].size(); ++k) x[std::size_t(h.size() + k)] = float(g[i][k] * e->m_hks_scale);
+  }
+  return e;
+}
+
+CGAL_BOF_INLINE std::vector<float> Bof_encoder::assemble(const Eigen::VectorXd& histogram, const Laplace_beltrami_eigenbasis* basis) const
+{
+  std::vector<float> x(dimension());
+  for(Eigen::Index k = 0; k < histogram.size(); ++k)
+    x[std::size_t(k)] = float((m_tf_idf.size() ? histogram[k] * m_tf_idf[k] : histogram[k]) * m_curve_scale);
+  if(fused())
+  {
+    const Eigen::VectorXd g = m_hks.histogram(*basis);
+    for(Eigen::Index k = 0; k < g.size(); ++k) x[std::size_t(histogram.size() + k)] = float(g[k] * m_hks_scale);
+  }
+  return x;
+}
+
+CGAL_BOF_INLINE std::vector<float> Bof_encoder::encode(const Shape_description& d) const
+{
+  if(d.curves.empty()) throw Invalid_input(d.name, "has no closed curve (" + m_specification + " cannot describe it)");
+  if(fused() && d.basis.number_of_vertices() == 0) throw Invalid_input(d.name, "has no eigenbasis (the HKS half needs it)");
+  const Eigen::Index T = m_vocabulary.method == Clustering_method::TANGENT_KMEANS ? m_vocabulary.embedding.mean.cols()
+                        : m_vocabulary.pca_axes.size() ? m_vocabulary.pca_axes.rows() / 3
+                                                       : (m_vocabulary.centers.cols() - (m_vocabulary.size_weight != 0) - (m_vocabulary.level_weight != 0)) / 3;
+  for(const Closed_curve_3& c : d.curves)
+    if(Eigen::Index(c.size()) != T)
+      throw Invalid_input(d.name, "has curves of " + std::to_string(c.size()) + " samples; the index was trained on " +
+                                      std::to_string(T) + " (describe it with the same number of samples)");
+  const internal::Row_matrix features = m_vocabulary.features(d.curves, 0);
+  std::vector<int> levels;
+  for(const Closed_curve_3& c : d.curves) levels.push_back(c.level);
+  return assemble(bag_of_features_from_features(features, levels, m_vocabulary, m_configuration.histogram), &d.basis);
+}
+
+CGAL_BOF_INLINE void Bof_encoder::write(internal::Byte_writer& w) const
+{
+  const Keyshape_vocabulary& v = m_vocabulary;
+  w.put_string(m_specification);
+  w.put(std::uint32_t(v.method));
+  internal::put_matrix(w, v.embedding.mean);
+  internal::put_matrix(w, v.pca_mean);
+  internal::put_matrix(w, v.pca_axes);
+  for(double x : {v.size_weight, v.level_weight, v.size_mean, v.size_std, v.level_mean, v.level_std, v.shape_spread,
+                  v.soft_bandwidth, v.dispersion})
+    w.put(x);
+  internal::put_matrix(w, v.centers);
+  internal::put_matrix(w, m_tf_idf);
+  w.put(m_curve_scale);
+  w.put(m_hks_scale);
+  internal::put_hks_vocabulary(w, m_hks);
+}
+
+CGAL_BOF_INLINE std::shared_ptr<const Bof_encoder> Bof_encoder::read(internal::Byte_reader& r, std::string& why)
+{
+  auto e = std::make_shared<Bof_encoder>();
+  std::string spec;
+  if(!r.get_string(spec)) return (why = "truncated specification"), nullptr;
+  try
+  {
+    e->m_configuration = configuration(spec);
+  }
+  catch(const Invalid_input& x)
+  {
+    return (why = std::string("bad specification: ") + x.what()), nullptr;
+  }
+  e->m_specification = spec;
+  e->m_method = spec.substr(0, spec.find(':'));
+  Keyshape_vocabulary& v = e->m_vocabulary;
+  std::uint32_t method = 0;
+  if(!r.get(method) || method > std::uint32_t(Clustering_method::LITERAL_KMEANS) ||
+     method == std::uint32_t(Clustering_method::ELASTIC_KMEDOIDS))
+    return (why = "bad clustering method"), nullptr;
+  v.method = Clustering_method(method);
+  v.embedding.distance = Elastic_closed_curve_distance(parameters::use_reparametrization(e->m_configuration.reparametrization));
+  if(!internal::get_matrix(r, v.embedding.mean, "mean shape", why) || !internal::get_matrix(r, v.pca_mean, "PCA mean", why) ||
+     !internal::get_matrix(r, v.pca_axes, "PCA axes", why))
+    return nullptr;
+  double* scalars[] = {&v.size_weight, &v.level_weight, &v.size_mean, &v.size_std, &v.level_mean, &v.level_std,
+                       &v.shape_spread, &v.soft_bandwidth, &v.dispersion};
+  for(double* x : scalars)
+    if(!internal::get_finite(r, *x, "vocabulary constants", why)) return nullptr;
+  if(!internal::get_matrix(r, v.centers, "keyshape centres", why) || !internal::get_matrix(r, e->m_tf_idf, "tf-idf weights", why) ||
+     !internal::get_finite(r, e->m_curve_scale, "curve scale", why) || !internal::get_finite(r, e->m_hks_scale, "HKS scale", why))
+    return nullptr;
+  if(!internal::get_hks_vocabulary(r, e->m_hks, !e->fused(), why)) return nullptr;
+
+  // Consistency of the sizes (a damaged file that passed its checksum would be a bug, a file
+  // written by other code a mistake: both end here rather than in an out-of-bounds read).
+  const Bof_configuration& cfg = e->m_configuration;
+  const Eigen::Index extra = (v.size_weight != 0 ? 1 : 0) + (v.level_weight != 0 ? 1 : 0);
+  const Eigen::Index raw = v.method == Clustering_method::TANGENT_KMEANS ? 3 * v.embedding.mean.cols()
+                           : v.pca_axes.size()                          ? v.pca_axes.rows()
+                                                                        : v.centers.cols() - extra;
+  const Eigen::Index shape_dim = v.pca_axes.size() ? v.pca_axes.cols() : raw;
+  if(v.centers.rows() < 1 || raw < 3 || raw % 3 != 0 || (v.pca_axes.size() && (v.pca_axes.rows() != raw || v.pca_mean.size() != raw)) ||
+     v.centers.cols() != shape_dim + extra)
+    return (why = "the vocabulary's dimensions do not agree"), nullptr;
+  if(!(v.soft_bandwidth > 0) || !(v.size_std > 0) || !(v.level_std > 0) || !(e->m_curve_scale > 0) || !(e->m_hks_scale >= 0))
+    return (why = "a scale of the vocabulary is not positive"), nullptr;
+  if(e->m_tf_idf.size() != 0 && e->m_tf_idf.size() != v.centers.rows() * Eigen::Index(cfg.histogram.number_of_level_bands))
+    return (why = "the tf-idf weights do not match the histogram size"), nullptr;
+  return e;
+}
+
+} // namespace CGAL_bof
+
+#endif // CGAL_BOF_INDEX_INTERNAL_BOF_ENCODER_IMPL_H

@@ -1,0 +1,451 @@
+// Tests of Index/: describe, train, encode, the index, its file.
+#include <CGAL_bof/Baselines/shapedna.h>
+#include <CGAL_bof/Datasets/read_dataset.h>
+#include <CGAL_bof/Index/Shape_index.h>
+#include <CGAL_bof/Index/Bof_encoder.h>
+#include <CGAL_bof/Index/describe_shape.h>
+#include <CGAL_bof/Retrieval/bag_of_closed_curves.h>
+#include <CGAL_bof/Retrieval/evaluate_retrieval.h>
+#include <CGAL_bof/internal/parallel_for.h>
+
+#include <gtest/gtest.h>
+
+#include "test_errors.h"
+#include "test_meshes.h"
+#include "test_process.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cstring>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace {
+
+namespace bp = CGAL_bof::parameters;
+namespace fs = std::filesystem;
+
+// Two models of each class of shrec10_subset25 (10 models), described once.
+struct Collection
+{
+  std::vector<CGAL_bof::Shape_description> descriptions;
+  std::vector<std::string> labels;
+  std::vector<CGAL_bof::Shape_description> others; // the other 15 models (never trained on)
+  std::vector<std::string> other_labels;
+};
+
+const Collection& collection()
+{
+  static const Collection c = [] {
+    Collection out;
+    const std::string dir = bof_test::data_dir() + "/shrec10_subset25";
+    if(!bof_test::file_exists(dir + "/shrec10_subset25.cla")) return out;
+    const CGAL_bof::Dataset ds = CGAL_bof::read_dataset(dir);
+    std::vector<CGAL_bof::Shape_description> all(ds.number_of_models());
+    CGAL_bof::internal::parallel_for(all.size(), 2, [&](std::size_t i) { all[i] = CGAL_bof::describe_shape_file(ds.models[i].mesh_file); });
+    const std::vector<std::string> labels = ds.class_labels();
+    for(std::size_t c = 0; c < ds.number_of_classes(); ++c)
+    {
+      const std::vector<std::size_t> m = ds.models_of_class(c);
+      for(std::size_t j = 0; j < m.size(); ++j)
+      {
+        (j < 2 ? out.descriptions : out.others).push_back(all[m[j]]);
+        (j < 2 ? out.labels : out.other_labels).push_back(labels[m[j]]);
+      }
+    }
+    return out;
+  }();
+  return c;
+}
+
+#define NEED_DATA()                                                                                           \
+  if(collection().descriptions.empty()) GTEST_SKIP() << "data not found: " << bof_test::data_dir() << "/shrec10_subset25"
+
+const CGAL_bof::Shape_index& index_of_all_methods()
+{
+  static const CGAL_bof::Shape_index index = [] {
+    CGAL_bof::Training_options o;
+    o.seed = 5;
+    o.number_of_threads = 2;
+    // without DP in the alignment of the curves to the mean shape (dp=0): 5x faster to train, and
+    // every property tested here holds for either setting
+    return CGAL_bof::Shape_index::build(collection().descriptions, {"bof:dp=0", "bof-paper:dp=0", "hks-bof", "shapedna"},
+                                        collection().labels, o);
+  }();
+  return index;
+}
+
+double median_off_diagonal(const Eigen::MatrixXd& D)
+{
+  std::vector<double> v;
+  for(Eigen::Index i = 0; i < D.rows(); ++i)
+    for(Eigen::Index j = 0; j < D.cols(); ++j)
+      if(i != j) v.push_back(D(i, j));
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+std::string read_bytes(const fs::path& p)
+{
+  std::ifstream f(p, std::ios::binary);
+  std::ostringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+void write_bytes(const fs::path& p, const std::string& b)
+{
+  std::ofstream f(p, std::ios::binary | std::ios::trunc);
+  f.write(b.data(), std::streamsize(b.size()));
+}
+
+fs::path temp_dir(const std::string& name)
+{
+  const fs::path d = fs::temp_directory_path() / ("cgal_bof_test_index_" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+} // namespace
+
+TEST(ShapeDescription, HoldsTheEigenbasisAndTheCurvesOfTheFile)
+{
+  NEED_DATA();
+  for(const auto& d : collection().descriptions)
+  {
+    EXPECT_FALSE(d.name.empty());
+    EXPECT_EQ(d.basis.size(), 100u) << d.name;
+    EXPECT_EQ(d.basis.number_of_vertices(), d.preparation.vertices) << d.name;
+    EXPECT_GT(d.curves.size(), 20u) << d.name;
+    EXPECT_EQ(d.curve_statistics.curves, d.curves.size()) << d.name;
+    EXPECT_GE(d.number_of_feature_points, 2u) << d.name;
+  }
+}
+
+TEST(ShapeDescription, UnreadableFileIsAnErrorNamingIt)
+{
+  const fs::path d = temp_dir("describe");
+  write_bytes(d / "broken.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n");
+  bof_test::expect_invalid_input([&] { CGAL_bof::describe_shape_file((d / "broken.off").string()); }, {"broken.off"});
+  bof_test::expect_invalid_input([&] { CGAL_bof::describe_shape_file((d / "missing.off").string()); }, {"missing.off"});
+}
+
+// The index's vectors reproduce the batch methods: L1 (L2) on them is the distance matrix of
+// compute_bof_distance_matrix() and of the baselines on the same collection and seed, to float
+// precision.
+TEST(ShapeIndex, VectorDistancesAreTheBatchMethodsDistances)
+{
+  NEED_DATA();
+  const CGAL_bof::Shape_index& index = index_of_all_methods();
+  const Collection& c = collection();
+  std::vector<std::vector<CGAL_bof::Closed_curve_3>> curves;
+  std::vector<const CGAL_bof::Laplace_beltrami_eigenbasis*> bases;
+  for(const auto& d : c.descriptions)
+  {
+    curves.push_back(d.curves);
+    bases.push_back(&d.basis);
+  }
+  const auto np = bp::random_seed(5u).number_of_threads(std::size_t(2));
+  std::vector<Eigen::MatrixXd> batch;
+  CGAL_bof::Bof_configuration bof = CGAL_bof::Bof_configuration::library_default(), paper = CGAL_bof::Bof_configuration::paper();
+  bof.reparametrization = paper.reparametrization = false;
+  CGAL_bof::Bof_shared_work shared; // one tangent embedding for both
+  batch.push_back(CGAL_bof::compute_bof_distance_matrix(curves, bases, bof, np, &shared));
+  batch.push_back(CGAL_bof::compute_bof_distance_matrix(curves, bases, paper, np, &shared));
+  batch.push_back(CGAL_bof::compute_hks_distance_matrix(bases, CGAL_bof::build_hks_vocabulary(bases, np)));
+  std::vector<Eigen::VectorXd> dna;
+  for(const auto* b : bases) dna.push_back(CGAL_bof::compute_shapedna(*b));
+  batch.push_back(CGAL_bof::compute_distance_matrix(dna, bp::histogram_distance(CGAL_bof::Shapedna_distance())));
+  ASSERT_EQ(index.number_of_methods(), 4u);
+  for(std::size_t m = 0; m < 4; ++m)
+  {
+    SCOPED_TRACE(index.encoder(m).specification());
+    const Eigen::MatrixXd D = index.distance_matrix(m, 2);
+    const double scale = median_off_diagonal(batch[m]);
+    ASSERT_GT(scale, 0);
+    EXPECT_LT((D - batch[m]).cwiseAbs().maxCoeff(), 1e-5 * scale);
+  }
+}
+
+// A model outside the training set is encoded by aligning its curves to the trained mean shape:
+// done for a training model, it gives back its training vector (to the rounding of the two paths)
+// and the model is its own nearest neighbour at distance ~0.
+TEST(ShapeIndex, EncodingATrainingModelAgainGivesItsVectorAndItIsItsOwnNearestNeighbour)
+{
+  NEED_DATA();
+  const CGAL_bof::Shape_index& index = index_of_all_methods();
+  for(std::size_t m = 0; m < index.number_of_methods(); ++m)
+  {
+    const CGAL_bof::Shape_encoder& e = index.encoder(m);
+    SCOPED_TRACE(e.specification());
+    const double scale = median_off_diagonal(index.distance_matrix(m));
+    for(std::size_t i = 0; i < index.size(); ++i)
+    {
+      const auto top = index.query(collection().descriptions[i], 2, m, 2);
+      ASSERT_EQ(top.size(), 2u);
+      EXPECT_EQ(top[0].index, i) << index.names()[i];
+      EXPECT_LT(top[0].distance, 1e-4 * scale) << index.names()[i];
+      EXPECT_GT(top[1].distance, top[0].distance);
+      EXPECT_EQ(top[0].label, collection().labels[i]);
+    }
+  }
+}
+
+// Queries never trained on: the models of the training classes are found (nearest neighbour of
+// the right class for most of the 15 other models of shrec10_subset25), with bof.
+TEST(ShapeIndex, ModelsNeverSeenFindTheirClass)
+{
+  NEED_DATA();
+  const CGAL_bof::Shape_index& index = index_of_all_methods();
+  std::size_t right = 0;
+  for(std::size_t q = 0; q < collection().others.size(); ++q)
+    right += index.query(collection().others[q], 1, 0)[0].label == collection().other_labels[q];
+  std::cout << "bof, out of sample: " << right << " of " << collection().others.size() << " nearest neighbours of the right class"
+            << std::endl;
+  EXPECT_GE(right, 12u);
+}
+
+TEST(ShapeIndex, QueryDoesNotDependOnTheNumberOfThreads)
+{
+  NEED_DATA();
+  const CGAL_bof::Shape_index& index = index_of_all_methods();
+  for(const auto& d : collection().others)
+  {
+    const auto a = index.query(d, 10, 0, 1), b = index.query(d, 10, 0, 2);
+    ASSERT_EQ(a.size(), b.size());
+    for(std::size_t j = 0; j < a.size(); ++j)
+    {
+      EXPECT_EQ(a[j].index, b[j].index);
+      EXPECT_EQ(a[j].distance, b[j].distance);
+    }
+  }
+}
+
+TEST(ShapeIndex, SavedAndLoadedIndexAnswersTheSameAndIsWrittenAgainByteForByte)
+{
+  NEED_DATA();
+  const CGAL_bof::Shape_index& index = index_of_all_methods();
+  const fs::path d = temp_dir("roundtrip");
+  index.save((d / "a.bofidx").string());
+  const CGAL_bof::Shape_index back = CGAL_bof::Shape_index::load((d / "a.bofidx").string());
+  ASSERT_EQ(back.size(), index.size());
+  ASSERT_EQ(back.number_of_methods(), index.number_of_methods());
+  EXPECT_EQ(back.names(), index.names());
+  EXPECT_EQ(back.labels(), index.labels());
+  for(std::size_t m = 0; m < index.number_of_methods(); ++m)
+  {
+    EXPECT_EQ(back.encoder(m).specification(), index.encoder(m).specification());
+    EXPECT_EQ(back.encoder(m).dimension(), index.encoder(m).dimension());
+    for(const auto& q : collection().others)
+    {
+      const std::vector<float> x = index.encoder(m).encode(q), y = back.encoder(m).encode(q);
+      EXPECT_EQ(x, y) << index.encoder(m).specification() << " " << q.name;
+    }
+  }
+  back.save((d / "b.bofidx").string());
+  EXPECT_EQ(read_bytes(d / "a.bofidx"), read_bytes(d / "b.bofidx"));
+  for(const auto& e : fs::directory_iterator(d)) EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos) << e.path();
+}
+
+TEST(ShapeIndex, AddedModelsAreFoundAndTheTrainedStateIsUnchanged)
+{
+  NEED_DATA();
+  CGAL_bof::Shape_index index = index_of_all_methods();
+  const std::size_t n = index.size();
+  for(std::size_t q = 0; q < 3; ++q) index.add(collection().others[q], collection().other_labels[q]);
+  ASSERT_EQ(index.size(), n + 3);
+  for(std::size_t m = 0; m < index.number_of_methods(); ++m)
+  {
+    const auto top = index.query(collection().others[1], 1, m);
+    EXPECT_EQ(top[0].index, n + 1) << index.encoder(m).specification();
+    EXPECT_EQ(top[0].distance, 0.0);
+    EXPECT_EQ(top[0].name, collection().others[1].name);
+  }
+  // a model a method cannot encode (no curve): an error naming it, the index unchanged
+  CGAL_bof::Shape_description bad = collection().others[4];
+  bad.name = "curveless";
+  bad.curves.clear();
+  bof_test::expect_invalid_input([&] { index.add(bad); }, {"curveless", "no closed curve"});
+  EXPECT_EQ(index.size(), n + 3);
+}
+
+TEST(ShapeIndex, DamagedTruncatedAndOtherVersionFilesAreErrorsNamingTheFileAndTheSection)
+{
+  NEED_DATA();
+  const fs::path d = temp_dir("damage");
+  const fs::path good = d / "good.bofidx";
+  index_of_all_methods().save(good.string());
+  const std::string bytes = read_bytes(good);
+  const fs::path bad = d / "bad.bofidx";
+
+  auto expect_error = [&](const std::string& b, std::initializer_list<const char*> parts) {
+    write_bytes(bad, b);
+    const std::string message = bof_test::expect_invalid_input([&] { CGAL_bof::Shape_index::load(bad.string()); }, parts);
+    EXPECT_NE(message.find("bad.bofidx"), std::string::npos) << message;
+  };
+  // a byte changed in the middle of each section's payload
+  for(const char* tag : {"INFO", "NAME", "METH", "VECS"})
+  {
+    const std::size_t at = bytes.find(tag);
+    ASSERT_NE(at, std::string::npos);
+    std::uint64_t n = 0;
+    std::memcpy(&n, bytes.data() + at + 4, 8);
+    std::string b = bytes;
+    b[at + 12 + n / 2] ^= 0x40;
+    expect_error(b, {tag, "checksum"});
+  }
+  // truncated anywhere
+  for(std::size_t cut : {std::size_t(4), std::size_t(20), bytes.size() / 3, bytes.size() / 2, bytes.size() - 9, bytes.size() - 1})
+    expect_error(bytes.substr(0, cut), {});
+  expect_error(bytes.substr(0, bytes.size() / 2), {"truncated"});
+  // another format version
+  std::string v = bytes;
+  v[8] = 2;
+  expect_error(v, {"format version 2"});
+  // not an index
+  expect_error("hello, world", {"not a CGAL_bof index"});
+  bof_test::expect_invalid_input([&] { CGAL_bof::Shape_index::load((d / "missing.bofidx").string()); }, {"missing.bofidx", "cannot be opened"});
+  // the good file is still good
+  EXPECT_EQ(CGAL_bof::Shape_index::load(good.string()).size(), index_of_all_methods().size());
+}
+
+TEST(ShapeIndex, MethodsWithoutAVectorFormAndUnknownMethodsAreClearErrors)
+{
+  NEED_DATA();
+  const auto& c = collection();
+  bof_test::expect_invalid_input([&] { CGAL_bof::Shape_index::build(c.descriptions, {"bof:dist=chi2"}); }, {"bof:dist=chi2", "vector metric"});
+  bof_test::expect_invalid_input([&] { CGAL_bof::Shape_index::build(c.descriptions, {"bof:hscale=2"}); }, {"bof:hscale=2", "pairwise"});
+  bof_test::expect_invalid_input([&] { CGAL_bof::Shape_index::build(c.descriptions, {"hks-bof:htol=0.2"}); }, {"hks-bof:htol=0.2"});
+  bof_test::expect_invalid_input([&] { CGAL_bof::Shape_index::build(c.descriptions, {"icc"}); }, {"icc", "unknown method", "bof-paper"});
+  bof_test::expect_invalid_input([&] { CGAL_bof::Shape_index::build(c.descriptions, {"bof:k=zero"}); }, {"bof:k=zero"});
+  bof_test::expect_invalid_input([&] { CGAL_bof::Shape_index::build(c.descriptions, {"shapedna", "shapedna"}); }, {"twice"});
+  bof_test::expect_invalid_input([&] { CGAL_bof::Shape_index::build(c.descriptions, {"shapedna"}, {"a", "b"}); }, {"labels"});
+}
+
+namespace {
+
+// A method of a user's own, registered without touching the library, with a trained state: the
+// number of closed curves of a model divided by the mean number over the training set, L2.
+class Curve_count_encoder : public CGAL_bof::Shape_encoder
+{
+public:
+  explicit Curve_count_encoder(double mean) : m_mean(mean) {}
+  std::string method() const override { return "curve-count"; }
+  std::string specification() const override { return "curve-count"; }
+  CGAL_bof::Vector_metric metric() const override { return CGAL_bof::Vector_metric::L2; }
+  std::size_t dimension() const override { return 1; }
+  bool needs_curves() const override { return true; }
+  std::vector<float> encode(const CGAL_bof::Shape_description& d) const override { return {float(d.curves.size() / m_mean)}; }
+  void write(CGAL_bof::internal::Byte_writer& w) const override { w.put(m_mean); }
+  double mean() const { return m_mean; }
+
+private:
+  double m_mean;
+};
+
+} // namespace
+
+TEST(MethodRegistry, AUserMethodIsTrainedSavedAndLoadedLikeTheLibrarysOwn)
+{
+  NEED_DATA();
+  CGAL_bof::Method_entry e;
+  e.train = [](const std::vector<const CGAL_bof::Shape_description*>& t, const std::string&, const CGAL_bof::Training_options&) {
+    double n = 0;
+    for(const auto* d : t) n += double(d->curves.size());
+    return std::make_shared<const Curve_count_encoder>(n / double(t.size()));
+  };
+  e.read = [](CGAL_bof::internal::Byte_reader& r, std::string& why) -> std::shared_ptr<const CGAL_bof::Shape_encoder> {
+    double mean = 0;
+    if(!r.get(mean) || !(mean > 0)) return (why = "bad mean"), nullptr;
+    return std::make_shared<const Curve_count_encoder>(mean);
+  };
+  CGAL_bof::Method_registry::instance().add("curve-count", e);
+  const auto names = CGAL_bof::Method_registry::instance().names();
+  EXPECT_NE(std::find(names.begin(), names.end(), "curve-count"), names.end());
+  const CGAL_bof::Shape_index index = CGAL_bof::Shape_index::build(collection().descriptions, {"curve-count", "shapedna"});
+  const fs::path d = temp_dir("custom");
+  index.save((d / "i.bofidx").string());
+  const CGAL_bof::Shape_index back = CGAL_bof::Shape_index::load((d / "i.bofidx").string());
+  EXPECT_EQ(back.encoder(0).method(), "curve-count");
+  // the trained state came back: the same mean, hence the same vectors
+  EXPECT_EQ(dynamic_cast<const Curve_count_encoder&>(back.encoder(0)).mean(),
+            dynamic_cast<const Curve_count_encoder&>(index.encoder(0)).mean());
+  EXPECT_EQ(back.encoder(0).encode(collection().others[0]), index.encoder(0).encode(collection().others[0]));
+  EXPECT_EQ(back.query(collection().descriptions[3], 1, 0)[0].index, index.query(collection().descriptions[3], 1, 0)[0].index);
+  bof_test::expect_invalid_input([&] { CGAL_bof::Method_registry::instance().add("a:b", e); }, {"a:b"});
+}
+
+// The bof command: index a folder (recursively, labels from a .cla), info, query (text and JSON),
+// add, describe; bad input is an error naming the file, never a crash.
+TEST(BofCommand, IndexInfoQueryAddAndDescribeWorkAndBadInputIsNamed)
+{
+#ifndef BOF_EXE
+  GTEST_SKIP() << "the bof command is not built in this configuration";
+#else
+  const std::string dir = bof_test::data_dir() + "/shrec10_subset25";
+  if(!bof_test::file_exists(dir + "/shrec10_subset25.cla")) GTEST_SKIP() << "data not found: " << dir;
+  using bof_test::shell_quote;
+  const fs::path d = temp_dir("cli");
+  const std::string idx = (d / "subset.bofidx").string();
+  auto bof = [](const std::string& args) { return bof_test::run_program(BOF_EXE, args); };
+
+  auto r = bof("index " + shell_quote(dir + "/meshes") + " -o " + shell_quote(idx) + " --methods hks-bof,shapedna --labels " +
+               shell_quote(dir + "/shrec10_subset25.cla") + " --threads 2");
+  ASSERT_TRUE(r.exited && r.code == 0) << r.output;
+  EXPECT_NE(r.output.find("25 models"), std::string::npos) << r.output;
+
+  r = bof("info " + shell_quote(idx) + " --json");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto info = nlohmann::json::parse(r.output);
+  EXPECT_EQ(info.at("models").get<int>(), 25);
+  EXPECT_EQ(info.at("labelled").get<int>(), 25);
+  EXPECT_EQ(info.at("classes").get<int>(), 5);
+  EXPECT_EQ(info.at("methods").size(), 2u);
+
+  // a model of the index queried with itself: first answer, distance 0, its class
+  const CGAL_bof::Dataset ds = CGAL_bof::read_dataset(dir);
+  const std::string q = ds.models[7].mesh_file;
+  r = bof_test::run_program(BOF_EXE, "query " + shell_quote(idx) + " " + shell_quote(q) + " -k 3 --json", false);
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto answer = nlohmann::json::parse(r.output);
+  const auto& m = answer.at("queries").at(0).at("matches");
+  ASSERT_EQ(m.size(), 3u);
+  EXPECT_EQ(m.at(0).at("name").get<std::string>(), ds.models[7].name);
+  EXPECT_EQ(m.at(0).at("distance").get<double>(), 0.0);
+  EXPECT_EQ(m.at(0).at("label").get<std::string>(), ds.class_names[ds.models[7].class_index]);
+  EXPECT_EQ(answer.at("method").get<std::string>(), "hks-bof");
+  r = bof("query " + shell_quote(idx) + " " + shell_quote(q) + " --method shapedna -k 1");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find(ds.models[7].name), std::string::npos) << r.output;
+
+  // add one mesh (a bad one beside it: reported, the good one added)
+  write_bytes(d / "bad.off", "OFF\n3 1 0\n0 0 0\n1 0 nan\n0 1 0\n3 0 1 2\n");
+  r = bof("add " + shell_quote(idx) + " " + shell_quote(q) + " " + shell_quote((d / "bad.off").string()) + " --label extra");
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_NE(r.output.find("bad.off"), std::string::npos) << r.output;
+  EXPECT_EQ(CGAL_bof::Shape_index::load(idx).size(), 26u);
+
+  // describe: the files for viewers
+  r = bof("describe " + shell_quote(q) + " --out " + shell_quote((d / "desc").string()));
+  ASSERT_EQ(r.code, 0) << r.output;
+  for(const char* suffix : {"_prepared.off", "_mapping.ply", "_curves.obj", "_description.json"})
+    EXPECT_TRUE(fs::exists(d / "desc" / (ds.models[7].name + suffix))) << suffix;
+
+  // errors: a usage error is 2, a bad index or method names the file
+  EXPECT_EQ(bof("query").code, 2);
+  write_bytes(d / "junk.bofidx", "junk");
+  r = bof("info " + shell_quote((d / "junk.bofidx").string()));
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.output.find("junk.bofidx"), std::string::npos) << r.output;
+  r = bof("query " + shell_quote(idx) + " " + shell_quote(q) + " --method bof");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.output.find("has no method 'bof'"), std::string::npos) << r.output;
+  r = bof("index " + shell_quote(dir + "/meshes") + " -o " + shell_quote((d / "x.bofidx").string()) + " --methods icc");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.output.find("unknown method"), std::string::npos) << r.output;
+#endif
+}

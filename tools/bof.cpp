@@ -1,0 +1,458 @@
+// bof: the retrieval engine on the command line (DESIGN §7). Build an index of a folder of meshes
+// once, keep it in a file, add models to it, query it with meshes it has never seen.
+//
+//   bof index DIR -o FILE [--methods M,...] [--labels FILE.cla] [--threads N] [--seed S]
+//   bof add FILE MESH... [--label L]
+//   bof query FILE MESH... [-k 10] [--method M] [--json]
+//   bof info FILE [--json]
+//   bof describe MESH --out DIR
+//
+// Exit codes: 0 success; 1 an input could not be used (named on stderr; the others were
+// processed); 2 usage error.
+#include <CGAL_bof/Datasets/read_classification.h>
+#include <CGAL_bof/Datasets/read_dataset.h>
+#include <CGAL_bof/Index/Shape_index.h>
+#include <CGAL_bof/Index/describe_shape.h>
+#include <CGAL_bof/internal/parallel_for.h>
+
+#include <CGAL/IO/OFF.h>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <mutex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+using Json = nlohmann::ordered_json;
+typedef CGAL::Surface_mesh<CGAL::Exact_predicates_inexact_constructions_kernel::Point_3> Mesh;
+
+namespace {
+
+struct Common
+{
+  std::size_t threads = 0;
+  bool quiet = false;
+};
+
+// Progress on stderr, at most once per second, and the last line always.
+class Progress
+{
+public:
+  Progress(const std::string& what, std::size_t total, bool quiet) : m_what(what), m_total(total), m_quiet(quiet) {}
+  void step(const std::string& name)
+  {
+    const std::size_t done = ++m_done;
+    if(m_quiet) return;
+    std::lock_guard<std::mutex> lock(m_mutex);
+    const auto now = std::chrono::steady_clock::now();
+    if(done == m_total || now - m_last > std::chrono::seconds(1))
+    {
+      m_last = now;
+      std::cerr << m_what << " " << done << "/" << m_total << " (" << name << ")" << (done == m_total ? "\n" : "\r") << std::flush;
+    }
+  }
+
+private:
+  std::string m_what;
+  std::size_t m_total;
+  bool m_quiet;
+  std::atomic<std::size_t> m_done{0};
+  std::mutex m_mutex;
+  std::chrono::steady_clock::time_point m_last;
+};
+
+std::vector<std::string> split_list(const std::string& s)
+{
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  std::string item;
+  while(std::getline(ss, item, ','))
+    if(!item.empty()) out.push_back(item);
+  return out;
+}
+
+// The mesh files under `dir`, recursively, sorted (the order of the index).
+std::vector<std::string> mesh_files(const std::string& dir)
+{
+  std::error_code ec;
+  if(!fs::is_directory(dir, ec)) throw CGAL_bof::Invalid_input(dir, "is not a folder");
+  std::vector<std::string> out;
+  for(fs::recursive_directory_iterator it(dir, fs::directory_options::skip_permission_denied, ec), end; !ec && it != end; it.increment(ec))
+    if(it->is_regular_file(ec) && CGAL_bof::internal::is_mesh_extension(it->path())) out.push_back(it->path().string());
+  if(ec) throw CGAL_bof::Invalid_input(dir, "cannot be listed (" + ec.message() + ")");
+  std::sort(out.begin(), out.end());
+  if(out.empty()) throw CGAL_bof::Invalid_input(dir, "holds no mesh file (.off, .ply, .obj, .stl)");
+  return out;
+}
+
+// The label of every file from a classification: a model id names the file whose stem is the id,
+// or a prefix without digits followed by the id (the rule of read_dataset()).
+std::vector<std::string> labels_of(const std::vector<std::string>& files, const std::string& cla, std::size_t& unlabelled)
+{
+  const CGAL_bof::Classification c = CGAL_bof::read_classification(cla);
+  std::map<std::string, std::string> by_id;
+  for(const auto& k : c.classes)
+    for(const auto& id : k.models) by_id[id] = k.name;
+  std::vector<std::string> out(files.size());
+  unlabelled = 0;
+  for(std::size_t i = 0; i < files.size(); ++i)
+  {
+    const std::string stem = fs::path(files[i]).stem().string();
+    auto it = by_id.find(stem);
+    if(it == by_id.end())
+    {
+      std::size_t p = 0;
+      while(p < stem.size() && !std::isdigit(static_cast<unsigned char>(stem[p]))) ++p;
+      if(p > 0 && p < stem.size()) it = by_id.find(stem.substr(p));
+    }
+    if(it != by_id.end()) out[i] = it->second;
+    else ++unlabelled;
+  }
+  return out;
+}
+
+// Describes the files in parallel; a file that fails is reported on stderr and left out.
+std::vector<CGAL_bof::Shape_description> describe_files(const std::vector<std::string>& files, const Common& o,
+                                                        std::vector<std::size_t>& kept, std::size_t& failed)
+{
+  std::vector<CGAL_bof::Shape_description> d(files.size());
+  std::vector<std::string> errors(files.size());
+  Progress progress("describing", files.size(), o.quiet);
+  CGAL_bof::internal::parallel_for(files.size(), o.threads, [&](std::size_t i) {
+    try
+    {
+      d[i] = CGAL_bof::describe_shape_file(files[i]);
+    }
+    catch(const std::exception& e)
+    {
+      errors[i] = e.what();
+    }
+    progress.step(fs::path(files[i]).filename().string());
+  });
+  std::vector<CGAL_bof::Shape_description> out;
+  failed = 0;
+  kept.clear();
+  for(std::size_t i = 0; i < files.size(); ++i)
+  {
+    if(!errors[i].empty())
+    {
+      std::cerr << "bof: skipped " << errors[i] << std::endl;
+      ++failed;
+      continue;
+    }
+    kept.push_back(i);
+    out.push_back(std::move(d[i]));
+  }
+  return out;
+}
+
+int run_index(const std::string& dir, const std::string& file, const std::string& methods, const std::string& labels_file,
+              unsigned seed, const Common& o)
+{
+  const std::vector<std::string> files = mesh_files(dir);
+  std::vector<std::string> labels;
+  if(!labels_file.empty())
+  {
+    std::size_t unlabelled = 0;
+    labels = labels_of(files, labels_file, unlabelled);
+    if(unlabelled && !o.quiet) std::cerr << "bof: " << unlabelled << " of " << files.size() << " meshes have no label in " << labels_file << std::endl;
+  }
+  std::vector<std::size_t> kept;
+  std::size_t failed = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<CGAL_bof::Shape_description> d = describe_files(files, o, kept, failed);
+  if(d.empty()) throw CGAL_bof::Invalid_input(dir, "no mesh could be described");
+  for(std::size_t j = 0; j < kept.size(); ++j) d[j].name = fs::relative(files[kept[j]], dir).replace_extension().generic_string();
+  std::vector<std::string> kept_labels;
+  if(!labels.empty())
+    for(std::size_t i : kept) kept_labels.push_back(labels[i]);
+  const double t_describe = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if(!o.quiet) std::cerr << "training " << methods << " on " << d.size() << " models" << std::endl;
+  CGAL_bof::Training_options to;
+  to.seed = seed;
+  to.number_of_threads = o.threads;
+  const auto t1 = std::chrono::steady_clock::now();
+  const CGAL_bof::Shape_index index = CGAL_bof::Shape_index::build(d, split_list(methods), kept_labels, to);
+  const double t_train = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+  index.save(file);
+  if(!o.quiet)
+    std::cerr << "wrote " << file << ": " << index.size() << " models, " << index.number_of_methods() << " methods (describe "
+              << std::fixed << std::setprecision(1) << t_describe << " s, train and encode " << t_train << " s)"
+              << (failed ? ", " + std::to_string(failed) + " meshes skipped" : std::string()) << std::endl;
+  return failed ? 1 : 0;
+}
+
+int run_add(const std::string& file, const std::vector<std::string>& meshes, const std::string& label, const Common& o)
+{
+  CGAL_bof::Shape_index index = CGAL_bof::Shape_index::load(file);
+  std::vector<std::size_t> kept;
+  std::size_t failed = 0;
+  const std::vector<CGAL_bof::Shape_description> d = describe_files(meshes, o, kept, failed);
+  std::size_t added = 0;
+  for(const auto& x : d)
+  {
+    try
+    {
+      index.add(x, label);
+      ++added;
+    }
+    catch(const CGAL_bof::Invalid_input& e)
+    {
+      std::cerr << "bof: skipped " << e.what() << std::endl;
+      ++failed;
+    }
+  }
+  if(added) index.save(file);
+  if(!o.quiet) std::cerr << "added " << added << " models to " << file << " (now " << index.size() << ")" << std::endl;
+  return failed ? 1 : 0;
+}
+
+int run_query(const std::string& file, const std::vector<std::string>& meshes, std::size_t k, const std::string& method,
+              bool json, const Common& o)
+{
+  const CGAL_bof::Shape_index index = CGAL_bof::Shape_index::load(file);
+  std::size_t m = 0;
+  if(!method.empty())
+  {
+    m = index.find_method(method);
+    if(m == index.number_of_methods())
+    {
+      std::string known;
+      for(std::size_t i = 0; i < index.number_of_methods(); ++i) known += (i ? ", " : "") + index.encoder(i).specification();
+      throw CGAL_bof::Invalid_input(file, "has no method '" + method + "' (it has: " + known + ")");
+    }
+  }
+  std::vector<std::size_t> kept;
+  std::size_t failed = 0;
+  Common q = o;
+  q.quiet = o.quiet || meshes.size() == 1;
+  const std::vector<CGAL_bof::Shape_description> d = describe_files(meshes, q, kept, failed);
+  Json out = {{"index", file}, {"method", index.encoder(m).specification()}, {"queries", Json::array()}};
+  for(std::size_t j = 0; j < d.size(); ++j)
+  {
+    Json qj = {{"file", meshes[kept[j]]}, {"matches", Json::array()}};
+    std::vector<CGAL_bof::Index_match> top;
+    try
+    {
+      top = index.query(d[j], k, m, o.threads);
+    }
+    catch(const CGAL_bof::Invalid_input& e)
+    {
+      std::cerr << "bof: skipped " << e.what() << std::endl;
+      ++failed;
+      continue;
+    }
+    if(!json) std::cout << meshes[kept[j]] << " (" << index.encoder(m).specification() << "):\n";
+    for(std::size_t r = 0; r < top.size(); ++r)
+    {
+      if(json)
+        qj["matches"].push_back({{"rank", r + 1}, {"name", top[r].name}, {"label", top[r].label}, {"distance", top[r].distance}});
+      else
+        std::cout << std::setw(4) << r + 1 << "  " << std::left << std::setw(24) << top[r].name << std::right << std::setw(12)
+                  << std::setprecision(6) << top[r].distance << (top[r].label.empty() ? "" : "  " + top[r].label) << "\n";
+    }
+    out["queries"].push_back(qj);
+  }
+  if(json) std::cout << out.dump(2, ' ', false, Json::error_handler_t::replace) << std::endl;
+  return failed ? 1 : 0;
+}
+
+int run_info(const std::string& file, bool json)
+{
+  const CGAL_bof::Shape_index index = CGAL_bof::Shape_index::load(file);
+  std::map<std::string, std::size_t> classes;
+  for(const auto& l : index.labels())
+    if(!l.empty()) ++classes[l];
+  Json j = {{"file", file}, {"format_version", CGAL_bof::Shape_index::format_version}, {"models", index.size()},
+            {"labelled", 0}, {"classes", classes.size()}, {"methods", Json::array()}};
+  std::size_t labelled = 0;
+  for(const auto& c : classes) labelled += c.second;
+  j["labelled"] = labelled;
+  for(std::size_t m = 0; m < index.number_of_methods(); ++m)
+  {
+    const auto& e = index.encoder(m);
+    j["methods"].push_back({{"specification", e.specification()},
+                            {"metric", e.metric() == CGAL_bof::Vector_metric::L1 ? "L1" : "L2"},
+                            {"dimension", e.dimension()}});
+  }
+  if(json)
+  {
+    std::cout << j.dump(2, ' ', false, Json::error_handler_t::replace) << std::endl;
+    return 0;
+  }
+  std::cout << file << ": index format " << CGAL_bof::Shape_index::format_version << ", " << index.size() << " models ("
+            << labelled << " labelled, " << classes.size() << " classes)\n";
+  for(std::size_t m = 0; m < index.number_of_methods(); ++m)
+  {
+    const auto& e = index.encoder(m);
+    std::cout << "  " << e.specification() << ": " << e.dimension() << " floats, "
+              << (e.metric() == CGAL_bof::Vector_metric::L1 ? "L1" : "L2") << "\n";
+  }
+  return 0;
+}
+
+// For viewers: the prepared mesh (OFF), the mapping function on it (PLY with a per-vertex
+// `quality`), the curves (OBJ polylines, one group per level), and a JSON summary.
+int run_describe(const std::string& mesh_file, const std::string& out_dir)
+{
+  namespace bp = CGAL_bof::parameters;
+  Mesh mesh;
+  const CGAL_bof::Mesh_preparation_report report = CGAL_bof::read_triangle_mesh(mesh_file, mesh);
+  const CGAL_bof::Laplace_beltrami_eigenbasis basis = CGAL_bof::compute_laplace_beltrami_eigenbasis(mesh);
+  std::vector<CGAL_bof::Closed_curve_3> curves;
+  std::vector<Mesh::Vertex_index> features;
+  auto mapping = mesh.add_property_map<Mesh::Vertex_index, double>("v:bof_mapping", 0).first;
+  CGAL_bof::Level_curve_statistics stats;
+  CGAL_bof::extract_shape_curves(mesh, basis, std::back_inserter(curves),
+                                 bp::feature_points_output(std::back_inserter(features)).vertex_mapping_map(mapping).curve_statistics(&stats));
+  std::error_code ec;
+  fs::create_directories(out_dir, ec);
+  if(ec) throw CGAL_bof::Invalid_input(out_dir, "cannot be created (" + ec.message() + ")");
+  const std::string stem = (fs::path(out_dir) / fs::path(mesh_file).stem()).string();
+  auto open = [](const std::string& f) {
+    std::ofstream s(f);
+    if(!s) throw CGAL_bof::Invalid_input(f, "cannot be written");
+    s << std::setprecision(9);
+    return s;
+  };
+  {
+    std::ofstream s = open(stem + "_prepared.off");
+    CGAL::IO::write_OFF(s, mesh);
+  }
+  {
+    std::ofstream s = open(stem + "_mapping.ply");
+    s << "ply\nformat ascii 1.0\nelement vertex " << mesh.number_of_vertices()
+      << "\nproperty double x\nproperty double y\nproperty double z\nproperty double quality\nelement face " << mesh.number_of_faces()
+      << "\nproperty list uchar int vertex_indices\nend_header\n";
+    std::map<Mesh::Vertex_index, std::size_t> id;
+    for(auto v : mesh.vertices())
+    {
+      const std::size_t n = id.size();
+      id[v] = n;
+      s << mesh.point(v) << " " << mapping[v] << "\n";
+    }
+    for(auto f : mesh.faces())
+    {
+      s << "3";
+      for(auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) s << " " << id[v];
+      s << "\n";
+    }
+  }
+  {
+    std::ofstream s = open(stem + "_curves.obj");
+    s << "# closed level curves of " << mesh_file << " (in the prepared mesh's frame), one group per level\n";
+    std::size_t base = 1;
+    int level = -1;
+    for(const auto& c : curves)
+    {
+      if(c.level != level) s << "g level_" << (level = c.level) << "\n";
+      for(std::size_t i = 0; i < c.size(); ++i)
+      {
+        const Eigen::Vector3d p = c.position(i);
+        s << "v " << p.x() << " " << p.y() << " " << p.z() << "\n";
+      }
+      s << "l";
+      for(std::size_t i = 0; i < c.size(); ++i) s << " " << base + i;
+      s << " " << base << "\n";
+      base += c.size();
+    }
+  }
+  Json j = {{"file", mesh_file}, {"preparation", report.summary()}, {"vertices", mesh.number_of_vertices()},
+            {"faces", mesh.number_of_faces()}, {"feature_points", features.size()}, {"curves", curves.size()},
+            {"open_loops_dropped", stats.open_loops_dropped}, {"tiny_loops_dropped", stats.tiny_loops_dropped},
+            {"curves_per_level", stats.curves_per_level}, {"eigenvalues", Json::array()}};
+  for(std::size_t i = 0; i < basis.size(); ++i) j["eigenvalues"].push_back(basis.eigenvalue(i));
+  {
+    std::ofstream s = open(stem + "_description.json");
+    s << j.dump(2, ' ', false, Json::error_handler_t::replace) << "\n";
+  }
+  std::cout << "wrote " << stem << "_{prepared.off,mapping.ply,curves.obj,description.json}: " << curves.size() << " curves, "
+            << features.size() << " feature points" << std::endl;
+  return 0;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  CLI::App app{"bof: 3D-model retrieval by bags of closed curves. Build an index of a folder of meshes once, then query it "
+               "with meshes it has never seen."};
+  app.require_subcommand(1);
+  Common common;
+  auto add_common = [&](CLI::App* c) {
+    c->add_option("--threads", common.threads, "threads (0: all cores; results do not depend on it)")->check(CLI::NonNegativeNumber);
+    c->add_flag("--quiet", common.quiet, "no progress on stderr");
+  };
+  std::string file, dir, methods = "bof", labels, method, out_dir, label;
+  std::vector<std::string> meshes;
+  std::size_t k = 10;
+  unsigned seed = 0;
+  bool json = false;
+
+  CLI::App* index = app.add_subcommand("index", "describe every mesh of a folder (recursively), train the methods, write the index");
+  index->add_option("DIR", dir, "folder of meshes (.off .ply .obj .stl)")->required();
+  index->add_option("-o,--output", file, "the index file to write")->required();
+  std::string known;
+  for(const auto& n : CGAL_bof::Method_registry::instance().names()) known += (known.empty() ? "" : ", ") + n;
+  index->add_option("--methods", methods, "comma-separated methods, each name[:key=value...] (" + known + ")")->capture_default_str();
+  index->add_option("--labels", labels, "a .cla or classes.csv file giving the class of the meshes (optional)");
+  index->add_option("--seed", seed, "seed of every random choice of training")->capture_default_str();
+  add_common(index);
+
+  CLI::App* add = app.add_subcommand("add", "describe and encode meshes with the index's trained methods and append them");
+  add->add_option("FILE", file, "the index file")->required();
+  add->add_option("MESH", meshes, "mesh files")->required();
+  add->add_option("--label", label, "the label of the added meshes");
+  add_common(add);
+
+  CLI::App* query = app.add_subcommand("query", "the k nearest models of each mesh");
+  query->add_option("FILE", file, "the index file")->required();
+  query->add_option("MESH", meshes, "mesh files")->required();
+  query->add_option("-k", k, "number of answers per mesh")->capture_default_str()->check(CLI::PositiveNumber);
+  query->add_option("--method", method, "the method to search with (default: the index's first)");
+  query->add_flag("--json", json, "JSON on stdout");
+  add_common(query);
+
+  CLI::App* info = app.add_subcommand("info", "what an index holds");
+  info->add_option("FILE", file, "the index file")->required();
+  info->add_flag("--json", json, "JSON on stdout");
+
+  CLI::App* describe = app.add_subcommand("describe", "the prepared mesh, its mapping function and closed curves, for viewers");
+  describe->add_option("MESH", file, "a mesh file")->required();
+  describe->add_option("--out", out_dir, "output folder")->required();
+
+  try
+  {
+    app.parse(argc, argv);
+  }
+  catch(const CLI::ParseError& e)
+  {
+    const int code = app.exit(e);
+    return e.get_exit_code() == 0 ? code : 2;
+  }
+  try
+  {
+    if(*index) return run_index(dir, file, methods, labels, seed, common);
+    if(*add) return run_add(file, meshes, label, common);
+    if(*query) return run_query(file, meshes, k, method, json, common);
+    if(*info) return run_info(file, json);
+    if(*describe) return run_describe(file, out_dir);
+  }
+  catch(const std::exception& e)
+  {
+    std::cerr << "bof: " << e.what() << std::endl;
+    return 1;
+  }
+  return 2;
+}
