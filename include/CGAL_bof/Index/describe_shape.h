@@ -68,6 +68,7 @@ Shape_description describe_shape(const TriangleMesh& tm, const std::string& name
 /// Reads `file` (OFF, OBJ, PLY, STL) into a `CGAL::Surface_mesh`, prepares it
 /// (`read_triangle_mesh()`) and describes it. The name of the description is the file's stem.
 ///
+/// \param file the mesh file
 /// \param np optional named parameters: those of `read_triangle_mesh()` and `describe_shape()`
 /// \throws Invalid_input naming the file and the reason (unreadable, unusable mesh); Numerical_error
 template <class NamedParameters>
