@@ -27,6 +27,7 @@
 #include <CGAL_bof/Closed_curve_3.h>
 #include <CGAL_bof/Level_curves/Marching_triangles_extractor.h>
 #include <CGAL_bof/Spectral/Eigenbasis_cache.h>
+#include <CGAL_bof/Index/internal/curves_io.h>
 #include <CGAL_bof/internal/binary_io.h>
 
 #include <Eigen/Core>
@@ -219,23 +220,7 @@ public:
   {
     cache_format::Writer w;
     cache_format::put_header(w, "CGALBOFC", cache_format::curves_version, key);
-    w.put(std::uint64_t(c.feature_points));
-    const auto& s = c.statistics;
-    for(std::size_t v : {s.levels, s.curves, s.open_loops_dropped, s.tiny_loops_dropped, s.empty_levels}) w.put(std::uint64_t(v));
-    w.put(std::uint64_t(s.curves_per_level.size()));
-    for(std::size_t v : s.curves_per_level) w.put(std::uint64_t(v));
-    w.put(std::uint64_t(c.curves.size()));
-    for(const CGAL_bof::Closed_curve_3& k : c.curves)
-    {
-      w.put(std::int32_t(k.level));
-      w.put(std::int32_t(k.loop));
-      for(double x : {k.level_value, k.length, k.relative_length, k.centroid[0], k.centroid[1], k.centroid[2],
-                      k.normalization_scale, k.normalization_offset[0], k.normalization_offset[1], k.normalization_offset[2]})
-        w.put(x);
-      w.put(std::uint64_t(k.original_size));
-      w.put(std::uint64_t(k.size()));
-      w.put_bytes(k.samples().data(), sizeof(double) * 3 * k.size());
-    }
+    CGAL_bof::internal::put_curves(w, c.feature_points, c.statistics, c.curves);
     return w.finish();
   }
 
@@ -259,52 +244,8 @@ public:
     if(!cache_format::open_entry(bytes, "CGALBOFC", cache_format::curves_version, key,
                                  "key differs (mesh, parameters or build changed)", r, why))
       return false;
-    std::uint64_t fp = 0, nlevels = 0, ncurves = 0;
-    std::uint64_t st[5];
-    if(!r.get(fp)) return (why = "truncated header"), false;
-    for(auto& v : st)
-      if(!r.get(v)) return (why = "truncated statistics"), false;
-    if(!r.get(nlevels) || nlevels > r.remaining() / 8) return (why = "bad number of levels"), false;
     Cached_curves c;
-    c.feature_points = static_cast<std::size_t>(fp);
-    c.statistics.levels = st[0];
-    c.statistics.curves = st[1];
-    c.statistics.open_loops_dropped = st[2];
-    c.statistics.tiny_loops_dropped = st[3];
-    c.statistics.empty_levels = st[4];
-    c.statistics.curves_per_level.resize(static_cast<std::size_t>(nlevels));
-    for(auto& v : c.statistics.curves_per_level)
-    {
-      std::uint64_t x;
-      r.get(x);
-      v = static_cast<std::size_t>(x);
-    }
-    const std::size_t fixed_part = 4 + 4 + 10 * 8 + 8 + 8;
-    if(!r.get(ncurves) || ncurves > r.remaining() / fixed_part) return (why = "bad number of curves"), false;
-    c.curves.resize(static_cast<std::size_t>(ncurves));
-    for(CGAL_bof::Closed_curve_3& curve : c.curves)
-    {
-      std::int32_t level = 0, loop = 0;
-      double x[10];
-      std::uint64_t original = 0, T = 0;
-      if(!r.get(level) || !r.get(loop)) return (why = "truncated curve"), false;
-      for(double& v : x)
-        if(!r.get(v) || !std::isfinite(v)) return (why = "truncated curve or non-finite value"), false;
-      if(!r.get(original) || !r.get(T) || T == 0 || T > r.remaining() / 24) return (why = "bad number of samples"), false;
-      CGAL_bof::Closed_curve_3::Samples s(3, static_cast<Eigen::Index>(T));
-      r.get_bytes(s.data(), 24 * static_cast<std::size_t>(T));
-      if(!s.allFinite()) return (why = "non-finite sample"), false;
-      curve = CGAL_bof::Closed_curve_3(std::move(s));
-      curve.level = level;
-      curve.loop = loop;
-      curve.level_value = x[0];
-      curve.length = x[1];
-      curve.relative_length = x[2];
-      curve.centroid = {{x[3], x[4], x[5]}};
-      curve.normalization_scale = x[6];
-      curve.normalization_offset = {{x[7], x[8], x[9]}};
-      curve.original_size = static_cast<std::size_t>(original);
-    }
+    if(!CGAL_bof::internal::get_curves(r, c.feature_points, c.statistics, c.curves, why)) return false;
     if(r.remaining() != 0) return (why = "trailing bytes"), false;
     out = std::move(c);
     return true;

@@ -5,6 +5,7 @@
 // non-template functions of Index/ (the methods' encoders, their registry, the index and its
 // file), compiled once.
 #include <CGAL_bof/Index/internal/Bof_encoder_impl.h>
+#include <CGAL_bof/Index/internal/Description_cache_impl.h>
 #include <CGAL_bof/Index/internal/Hks_bof_encoder_impl.h>
 #include <CGAL_bof/Index/internal/Method_registry_impl.h>
 #include <CGAL_bof/Index/internal/Shape_index_impl.h>

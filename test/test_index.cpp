@@ -3,6 +3,7 @@
 #include <CGAL_bof/Datasets/read_dataset.h>
 #include <CGAL_bof/Index/Shape_index.h>
 #include <CGAL_bof/Index/Bof_encoder.h>
+#include <CGAL_bof/Index/Description_cache.h>
 #include <CGAL_bof/Index/describe_shape.h>
 #include <CGAL_bof/Retrieval/bag_of_closed_curves.h>
 #include <CGAL_bof/Retrieval/evaluate_retrieval.h>
@@ -132,6 +133,60 @@ TEST(ShapeDescription, UnreadableFileIsAnErrorNamingIt)
   write_bytes(d / "broken.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n");
   bof_test::expect_invalid_input([&] { CGAL_bof::describe_shape_file((d / "broken.off").string()); }, {"broken.off"});
   bof_test::expect_invalid_input([&] { CGAL_bof::describe_shape_file((d / "missing.off").string()); }, {"missing.off"});
+}
+
+TEST(DescriptionCache, StoredDescriptionsComeBackIdenticalAndBadEntriesAreNotUsed)
+{
+  NEED_DATA();
+  const fs::path d = temp_dir("description_cache");
+  const CGAL_bof::Description_cache cache((d / "cache").string());
+  const CGAL_bof::Shape_description& a = collection().descriptions[3];
+  const std::uint64_t key = 0x1234abcd;
+  cache.store(key, a);
+  CGAL_bof::Shape_description b;
+  ASSERT_EQ(cache.load(key, b), CGAL_bof::Eigenbasis_cache_status::LOADED);
+  EXPECT_EQ(b.name, a.name);
+  EXPECT_EQ(b.preparation.vertices, a.preparation.vertices);
+  EXPECT_EQ(b.preparation.scale_factor, a.preparation.scale_factor);
+  EXPECT_EQ(b.basis.eigenvalues(), a.basis.eigenvalues());
+  EXPECT_EQ(b.basis.eigenvectors(), a.basis.eigenvectors());
+  EXPECT_EQ(b.basis.mass(), a.basis.mass());
+  EXPECT_EQ(b.number_of_feature_points, a.number_of_feature_points);
+  EXPECT_EQ(b.curve_statistics.curves_per_level, a.curve_statistics.curves_per_level);
+  ASSERT_EQ(b.curves.size(), a.curves.size());
+  for(std::size_t i = 0; i < a.curves.size(); ++i)
+  {
+    EXPECT_EQ(b.curves[i].samples(), a.curves[i].samples());
+    EXPECT_EQ(b.curves[i].level, a.curves[i].level);
+    EXPECT_EQ(b.curves[i].relative_length, a.curves[i].relative_length);
+  }
+  // so the encodings are the same
+  EXPECT_EQ(index_of_all_methods().encoder(0).encode(b), index_of_all_methods().encoder(0).encode(a));
+
+  const std::string bytes = read_bytes(cache.path(key));
+  CGAL_bof::Shape_description untouched;
+  untouched.name = "untouched";
+  std::string damaged = bytes;
+  damaged[damaged.size() / 2] ^= 0x10;
+  write_bytes(cache.path(key), damaged);
+  EXPECT_EQ(cache.load(key, untouched), CGAL_bof::Eigenbasis_cache_status::CORRUPT);
+  write_bytes(cache.path(key), bytes.substr(0, bytes.size() * 2 / 3));
+  std::string why;
+  EXPECT_EQ(cache.load(key, untouched, &why), CGAL_bof::Eigenbasis_cache_status::CORRUPT);
+  EXPECT_NE(why.find("truncated"), std::string::npos) << why;
+  write_bytes(cache.path(key + 1), bytes); // an entry under another key's name
+  EXPECT_EQ(cache.load(key + 1, untouched), CGAL_bof::Eigenbasis_cache_status::STALE);
+  EXPECT_EQ(cache.load(key + 2, untouched), CGAL_bof::Eigenbasis_cache_status::MISSING);
+  EXPECT_EQ(untouched.name, "untouched");
+
+  // the key follows the bytes of the file and the name
+  write_bytes(d / "m.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  const std::uint64_t k1 = CGAL_bof::Description_cache::key_of_file((d / "m.off").string(), "m");
+  EXPECT_EQ(CGAL_bof::Description_cache::key_of_file((d / "m.off").string(), "m"), k1);
+  EXPECT_NE(CGAL_bof::Description_cache::key_of_file((d / "m.off").string(), "n"), k1);
+  write_bytes(d / "m.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 2 0\n3 0 1 2\n");
+  EXPECT_NE(CGAL_bof::Description_cache::key_of_file((d / "m.off").string(), "m"), k1);
+  bof_test::expect_invalid_input([&] { CGAL_bof::Description_cache::key_of_file((d / "none.off").string(), "none"); }, {"none.off"});
 }
 
 // The index's vectors reproduce the batch methods: L1 (L2) on them is the distance matrix of
@@ -393,10 +448,17 @@ TEST(BofCommand, IndexInfoQueryAddAndDescribeWorkAndBadInputIsNamed)
   const std::string idx = (d / "subset.bofidx").string();
   auto bof = [](const std::string& args) { return bof_test::run_program(BOF_EXE, args); };
 
-  auto r = bof("index " + shell_quote(dir + "/meshes") + " -o " + shell_quote(idx) + " --methods hks-bof,shapedna --labels " +
-               shell_quote(dir + "/shrec10_subset25.cla") + " --threads 2");
+  const std::string index_args = "index " + shell_quote(dir + "/meshes") + " --methods hks-bof,shapedna --labels " +
+                                 shell_quote(dir + "/shrec10_subset25.cla") + " --threads 2 --cache " + shell_quote((d / "cache").string());
+  auto r = bof(index_args + " -o " + shell_quote(idx));
   ASSERT_TRUE(r.exited && r.code == 0) << r.output;
   EXPECT_NE(r.output.find("25 models"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("0 of 25 read"), std::string::npos) << r.output;
+  // again, from the description cache: every description read, the same index byte for byte
+  r = bof(index_args + " -o " + shell_quote((d / "again.bofidx").string()));
+  ASSERT_TRUE(r.exited && r.code == 0) << r.output;
+  EXPECT_NE(r.output.find("25 of 25 read"), std::string::npos) << r.output;
+  EXPECT_EQ(read_bytes(d / "again.bofidx"), read_bytes(idx));
 
   r = bof("info " + shell_quote(idx) + " --json");
   ASSERT_EQ(r.code, 0) << r.output;

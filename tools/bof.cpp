@@ -1,8 +1,8 @@
 // bof: the retrieval engine on the command line (DESIGN §7). Build an index of a folder of meshes
 // once, keep it in a file, add models to it, query it with meshes it has never seen.
 //
-//   bof index DIR -o FILE [--methods M,...] [--labels FILE.cla] [--threads N] [--seed S]
-//   bof add FILE MESH... [--label L]
+//   bof index DIR -o FILE [--methods M,...] [--labels FILE.cla] [--threads N] [--seed S] [--cache DIR]
+//   bof add FILE MESH... [--label L] [--cache DIR]
 //   bof query FILE MESH... [-k 10] [--method M] [--json]
 //   bof info FILE [--json]
 //   bof describe MESH --out DIR
@@ -11,6 +11,7 @@
 // processed); 2 usage error.
 #include <CGAL_bof/Datasets/read_classification.h>
 #include <CGAL_bof/Datasets/read_dataset.h>
+#include <CGAL_bof/Index/Description_cache.h>
 #include <CGAL_bof/Index/Shape_index.h>
 #include <CGAL_bof/Index/describe_shape.h>
 #include <CGAL_bof/internal/parallel_for.h>
@@ -28,6 +29,7 @@
 #include <iomanip>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <sstream>
 #include <string>
@@ -43,6 +45,7 @@ struct Common
 {
   std::size_t threads = 0;
   bool quiet = false;
+  std::string cache; // folder of the description cache, empty for none
 };
 
 // Progress on stderr, at most once per second, and the last line always.
@@ -129,10 +132,44 @@ std::vector<CGAL_bof::Shape_description> describe_files(const std::vector<std::s
   std::vector<CGAL_bof::Shape_description> d(files.size());
   std::vector<std::string> errors(files.size());
   Progress progress("describing", files.size(), o.quiet);
+  std::unique_ptr<CGAL_bof::Description_cache> cache;
+  if(!o.cache.empty()) cache = std::make_unique<CGAL_bof::Description_cache>(o.cache);
+  std::atomic<std::size_t> loaded{0};
+  std::mutex warn;
   CGAL_bof::internal::parallel_for(files.size(), o.threads, [&](std::size_t i) {
     try
     {
+      std::uint64_t key = 0;
+      std::string why;
+      if(cache)
+      {
+        key = CGAL_bof::Description_cache::key_of_file(files[i], fs::path(files[i]).stem().string());
+        const auto status = cache->load(key, d[i], &why);
+        if(status == CGAL_bof::Eigenbasis_cache_status::LOADED)
+        {
+          ++loaded;
+          progress.step(fs::path(files[i]).filename().string());
+          return;
+        }
+        if(status != CGAL_bof::Eigenbasis_cache_status::MISSING)
+        {
+          std::lock_guard<std::mutex> lock(warn);
+          std::cerr << "bof: " << cache->path(key) << ": " << why << " (described again)" << std::endl;
+        }
+      }
       d[i] = CGAL_bof::describe_shape_file(files[i]);
+      if(cache)
+      {
+        try
+        {
+          cache->store(key, d[i]);
+        }
+        catch(const CGAL_bof::Invalid_input& e)
+        {
+          std::lock_guard<std::mutex> lock(warn);
+          std::cerr << "bof: " << e.what() << " (the description is used, not cached)" << std::endl;
+        }
+      }
     }
     catch(const std::exception& e)
     {
@@ -140,6 +177,7 @@ std::vector<CGAL_bof::Shape_description> describe_files(const std::vector<std::s
     }
     progress.step(fs::path(files[i]).filename().string());
   });
+  if(cache && !o.quiet) std::cerr << "description cache " << o.cache << ": " << loaded << " of " << files.size() << " read" << std::endl;
   std::vector<CGAL_bof::Shape_description> out;
   failed = 0;
   kept.clear();
@@ -394,6 +432,10 @@ int main(int argc, char** argv)
     c->add_option("--threads", common.threads, "threads (0: all cores; results do not depend on it)")->check(CLI::NonNegativeNumber);
     c->add_flag("--quiet", common.quiet, "no progress on stderr");
   };
+  auto add_cache = [&](CLI::App* c) {
+    c->add_option("--cache", common.cache,
+                  "folder of the description cache: a mesh described once is read from it afterwards (none by default)");
+  };
   std::string file, dir, methods = "bof", labels, method, out_dir, label;
   std::vector<std::string> meshes;
   std::size_t k = 10;
@@ -409,12 +451,14 @@ int main(int argc, char** argv)
   index->add_option("--labels", labels, "a .cla or classes.csv file giving the class of the meshes (optional)");
   index->add_option("--seed", seed, "seed of every random choice of training")->capture_default_str();
   add_common(index);
+  add_cache(index);
 
   CLI::App* add = app.add_subcommand("add", "describe and encode meshes with the index's trained methods and append them");
   add->add_option("FILE", file, "the index file")->required();
   add->add_option("MESH", meshes, "mesh files")->required();
   add->add_option("--label", label, "the label of the added meshes");
   add_common(add);
+  add_cache(add);
 
   CLI::App* query = app.add_subcommand("query", "the k nearest models of each mesh");
   query->add_option("FILE", file, "the index file")->required();
