@@ -4,6 +4,7 @@
 #include <CGAL_bof/Index/Shape_index.h>
 #include <CGAL_bof/Index/Bof_encoder.h>
 #include <CGAL_bof/Index/Description_cache.h>
+#include <CGAL_bof/Index/internal/matrix_io.h>
 #include <CGAL_bof/Index/describe_shape.h>
 #include <CGAL_bof/Retrieval/bag_of_closed_curves.h>
 #include <CGAL_bof/Retrieval/evaluate_retrieval.h>
@@ -366,6 +367,19 @@ TEST(ShapeIndex, DamagedTruncatedAndOtherVersionFilesAreErrorsNamingTheFileAndTh
   bof_test::expect_invalid_input([&] { CGAL_bof::Shape_index::load((d / "missing.bofidx").string()); }, {"missing.bofidx", "cannot be opened"});
   // the good file is still good
   EXPECT_EQ(CGAL_bof::Shape_index::load(good.string()).size(), index_of_all_methods().size());
+}
+
+// Found by fuzz_index: an empty matrix announced with 2^40 rows made the reader walk them (a hang).
+TEST(IndexFile, AnEmptyMatrixOfImpossibleDimensionsIsRefusedAtOnce)
+{
+  CGAL_bof::internal::Byte_writer w;
+  w.put(std::uint64_t(1) << 40);
+  w.put(std::uint64_t(0));
+  CGAL_bof::internal::Byte_reader r(w.bytes().data(), w.bytes().size());
+  CGAL_bof::internal::Row_matrix m;
+  std::string why;
+  EXPECT_FALSE(CGAL_bof::internal::get_matrix(r, m, "centres", why));
+  EXPECT_NE(why.find("impossible dimensions"), std::string::npos) << why;
 }
 
 TEST(ShapeIndex, MethodsWithoutAVectorFormAndUnknownMethodsAreClearErrors)

@@ -34,6 +34,9 @@ bool get_matrix(Byte_reader& r, Matrix& m, const char* what, std::string& why)
   if((Matrix::RowsAtCompileTime != Eigen::Dynamic && rows != std::uint64_t(Matrix::RowsAtCompileTime)) ||
      (Matrix::ColsAtCompileTime != Eigen::Dynamic && cols != std::uint64_t(Matrix::ColsAtCompileTime)))
     return (why = std::string(what) + ": wrong dimensions"), false;
+  // an empty matrix of 2^40 rows holds no value but Eigen would still walk its rows
+  if((rows == 0 || cols == 0) && (rows > (1u << 20) || cols > (1u << 20)))
+    return (why = std::string(what) + ": impossible dimensions " + std::to_string(rows) + " x " + std::to_string(cols)), false;
   if(cols != 0 && rows > r.remaining() / sizeof(double) / cols)
     return (why = std::string(what) + ": " + std::to_string(rows) + " x " + std::to_string(cols) +
                   " values announced, more than the rest of the file holds"),
@@ -41,7 +44,7 @@ bool get_matrix(Byte_reader& r, Matrix& m, const char* what, std::string& why)
   m.resize(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(cols));
   if(!r.get_bytes(m.data(), static_cast<std::size_t>(m.size()) * sizeof(double)))
     return (why = std::string(what) + ": truncated"), false;
-  if(!m.allFinite()) return (why = std::string(what) + ": a value is not finite"), false;
+  if(m.size() != 0 && !m.allFinite()) return (why = std::string(what) + ": a value is not finite"), false;
   return true;
 }
 
