@@ -18,33 +18,31 @@ CGAL_BOF_INLINE Method_registry& Method_registry::instance()
   return registry;
 }
 
+namespace internal {
+
+// The registry entry of an encoder class with static train() and read().
+template <class Encoder>
+Method_entry library_method(const std::string& summary)
+{
+  Method_entry e;
+  e.train = [](const std::vector<const Shape_description*>& t, const std::string& s, const Training_options& o) {
+    return std::shared_ptr<const Shape_encoder>(Encoder::train(t, s, o));
+  };
+  e.read = [](Byte_reader& r, std::string& why) { return std::shared_ptr<const Shape_encoder>(Encoder::read(r, why)); };
+  e.summary = summary;
+  return e;
+}
+
+} // namespace internal
+
 CGAL_BOF_INLINE Method_registry::Method_registry()
 {
-  Method_entry bof;
-  bof.train = [](const std::vector<const Shape_description*>& t, const std::string& s, const Training_options& o) {
-    return std::shared_ptr<const Shape_encoder>(Bof_encoder::train(t, s, o));
-  };
-  bof.read = [](internal::Byte_reader& r, std::string& why) { return std::shared_ptr<const Shape_encoder>(Bof_encoder::read(r, why)); };
-  bof.summary = "the bag of closed curves fused with the HKS bag (the library's default; options of Bof_configuration)";
-  m_entries["bof"] = bof;
-  bof.summary = "the bag of closed curves as the paper reads (32 keyshapes, hard votes, one band, L1-normalised)";
-  m_entries["bof-paper"] = bof;
-
-  Method_entry hks;
-  hks.train = [](const std::vector<const Shape_description*>& t, const std::string& s, const Training_options& o) {
-    return std::shared_ptr<const Shape_encoder>(Hks_bof_encoder::train(t, s, o));
-  };
-  hks.read = [](internal::Byte_reader& r, std::string& why) { return std::shared_ptr<const Shape_encoder>(Hks_bof_encoder::read(r, why)); };
-  hks.summary = "the bag of heat kernel signatures (64 words, 16 times)";
-  m_entries["hks-bof"] = hks;
-
-  Method_entry dna;
-  dna.train = [](const std::vector<const Shape_description*>& t, const std::string& s, const Training_options& o) {
-    return std::shared_ptr<const Shape_encoder>(Shapedna_encoder::train(t, s, o));
-  };
-  dna.read = [](internal::Byte_reader& r, std::string& why) { return std::shared_ptr<const Shape_encoder>(Shapedna_encoder::read(r, why)); };
-  dna.summary = "ShapeDNA: the first 50 normalised eigenvalues, L2";
-  m_entries["shapedna"] = dna;
+  m_entries["bof"] = internal::library_method<Bof_encoder>(
+      "the bag of closed curves fused with the HKS bag (the library's default; options of Bof_configuration)");
+  m_entries["bof-paper"] = internal::library_method<Bof_encoder>(
+      "the bag of closed curves as the paper reads (32 keyshapes, hard votes, one band, L1-normalised)");
+  m_entries["hks-bof"] = internal::library_method<Hks_bof_encoder>("the bag of heat kernel signatures (64 words, 16 times)");
+  m_entries["shapedna"] = internal::library_method<Shapedna_encoder>("ShapeDNA: the first 50 normalised eigenvalues, L2");
 }
 
 CGAL_BOF_INLINE void Method_registry::add(const std::string& name, const Method_entry& entry)
