@@ -10,6 +10,7 @@
 
 #include <CGAL_bof/Spectral/Eigenbasis_cache.h> // internal::Fnv1a
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <string>
@@ -104,6 +105,10 @@ public:
     return get_bytes(v.data(), v.size() * sizeof(T));
   }
   std::size_t remaining() const { return static_cast<std::size_t>(m_end - m_p); }
+  // The next byte to read.
+  const char* position() const { return m_p; }
+  // Skips `n` bytes (at most what remains).
+  void skip(std::size_t n) { m_p += std::min(n, remaining()); }
 
 private:
   const char* m_p = nullptr;

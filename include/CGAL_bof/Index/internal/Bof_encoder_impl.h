@@ -12,6 +12,20 @@
 #include <cstdint>
 
 namespace CGAL_bof {
+namespace internal {
+
+// The number of extra word coordinates (size, level) of a vocabulary.
+inline Eigen::Index extra_coordinates(const Keyshape_vocabulary& v) { return (v.size_weight != 0 ? 1 : 0) + (v.level_weight != 0 ? 1 : 0); }
+
+// The length 3T of the raw vector of a curve (tangent vector or flattened samples) that the
+// vocabulary projects: from the mean shape, else the PCA axes, else the word centres.
+inline Eigen::Index raw_dimension(const Keyshape_vocabulary& v)
+{
+  if(v.method == Clustering_method::TANGENT_KMEANS) return 3 * v.embedding.mean.cols();
+  return v.pca_axes.size() ? v.pca_axes.rows() : v.centers.cols() - extra_coordinates(v);
+}
+
+} // namespace internal
 
 CGAL_BOF_INLINE Bof_configuration Bof_encoder::configuration(const std::string& specification)
 {
@@ -114,9 +128,7 @@ CGAL_BOF_INLINE std::vector<float> Bof_encoder::encode(const Shape_description& 
 {
   if(d.curves.empty()) throw Invalid_input(d.name, "has no closed curve (" + m_specification + " cannot describe it)");
   if(fused() && d.basis.number_of_vertices() == 0) throw Invalid_input(d.name, "has no eigenbasis (the HKS half needs it)");
-  const Eigen::Index T = m_vocabulary.method == Clustering_method::TANGENT_KMEANS ? m_vocabulary.embedding.mean.cols()
-                        : m_vocabulary.pca_axes.size() ? m_vocabulary.pca_axes.rows() / 3
-                                                       : (m_vocabulary.centers.cols() - (m_vocabulary.size_weight != 0) - (m_vocabulary.level_weight != 0)) / 3;
+  const Eigen::Index T = internal::raw_dimension(m_vocabulary) / 3;
   for(const Closed_curve_3& c : d.curves)
     if(Eigen::Index(c.size()) != T)
       throw Invalid_input(d.name, "has curves of " + std::to_string(c.size()) + " samples; the index was trained on " +
@@ -182,10 +194,7 @@ CGAL_BOF_INLINE std::shared_ptr<const Bof_encoder> Bof_encoder::read(internal::B
   // Consistency of the sizes (a damaged file that passed its checksum would be a bug, a file
   // written by other code a mistake: both end here rather than in an out-of-bounds read).
   const Bof_configuration& cfg = e->m_configuration;
-  const Eigen::Index extra = (v.size_weight != 0 ? 1 : 0) + (v.level_weight != 0 ? 1 : 0);
-  const Eigen::Index raw = v.method == Clustering_method::TANGENT_KMEANS ? 3 * v.embedding.mean.cols()
-                           : v.pca_axes.size()                          ? v.pca_axes.rows()
-                                                                        : v.centers.cols() - extra;
+  const Eigen::Index extra = internal::extra_coordinates(v), raw = internal::raw_dimension(v);
   const Eigen::Index shape_dim = v.pca_axes.size() ? v.pca_axes.cols() : raw;
   if(v.centers.rows() < 1 || raw < 3 || raw % 3 != 0 || (v.pca_axes.size() && (v.pca_axes.rows() != raw || v.pca_mean.size() != raw)) ||
      v.centers.cols() != shape_dim + extra)

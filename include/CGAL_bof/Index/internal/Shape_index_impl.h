@@ -37,8 +37,9 @@ inline void put_section(std::string& out, const char (&tag)[5], const std::strin
   out.append(reinterpret_cast<const char*>(&c), 8);
 }
 
-// Reads the next section, which must be `tag`, and returns its payload. Throws naming the file.
-inline std::string get_section(const std::string& file, Byte_reader& r, const char (&tag)[5], const std::string& which)
+// Reads the next section, which must be `tag`, and returns a reader of its payload (a view into
+// the bytes of `r`, which must outlive it). Throws naming the file.
+inline Byte_reader get_section(const std::string& file, Byte_reader& r, const char (&tag)[5], const std::string& which)
 {
   char t[4];
   std::uint64_t n = 0;
@@ -47,14 +48,14 @@ inline std::string get_section(const std::string& file, Byte_reader& r, const ch
   if(std::memcmp(t, tag, 4) != 0) throw Invalid_input(file, name + ": found '" + std::string(t, 4) + "' instead (damaged file)");
   if(n > r.remaining() || r.remaining() - n < 8)
     throw Invalid_input(file, name + ": announces " + std::to_string(n) + " bytes, more than the rest of the file holds (truncated)");
-  std::string bytes(static_cast<std::size_t>(n), '\0');
-  r.get_bytes(&bytes[0], bytes.size());
+  const Byte_reader payload(r.position(), static_cast<std::size_t>(n));
+  r.skip(static_cast<std::size_t>(n));
   std::uint64_t c = 0;
   r.get(c);
   Fnv1a h;
-  h.add(bytes.data(), bytes.size());
+  h.add(payload.position(), payload.remaining());
   if(h.value() != c) throw Invalid_input(file, name + ": checksum mismatch (damaged file)");
-  return bytes;
+  return payload;
 }
 
 inline void expect_end(const std::string& file, const Byte_reader& payload, const std::string& section)
@@ -255,8 +256,7 @@ CGAL_BOF_INLINE Shape_index Shape_index::load(const std::string& file)
     throw Invalid_input(file, "index format version " + std::to_string(version) + "; this program reads version " +
                                   std::to_string(format_version) + " (rebuild the index with this version)");
   Shape_index index;
-  std::string section = internal::get_section(file, r, "INFO", "");
-  internal::Byte_reader p(section.data(), section.size());
+  internal::Byte_reader p = internal::get_section(file, r, "INFO", "");
   std::string writer;
   std::uint64_t n = 0, methods = 0;
   if(!p.get_string(writer) || !p.get(n) || !p.get(methods)) throw Invalid_input(file, "section INFO: truncated");
@@ -264,8 +264,7 @@ CGAL_BOF_INLINE Shape_index Shape_index::load(const std::string& file)
   // each model needs at least 16 bytes of names: n is bounded by the file's size before any allocation
   if(n > bytes.size() / 16 || methods > bytes.size() / 16) throw Invalid_input(file, "section INFO: impossible counts");
 
-  section = internal::get_section(file, r, "NAME", "");
-  p = internal::Byte_reader(section.data(), section.size());
+  p = internal::get_section(file, r, "NAME", "");
   for(std::uint64_t i = 0; i < n; ++i)
   {
     std::string name, label;
@@ -278,8 +277,7 @@ CGAL_BOF_INLINE Shape_index Shape_index::load(const std::string& file)
   for(std::uint64_t m = 0; m < methods; ++m)
   {
     const std::string which = " (method " + std::to_string(m + 1) + ")";
-    section = internal::get_section(file, r, "METH", which);
-    p = internal::Byte_reader(section.data(), section.size());
+    p = internal::get_section(file, r, "METH", which);
     std::string name, spec, state;
     std::uint32_t metric = 0;
     std::uint64_t dim = 0;
@@ -293,8 +291,7 @@ CGAL_BOF_INLINE Shape_index Shape_index::load(const std::string& file)
     if(sr.remaining() != 0) throw Invalid_input(file, "section METH" + which + ", " + spec + ": unexpected bytes after the trained state");
     if(enc->dimension() != dim || std::uint32_t(enc->metric()) != metric || enc->specification() != spec)
       throw Invalid_input(file, "section METH" + which + ", " + spec + ": the trained state disagrees with the method's header");
-    section = internal::get_section(file, r, "VECS", which);
-    p = internal::Byte_reader(section.data(), section.size());
+    p = internal::get_section(file, r, "VECS", which);
     std::vector<float> v;
     if(!p.get_vector(v)) throw Invalid_input(file, "section VECS" + which + ": truncated");
     internal::expect_end(file, p, "section VECS" + which);
