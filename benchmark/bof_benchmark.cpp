@@ -6,8 +6,13 @@
 //
 // Per model (one model per thread): stage 0 (read + prepare), stage 1 (eigenbasis, computed once
 // and shared by every method), stages 2-4 (closed curves, when a curve method is asked for).
-// Per method: descriptors, vocabulary (if any), distance matrix, then the scores under the PSB
-// convention and the paper's convention. Outputs in --out: results.json, table.md,
+// Per method: the methods of the library's index (bof, bof-paper and their vector-form variants,
+// hks-bof, shapedna) are trained on the usable models through CGAL_bof::Method_registry /
+// Bof_encoder, every model encoded, the distances taken between the vectors; the pairwise ones
+// (icc, dist=chi2, the HKS time-scale search, k-medoids) run the batch code. Then the scores
+// under the PSB convention and the paper's convention. Partial and combined queries are encoded
+// against the training on the complete models (out-of-sample) for the index methods, and run
+// with the complete models for the pairwise ones (transductive). Outputs in --out: results.json, table.md,
 // <method>.matrix (PSB binary, rows in .cla order), pr_curves.csv, pr_curves.svg; with --partial
 // partial.svg and queries_<mode>_<fraction>.tsv, with --combined combined.svg. What is computed (eigenbases, curves, the matrices
 // of the methods) is written to the run cache as it goes (bof_benchmark_cache.h); --resume reads
@@ -96,6 +101,12 @@ Options parse(int argc, char** argv)
                "also score combined queries (two models of different classes joined): the rank of the first "
                "model of each class and the first 5 results; combined.svg shows the first 5 queries and their "
                "first 5 results by the first method");
+  app.add_option("--held-out", o.held_out,
+                 "also score complete models never seen by the index: K stratified folds, each queried "
+                 "against the index methods (bof, bof-paper and their vector-form variants, hks-bof, shapedna) "
+                 "trained on the other folds")
+      ->type_name("K")
+      ->check(CLI::Range(2, 1000));
   // Tests of --resume: exit (status 3) after N cache entries. Not listed in the help.
   app.add_option("--simulate-interrupt", o.simulate_interrupt)->group("");
   try
@@ -129,6 +140,8 @@ Options parse(int argc, char** argv)
   }
   if(o.methods.empty()) fail_usage("--methods is empty");
   if(o.fill_holes && o.partial_fractions.empty()) fail_usage("--fill-holes needs --partial");
+  if(o.held_out && std::none_of(o.methods.begin(), o.methods.end(), has_vector_form))
+    fail_usage("--held-out needs a method of the index among --methods (bof, bof-paper, hks-bof, shapedna)");
   if(o.resume && !o.use_cache) fail_usage("--resume needs the cache: do not combine it with --no-cache");
   for(const std::string& m : o.methods)
     if(const std::string e = method_error(m); !e.empty()) fail_usage(e);
@@ -297,14 +310,15 @@ int main(int argc, char** argv)
 
   // ---------------------------------------------------------------- methods
   std::vector<Evaluated_method> evaluated;
-  CGAL_bof::Bof_shared_work shared;
+  Trained_methods trained;                     // the index methods trained on the database
+  CGAL_bof::Bof_shared_work& shared = trained.work; // one tangent embedding of the database for all
   for(const std::string& name : opt.methods)
   {
     Evaluated_method em;
     em.name = name;
     try
     {
-      em.output = run_method_cached(name, collection, ok, opt, shared, *cache);
+      em.output = run_method_cached(name, collection, ok, opt, shared, trained, *cache, ok.size());
       em.psb = CGAL_bof::evaluate_retrieval(em.output.distances, labels);
       em.paper = CGAL_bof::evaluate_retrieval(em.output.distances, labels, CGAL_bof::parameters::include_query(true));
       CGAL_bof::write_psb_matrix((fs::path(opt.out) / (name + ".matrix")).string(), em.output.distances);
@@ -347,7 +361,7 @@ int main(int argc, char** argv)
       run.mode = opt.partial_mode + (opt.fill_holes ? "-filled" : "");
       run.fraction = f;
       run.set = make_partial_queries(collection, ok, CGAL_bof::partial_mode_from_name(opt.partial_mode), f, opt, *cache);
-      run.results = evaluate_queries(collection, ok, run.set, dataset.class_names, opt, *cache);
+      run.results = evaluate_queries(collection, ok, run.set, dataset.class_names, opt, trained, *cache);
       query_runs.push_back(std::move(run));
     }
     if(opt.combined)
@@ -355,7 +369,7 @@ int main(int argc, char** argv)
       Query_run run;
       run.mode = "combined";
       run.set = make_combined_queries(collection, ok, dataset.number_of_classes(), opt, *cache);
-      run.results = evaluate_queries(collection, ok, run.set, dataset.class_names, opt, *cache);
+      run.results = evaluate_queries(collection, ok, run.set, dataset.class_names, opt, trained, *cache);
       query_runs.push_back(std::move(run));
     }
   }
@@ -364,6 +378,17 @@ int main(int argc, char** argv)
     std::cerr << "bof_benchmark: partial or combined queries failed: " << e.what() << "\n";
     return 1;
   }
+  std::vector<Held_out_result> held_out;
+  if(opt.held_out)
+    try
+    {
+      held_out = evaluate_held_out(collection, ok, labels, opt.held_out, opt);
+    }
+    catch(const std::exception& e)
+    {
+      std::cerr << "bof_benchmark: held-out queries failed: " << e.what() << "\n";
+      return 1;
+    }
   for(const Query_run& run : query_runs)
     for(const Model_data& m : run.set.queries.models)
       if(!m.ok) std::cerr << "skipped query " << m.name << " (" << run.set.label << "): " << m.error << "\n";
@@ -417,10 +442,25 @@ int main(int argc, char** argv)
       }
       t << "\n## Partial queries: " << run.set.label << " (removed " << fixed(run.set.mean_removed_fraction) << " of the area on average; "
         << usable_queries(run) << " of " << run.set.queries.models.size() << " queries usable)\n\n"
-        << "| method | NN | FT | ST | E | DCG | NN (paper) | FT (paper) |\n|---|---|---|---|---|---|---|---|\n";
+        << "| method | queries | NN | FT | ST | E | DCG | NN (paper) | FT (paper) |\n|---|---|---|---|---|---|---|---|---|\n";
       for(const auto& r : run.results)
-        t << "| " << r.method << " | " << fixed(r.psb.nn) << " | " << fixed(r.psb.ft) << " | " << fixed(r.psb.st) << " | "
+        t << "| " << r.method << " | " << (r.out_of_sample ? "out-of-sample" : "transductive") << " | " << fixed(r.psb.nn) << " | " << fixed(r.psb.ft) << " | " << fixed(r.psb.st) << " | "
           << fixed(r.psb.e) << " | " << fixed(r.psb.dcg) << " | " << fixed(r.paper.nn) << " | " << fixed(r.paper.ft) << " |\n";
+    }
+    if(!held_out.empty())
+    {
+      t << "\n## Complete models never seen: " << opt.held_out << " stratified folds, each queried against the others "
+        << "(index methods only; in-sample scores of the same run beside them)\n\n"
+        << "| method | NN | FT | ST | E | DCG | in-sample NN | in-sample FT | NN (paper) | FT (paper) |\n"
+        << "|---|---|---|---|---|---|---|---|---|---|\n";
+      for(const Held_out_result& r : held_out)
+      {
+        const auto in = std::find_if(evaluated.begin(), evaluated.end(), [&](const Evaluated_method& e) { return e.name == r.method; });
+        const CGAL_bof::Retrieval_measures& m = r.scores.psb;
+        t << "| " << r.method << " | " << fixed(m.nn) << " | " << fixed(m.ft) << " | " << fixed(m.st) << " | " << fixed(m.e)
+          << " | " << fixed(m.dcg) << " | " << fixed(in->psb.nn) << " | " << fixed(in->psb.ft) << " | "
+          << fixed(r.scores.paper.nn) << " | " << fixed(r.scores.paper.ft) << " |\n";
+      }
     }
     query_table = t.str();
   }
@@ -524,7 +564,8 @@ int main(int argc, char** argv)
       jr["methods"] = Json::object();
       for(const auto& r : run.results)
         jr["methods"][r.method] =
-            Json{{"psb", psb_json(r.psb.micro())}, {"paper", paper_json(r.paper.micro())}, {"seconds", json_number(r.seconds)}};
+            Json{{"queries", r.out_of_sample ? "out-of-sample" : "transductive"}, {"psb", psb_json(r.psb.micro())},
+                 {"paper", paper_json(r.paper.micro())}, {"seconds", json_number(r.seconds)}};
       js["partial"][run.mode][fixed(run.fraction, 2)] = jr;
     }
     for(const Query_run& run : query_runs)
@@ -555,6 +596,14 @@ int main(int argc, char** argv)
         combined.push_back(q);
         ++j;
       }
+    }
+    if(!held_out.empty())
+    {
+      Json& h = js["held_out"];
+      h["folds"] = opt.held_out;
+      for(const Held_out_result& r : held_out)
+        h["methods"][r.method] = Json{{"psb", psb_json(r.scores.psb)}, {"paper", paper_json(r.scores.paper)},
+                                      {"queries", r.scores.psb_queries}, {"seconds", json_number(r.seconds)}};
     }
     js["seconds"] = Json{{"preparation", json_number(stage_seconds.preparation)},
                          {"eigenbasis", json_number(stage_seconds.eigenbasis)},

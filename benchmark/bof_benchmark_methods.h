@@ -12,6 +12,9 @@
 #include <CGAL_bof/Retrieval/bag_of_closed_curves.h>
 #include <CGAL_bof/Datasets/read_dataset.h>
 #include <CGAL_bof/Level_curves/extract_shape_curves.h>
+#include <CGAL_bof/Index/Bof_encoder.h>
+#include <CGAL_bof/Index/Method_registry.h>
+#include <CGAL_bof/Index/Shape_index.h>
 #include <CGAL_bof/Preparation/fill_holes.h>
 #include <CGAL_bof/Retrieval/distance_matrix.h>
 #include <CGAL_bof/internal/kmeans.h>
@@ -31,6 +34,7 @@
 #include <functional>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <sstream>
 #include <string>
@@ -55,6 +59,7 @@ struct Options
   std::string partial_mode = "ball";    // --partial-mode
   bool fill_holes = false;               // --fill-holes
   bool combined = false;                 // --combined
+  std::size_t held_out = 0;              // --held-out K (0: none)
   bool resume = false;                   // --resume
   bool use_cache = true;                 // --no-cache turns it off
   std::string cache;                     // --cache (default: OUT/cache)
@@ -225,6 +230,26 @@ inline std::string method_error(const std::string& m)
 
 inline bool method_needs_curves(const std::string& m) { return is_bof_spec(m) || is_icc_spec(m); }
 
+// Whether the library's index has `spec` (Method_registry): the benchmark then trains the
+// library's encoder on the database and scores the distances between the vectors, so partial and
+// combined queries are encoded against the database's training (out-of-sample). The pairwise
+// variants (icc, dist=chi2, the HKS time-scale search, k-medoids) run the batch code, on the
+// database and the queries together (transductive).
+inline bool has_vector_form(const std::string& spec)
+{
+  if(spec == "shapedna" || spec == "hks-bof") return true;
+  if(!is_bof_spec(spec)) return false;
+  try
+  {
+    CGAL_bof::Bof_encoder::configuration(spec);
+    return true;
+  }
+  catch(const CGAL_bof::Invalid_input&)
+  {
+    return false;
+  }
+}
+
 // Progress on stderr: a counter per stage, rewritten in place on a terminal, a few lines otherwise.
 class Progress
 {
@@ -274,31 +299,25 @@ private:
   std::mutex m_mutex;
 };
 
-struct Model_data
+// A model of the benchmark: the library's per-model description (name, preparation report,
+// eigenbasis, curves, and with --fill-holes the eigenbasis of the closed query in
+// `spectral_basis`) and what the benchmark keeps beside it.
+struct Model_data : CGAL_bof::Shape_description
 {
-  std::string name, mesh_file;
+  std::string mesh_file;
   std::size_t class_index = 0;
   bool ok = false;
   std::string error;
-  CGAL_bof::Mesh_preparation_report preparation;
-  CGAL_bof::Laplace_beltrami_eigenbasis basis;
-  std::vector<CGAL_bof::Closed_curve_3> curves;
-  CGAL_bof::Level_curve_statistics curve_statistics;
-  std::size_t feature_points = 0;
   std::uint64_t eigenbasis_key = 0; // key of the mesh in the run cache
-  // --fill-holes: the eigenbasis of the query with its cut closed, for the spectral descriptors.
-  CGAL_bof::Laplace_beltrami_eigenbasis spectral_basis;
-  std::uint64_t spectral_key = 0;
-  bool has_spectral_basis = false;
+  std::uint64_t spectral_key = 0;   // --fill-holes: key of the closed mesh
   CGAL_bof::Hole_filling_report hole_filling;
 
-  // The eigenbasis of the spectral descriptors (ShapeDNA, HKS): the closed one if there is one.
-  const CGAL_bof::Laplace_beltrami_eigenbasis& spectral() const { return has_spectral_basis ? spectral_basis : basis; }
+  bool has_spectral_basis() const { return spectral_basis.number_of_vertices() > 0; }
   // The key of what the methods compute from: the eigenbasis (and the curves, a function of it
   // and the build), and the closed eigenbasis if there is one.
   std::uint64_t method_input_key() const
   {
-    if(!has_spectral_basis) return eigenbasis_key;
+    if(!has_spectral_basis()) return eigenbasis_key;
     CGAL_bof::internal::Fnv1a h;
     h.add_value(eigenbasis_key);
     h.add_value(spectral_key);
@@ -327,7 +346,7 @@ struct Collection
       if(m.ok && with_curves)
       {
         n.push_back(m.curves.size());
-        fp.push_back(m.feature_points);
+        fp.push_back(m.number_of_feature_points);
         open += m.curve_statistics.open_loops_dropped;
         tiny += m.curve_statistics.tiny_loops_dropped;
         empty += m.curve_statistics.empty_levels;
@@ -382,7 +401,7 @@ inline void curves_stage(const Mesh& mesh, Model_data& m, Run_cache& cache)
   }
   m.curves = std::move(c.curves);
   m.curve_statistics = std::move(c.statistics);
-  m.feature_points = c.feature_points;
+  m.number_of_feature_points = c.feature_points;
   if(m.curves.empty())
   {
     m.ok = false;
@@ -616,9 +635,76 @@ inline Method_output run_icc(const std::string& spec, const Collection& col, con
   return out;
 }
 
-inline Method_output run_method(const std::string& name, const Collection& col, const std::vector<std::size_t>& ok,
-                                const Options& opt, CGAL_bof::Bof_shared_work& shared)
+// The library's encoders of the run, trained on the database (the usable complete models, in
+// order) once per method and used for the database and for every partial or combined query;
+// `work` shares the tangent embedding of the database's curves between the bof variants.
+struct Trained_methods
 {
+  std::map<std::string, std::shared_ptr<const CGAL_bof::Shape_encoder>> encoders;
+  CGAL_bof::Bof_shared_work work;
+};
+
+// A method of the library's index on the models `ok` of `col`: the encoder trained on the first
+// `training` of them (from `trained` if already trained), every model encoded (the training
+// models' vectors are those computed while training), the distances between the vectors.
+inline Method_output run_vector_method(const std::string& name, const Collection& col, const std::vector<std::size_t>& ok,
+                                       std::size_t training, const Options& opt, Trained_methods& trained)
+{
+  Method_output out;
+  std::vector<const CGAL_bof::Shape_description*> models;
+  for(std::size_t i : ok) models.push_back(&col.models[i]);
+  const auto t0 = std::chrono::steady_clock::now();
+  auto it = trained.encoders.find(name);
+  if(it == trained.encoders.end())
+  {
+    const bool embedded = trained.work.embeddings.size() > 0;
+    const std::vector<const CGAL_bof::Shape_description*> set(models.begin(), models.begin() + std::ptrdiff_t(training));
+    Progress progress(is_bof_spec(name) ? "alignment to the mean shape" : "training " + name, 0, opt.quiet);
+    CGAL_bof::Training_options to;
+    to.seed = static_cast<unsigned>(opt.seed);
+    to.number_of_threads = opt.threads;
+    to.progress = [&progress](std::size_t d, std::size_t n) { progress.set(d, n); };
+    std::shared_ptr<const CGAL_bof::Shape_encoder> e =
+        is_bof_spec(name) ? CGAL_bof::Bof_encoder::train(set, name, to, &trained.work)
+                          : CGAL_bof::Method_registry::instance().train(set, name, to);
+    progress.finish();
+    if(is_bof_spec(name) && embedded && trained.work.embeddings.size() == 1)
+      out.notes = " (tangent embedding shared with an earlier method of this run)";
+    it = trained.encoders.emplace(name, std::move(e)).first;
+  }
+  else
+    out.notes = " (encoder trained by an earlier run of this method on the same database)";
+  const CGAL_bof::Shape_encoder& encoder = *it->second;
+  const auto t1 = std::chrono::steady_clock::now();
+  const std::vector<std::vector<float>>& given = encoder.training_vectors();
+  std::vector<std::vector<float>> x(models.size());
+  CGAL_bof::internal::parallel_for(models.size(), opt.threads, [&](std::size_t i) {
+    if(i < training && given.size() == training) x[i] = given[i];
+    else x[i] = encoder.encode(*models[i]);
+  });
+  const auto t2 = std::chrono::steady_clock::now();
+  std::vector<const float*> rows;
+  for(const auto& v : x) rows.push_back(v.data());
+  out.distances = CGAL_bof::vector_distance_matrix(rows, encoder.dimension(), encoder.metric(), opt.threads);
+  out.seconds.vocabulary = seconds_between(t0, t1);
+  out.seconds.descriptors = seconds_between(t1, t2);
+  out.seconds.matching = seconds_between(t2, std::chrono::steady_clock::now());
+  std::ostringstream notes;
+  notes << "the library's index method " << encoder.specification() << " (" << CGAL_bof::Method_registry::instance().summary(encoder.method())
+        << "): " << encoder.dimension() << " floats per model, " << (encoder.metric() == CGAL_bof::Vector_metric::L1 ? "L1" : "L2")
+        << "; trained on " << training << " models";
+  if(models.size() > training) notes << ", " << models.size() - training << " queries encoded against it (out-of-sample)";
+  out.notes = notes.str() + out.notes;
+  return out;
+}
+
+inline Method_output run_method(const std::string& name, const Collection& col, const std::vector<std::size_t>& ok,
+                                const Options& opt, CGAL_bof::Bof_shared_work& shared, Trained_methods& trained,
+                                std::size_t training)
+{
+  if(has_vector_form(name)) return run_vector_method(name, col, ok, training, opt, trained);
+  if(training != ok.size())
+    throw std::logic_error("run_method: the pairwise method " + name + " has no out-of-sample form");
   if(name == "shapedna") return run_shapedna(col, ok, opt);
   if(is_hks_spec(name))
   {
@@ -637,11 +723,13 @@ inline Method_output run_method(const std::string& name, const Collection& col, 
 // is read from the cache when resuming and an entry for exactly these models (by their cache
 // keys, in this order), this seed and this build is valid; otherwise it is computed and stored.
 inline Method_output run_method_cached(const std::string& name, const Collection& col, const std::vector<std::size_t>& ok,
-                                       const Options& opt, CGAL_bof::Bof_shared_work& shared, Run_cache& cache)
+                                       const Options& opt, CGAL_bof::Bof_shared_work& shared, Trained_methods& trained,
+                                       Run_cache& cache, std::size_t training)
 {
   std::vector<std::uint64_t> keys;
   for(std::size_t i : ok) keys.push_back(col.models[i].method_input_key());
-  const std::uint64_t key = cache.method_key(name, opt.seed, opt.eigenpairs, keys);
+  const std::string what = has_vector_form(name) ? name + " trained on " + std::to_string(training) : name;
+  const std::uint64_t key = cache.method_key(what, opt.seed, opt.eigenpairs, keys);
   Cached_method c;
   if(cache.load_method(key, ok.size(), c) == Run_cache::Status::LOADED)
   {
@@ -652,10 +740,10 @@ inline Method_output run_method_cached(const std::string& name, const Collection
     out.seconds.matching = c.seconds[2];
     out.notes = c.notes + " (distances read from the run cache; times of the run that computed them)";
     Hks_options hks;
-    if(parse_hks_options(name, hks)) shared.hks_distances.emplace(hks.key(), out.distances);
+    if(!has_vector_form(name) && parse_hks_options(name, hks)) shared.hks_distances.emplace(hks.key(), out.distances);
     return out;
   }
-  Method_output out = run_method(name, col, ok, opt, shared);
+  Method_output out = run_method(name, col, ok, opt, shared, trained, training);
   c.distances = out.distances;
   c.seconds[0] = out.seconds.descriptors;
   c.seconds[1] = out.seconds.vocabulary;

@@ -60,6 +60,7 @@ struct Query_method_result
   std::vector<std::pair<std::size_t, std::size_t>> combined_ranks; // per usable combined query
   std::vector<std::vector<std::size_t>> combined_top;              // per usable combined query: first 5 (indices into ok)
   double seconds = 0;
+  bool out_of_sample = false; // queries encoded against the database's training (else transductive)
 };
 
 // A query mesh made by `make` (partial or combined), prepared like any input, through stages 1-4
@@ -90,7 +91,6 @@ void describe_query(Model_data& q, const Options& opt, bool with_curves, Run_cac
     {
       q.spectral_basis = std::move(filled.basis);
       q.spectral_key = filled.eigenbasis_key;
-      q.has_spectral_basis = true;
     }
     q.ok = true;
     if(with_curves) curves_stage(mesh, q, cache);
@@ -182,11 +182,13 @@ inline Query_set make_combined_queries(const Collection& database, const std::ve
   return set;
 }
 
-// Runs every method on database + usable queries and scores the queries against the database.
+// Scores the usable queries against the database with every method: the index methods encode
+// them against the database's training (out-of-sample), the pairwise ones run on database +
+// queries together (transductive).
 // The database's models are moved into the joint collection and moved back.
 inline std::vector<Query_method_result> evaluate_queries(Collection& database, const std::vector<std::size_t>& ok,
                                                          Query_set& set, const std::vector<std::string>& class_names,
-                                                         const Options& opt, Run_cache& cache)
+                                                         const Options& opt, Trained_methods& trained, Run_cache& cache)
 {
   std::vector<std::size_t> usable;
   for(std::size_t k = 0; k < set.queries.models.size(); ++k)
@@ -222,13 +224,17 @@ inline std::vector<Query_method_result> evaluate_queries(Collection& database, c
   }
   try
   {
-    CGAL_bof::Bof_shared_work shared; // the tangent embedding and HKS distances of the joint collection, once
+    // The pairwise methods run on the joint collection (their tangent embedding and HKS distances
+    // computed once for it); the index methods encode the queries with the encoders trained on
+    // the database (the first n models of the joint collection).
+    CGAL_bof::Bof_shared_work shared;
     for(const std::string& name : opt.methods)
     {
       Query_method_result r;
       r.method = name;
+      r.out_of_sample = has_vector_form(name);
       const auto t0 = std::chrono::steady_clock::now();
-      const Eigen::MatrixXd D = run_method_cached(name, joint, all, opt, shared, cache).distances;
+      const Eigen::MatrixXd D = run_method_cached(name, joint, all, opt, shared, trained, cache, n).distances;
       r.seconds = seconds_between(t0, std::chrono::steady_clock::now());
       const Eigen::MatrixXd cross = D.bottomLeftCorner(static_cast<Eigen::Index>(q), static_cast<Eigen::Index>(n));
       if(set.second.empty())
@@ -277,6 +283,98 @@ inline std::vector<Query_method_result> evaluate_queries(Collection& database, c
   }
   restore();
   return results;
+}
+
+// Complete models never seen by the index (--held-out K): the usable models split into K folds,
+// stratified (the j-th model of each class goes to fold j mod K); for each fold, every index
+// method is trained on the other folds and the fold's models are queried against them. The
+// scores are the micro averages over all queries of all folds, each query ranked against the
+// training models of its fold (so its class has |C| - |C|/K models there, not |C| - 1).
+// The micro averages of several sets of queries pooled (each weighted by its counted queries).
+struct Pooled_scores
+{
+  CGAL_bof::Retrieval_measures psb, paper;
+  std::size_t psb_queries = 0, paper_queries = 0;
+
+  static void add_to(CGAL_bof::Retrieval_measures& m, std::size_t& n, const CGAL_bof::Retrieval_scores& s)
+  {
+    const double w = double(s.number_of_counted_queries);
+    m.nn += w * s.nn;
+    m.ft += w * s.ft;
+    m.st += w * s.st;
+    m.e += w * s.e;
+    m.dcg += w * s.dcg;
+    n += s.number_of_counted_queries;
+  }
+  static void divide(CGAL_bof::Retrieval_measures& m, std::size_t n)
+  {
+    const double w = n ? 1.0 / double(n) : 0.0;
+    m.nn *= w;
+    m.ft *= w;
+    m.st *= w;
+    m.e *= w;
+    m.dcg *= w;
+  }
+  void add(const CGAL_bof::Retrieval_scores& a, const CGAL_bof::Retrieval_scores& b)
+  {
+    add_to(psb, psb_queries, a);
+    add_to(paper, paper_queries, b);
+  }
+  void finish()
+  {
+    divide(psb, psb_queries);
+    divide(paper, paper_queries);
+  }
+};
+
+struct Held_out_result
+{
+  std::string method;
+  Pooled_scores scores;
+  double seconds = 0;
+};
+
+inline std::vector<Held_out_result> evaluate_held_out(const Collection& database, const std::vector<std::size_t>& ok,
+                                                      const std::vector<std::string>& labels, std::size_t folds,
+                                                      const Options& opt)
+{
+  std::vector<std::size_t> fold(ok.size());
+  std::map<std::string, std::size_t> seen;
+  for(std::size_t k = 0; k < ok.size(); ++k) fold[k] = seen[labels[k]]++ % folds;
+  std::vector<Held_out_result> out;
+  for(const std::string& name : opt.methods)
+    if(has_vector_form(name)) out.push_back(Held_out_result{name, {}, 0});
+  std::vector<double> counted(out.size() * 2, 0);
+  for(std::size_t f = 0; f < folds; ++f)
+  {
+    std::vector<std::size_t> order, test; // the fold's training models first, then its queries
+    for(std::size_t k = 0; k < ok.size(); ++k)
+      if(fold[k] != f) order.push_back(ok[k]);
+    const std::size_t n = order.size();
+    for(std::size_t k = 0; k < ok.size(); ++k)
+      if(fold[k] == f) { order.push_back(ok[k]); test.push_back(k); }
+    if(test.empty() || n == 0) continue;
+    std::vector<std::string> db_labels, q_labels;
+    for(std::size_t k = 0; k < ok.size(); ++k)
+      if(fold[k] != f) db_labels.push_back(labels[k]);
+    for(std::size_t k : test) q_labels.push_back(labels[k]);
+    if(!opt.quiet) std::cerr << "[held out] fold " << f + 1 << "/" << folds << ": " << test.size() << " queries, " << n << " training models\n";
+    Trained_methods trained; // per fold: the bof variants share the fold's tangent embedding
+    for(std::size_t m = 0; m < out.size(); ++m)
+    {
+      const auto t0 = std::chrono::steady_clock::now();
+      const Eigen::MatrixXd D = run_vector_method(out[m].method, database, order, n, opt, trained).distances;
+      out[m].seconds += seconds_between(t0, std::chrono::steady_clock::now());
+      const Eigen::MatrixXd cross = D.bottomLeftCorner(Eigen::Index(test.size()), Eigen::Index(n));
+      const CGAL_bof::Retrieval_scores psb = CGAL_bof::evaluate_query_retrieval(cross, q_labels, db_labels, std::vector<std::size_t>());
+      const CGAL_bof::Retrieval_scores paper =
+          CGAL_bof::evaluate_query_retrieval(cross, q_labels, db_labels, std::vector<std::size_t>(),
+                                             CGAL_bof::parameters::include_query(true));
+      out[m].scores.add(psb, paper);
+    }
+  }
+  for(Held_out_result& r : out) r.scores.finish();
+  return out;
 }
 
 // NN and FT (PSB) against the removed fraction, one colour per method (NN solid, FT dashed).

@@ -28,3 +28,16 @@ bof_add_example(mesh_preparation TEST_ARGS --svg synthetic)
 bof_add_example(bag_of_features_histograms TEST_ARGS --svg synthetic)
 bof_add_example(shapedna_spectra TEST_ARGS --svg synthetic)
 bof_add_example(shape_index)
+# Search your own meshes (README): on shrec10_subset25 with two models of shrec10_nonrigid it has
+# never seen, an ant (T44) and a teddy (T100); passes if each one's nearest model is of its class.
+if(EXISTS ${CGAL_BOF_DATA_DIR}/shrec10_subset25/meshes AND EXISTS ${CGAL_BOF_DATA_DIR}/shrec10_nonrigid/meshes/T44.off)
+  bof_add_example(search_your_meshes TEST_ARGS ${CGAL_BOF_DATA_DIR}/shrec10_subset25/meshes
+                  ${CGAL_BOF_DATA_DIR}/shrec10_nonrigid/meshes/T44.off ${CGAL_BOF_DATA_DIR}/shrec10_nonrigid/meshes/T100.off)
+  if(CGAL_BOF_BUILD_TESTS)
+    # the ants and the teddies of shrec10_subset25
+    set_tests_properties(example_search_your_meshes PROPERTIES PASS_REGULAR_EXPRESSION
+                         "T44\\.off  1  T(8|24|37|39|42)  [^\n]*\nT44[^\n]*\n[^\n]*\n[^\n]*\n[^\n]*\nT100\\.off  1  T(10|13|29|33|34)  ")
+  endif()
+else()
+  message(STATUS "examples: search_your_meshes needs ${CGAL_BOF_DATA_DIR}/shrec10_subset25 and shrec10_nonrigid; not built")
+endif()

@@ -164,6 +164,25 @@ TEST(DescriptionCache, StoredDescriptionsComeBackIdenticalAndBadEntriesAreNotUse
   // so the encodings are the same
   EXPECT_EQ(index_of_all_methods().encoder(0).encode(b), index_of_all_methods().encoder(0).encode(a));
 
+  // A description whose spectral descriptors come from another eigenbasis (a partial model with
+  // its holes filled): the spectral basis is kept by the cache, and the spectral methods encode
+  // it, not the basis of the curves.
+  CGAL_bof::Shape_description c = a;
+  c.spectral_basis = collection().descriptions[7].basis;
+  cache.store(key + 100, c);
+  CGAL_bof::Shape_description e;
+  ASSERT_EQ(cache.load(key + 100, e), CGAL_bof::Eigenbasis_cache_status::LOADED);
+  EXPECT_EQ(e.spectral().eigenvalues(), collection().descriptions[7].basis.eigenvalues());
+  EXPECT_EQ(e.spectral().eigenvectors(), collection().descriptions[7].basis.eigenvectors());
+  EXPECT_EQ(e.basis.eigenvalues(), a.basis.eigenvalues());
+  EXPECT_EQ(b.spectral_basis.number_of_vertices(), 0u);
+  for(const char* spectral_method : {"shapedna", "hks-bof"})
+  {
+    const CGAL_bof::Shape_encoder& enc = index_of_all_methods().encoder(index_of_all_methods().find_method(spectral_method));
+    EXPECT_EQ(enc.encode(e), enc.encode(collection().descriptions[7])) << spectral_method;
+    EXPECT_NE(enc.encode(e), enc.encode(a)) << spectral_method;
+  }
+
   const std::string bytes = read_bytes(cache.path(key));
   CGAL_bof::Shape_description untouched;
   untouched.name = "untouched";

@@ -3,20 +3,25 @@
 //
 //   bof index DIR -o FILE [--methods M,...] [--labels FILE.cla] [--threads N] [--seed S] [--cache DIR]
 //   bof add FILE MESH... [--label L] [--cache DIR]
-//   bof query FILE MESH... [-k 10] [--method M] [--json]
+//   bof query FILE MESH... [-k 10] [--method M] [--json] [--svg OUT.svg --meshes DIR]
 //   bof info FILE [--json]
 //   bof describe MESH --out DIR
 //
 // Exit codes: 0 success; 1 an input could not be used (named on stderr; the others were
-// processed); 2 usage error.
+// processed); 2 usage error (also `--svg` without `--meshes`). A model whose mesh `bof query
+// --svg` does not find in `--meshes DIR` (or cannot read) is a warning on stderr and an empty
+// cell of the figure, not an error.
 #include <CGAL_bof/Datasets/read_classification.h>
 #include <CGAL_bof/Datasets/read_dataset.h>
 #include <CGAL_bof/Index/Description_cache.h>
 #include <CGAL_bof/Index/Shape_index.h>
 #include <CGAL_bof/Index/describe_shape.h>
+#include <CGAL_bof/IO/write_mesh_svg_grid.h>
 #include <CGAL_bof/internal/parallel_for.h>
 
 #include <CGAL/IO/OFF.h>
+#include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/Count_stop_predicate.h>
+#include <CGAL/Surface_mesh_simplification/edge_collapse.h>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -32,6 +37,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -257,10 +263,179 @@ int run_add(const std::string& file, const std::vector<std::string>& meshes, con
   return failed ? 1 : 0;
 }
 
+// The mesh files under `dir` by model name, to find the meshes of an index's models: the name
+// `bof index DIR` gives a file (its path relative to DIR without the extension) and, if no other
+// file has its stem, its stem (the name `bof add` gives). The files are those of mesh_files().
+std::map<std::string, std::string> meshes_by_name(const std::string& dir)
+{
+  const std::vector<std::string> files = mesh_files(dir);
+  std::map<std::string, std::string> out;
+  std::map<std::string, std::size_t> stems;
+  for(const auto& f : files)
+  {
+    out.emplace(fs::relative(f, dir).replace_extension().generic_string(), f);
+    ++stems[fs::path(f).stem().string()];
+  }
+  for(const auto& f : files)
+    if(stems[fs::path(f).stem().string()] == 1) out.emplace(fs::path(f).stem().string(), f);
+  return out;
+}
+
+// Simplifies a triangle mesh by edge collapse (Lindstrom-Turk) to about `max_faces` faces; the
+// mesh is left as it is if it has no more faces or if the simplification fails.
+void simplify_mesh(Mesh& mesh, std::size_t max_faces)
+{
+  namespace SMS = CGAL::Surface_mesh_simplification;
+  if(mesh.number_of_faces() <= max_faces || !CGAL::is_triangle_mesh(mesh)) return;
+  Mesh copy = mesh;
+  try
+  {
+    SMS::Count_stop_predicate<Mesh> stop(max_faces * 3 / 2); // the edges of a closed mesh of max_faces triangles
+    SMS::edge_collapse(copy, stop);
+    copy.collect_garbage();
+    if(copy.number_of_faces() > 0) mesh = std::move(copy);
+  }
+  catch(const std::exception&)
+  {
+  }
+}
+
+// One row of the figure of `bof query --svg`: a query file and its answers.
+struct Figure_row
+{
+  std::string file;
+  std::vector<CGAL_bof::Index_match> matches;
+};
+
+// The figure of `bof query --svg`: one row per query, the query (prepared as it was described;
+// grey, framed) then its answers in rank order, each captioned with its rank, name, distance and
+// label, and coloured by its label when the index has labels (a fixed palette over the index's
+// sorted labels). The answers' meshes are found by name in `by_name` (meshes_by_name() of
+// `meshes_dir`) and prepared as `bof index` prepared them; one that is missing or unreadable is
+// named on stderr and gets a captioned cell without mesh. Every mesh is simplified to 400 faces,
+// fewer (down to 100) while the file exceeds 390 kB.
+void write_query_svg(const std::string& svg, const std::vector<Figure_row>& rows, const CGAL_bof::Shape_index& index,
+                     std::size_t method, const std::string& index_file, const std::string& meshes_dir,
+                     const std::map<std::string, std::string>& by_name, const Common& o)
+{
+  // Every mesh file to draw, once.
+  const std::size_t none = std::size_t(-1);
+  std::vector<std::string> files;
+  std::map<std::string, std::size_t> slot;
+  auto slot_of = [&](const std::string& f) {
+    const auto it = slot.emplace(f, files.size());
+    if(it.second) files.push_back(f);
+    return it.first->second;
+  };
+  std::vector<std::size_t> query_slot;
+  std::vector<std::vector<std::size_t>> match_slot(rows.size());
+  std::set<std::string> missing;
+  std::size_t columns = 1;
+  for(std::size_t r = 0; r < rows.size(); ++r)
+  {
+    query_slot.push_back(slot_of(rows[r].file));
+    columns = std::max(columns, 1 + rows[r].matches.size());
+    for(const auto& a : rows[r].matches)
+    {
+      const auto it = by_name.find(a.name);
+      match_slot[r].push_back(it == by_name.end() ? none : slot_of(it->second));
+      if(it == by_name.end() && missing.insert(a.name).second)
+        std::cerr << "bof: " << meshes_dir << ": no mesh file for the model '" << a.name << "' (an empty cell in " << svg << ")"
+                  << std::endl;
+    }
+  }
+  std::vector<Mesh> mesh(files.size());
+  std::vector<std::string> errors(files.size());
+  Progress progress("reading the meshes of the figure", files.size(), o.quiet);
+  CGAL_bof::internal::parallel_for(files.size(), o.threads, [&](std::size_t i) {
+    try
+    {
+      CGAL_bof::read_triangle_mesh(files[i], mesh[i]);
+    }
+    catch(const std::exception& e)
+    {
+      errors[i] = e.what();
+      mesh[i].clear();
+    }
+    progress.step(fs::path(files[i]).filename().string());
+  });
+  for(const auto& e : errors)
+    if(!e.empty()) std::cerr << "bof: " << e << " (an empty cell in " << svg << ")" << std::endl;
+
+  static const char* palette[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2", "#bcbd22", "#17becf"};
+  const std::size_t colours = sizeof(palette) / sizeof(palette[0]);
+  std::map<std::string, std::size_t> colour_of; // label -> palette entry, in sorted label order
+  for(const auto& l : index.labels())
+    if(!l.empty()) colour_of.emplace(l, 0);
+  std::size_t c = 0;
+  for(auto& x : colour_of) x.second = c++ % colours;
+  auto rgb = [](const char* hex) {
+    const unsigned long v = std::stoul(hex + 1, nullptr, 16);
+    const Eigen::Vector3d full(double((v >> 16) & 255) / 255, double((v >> 8) & 255) / 255, double(v & 255) / 255);
+    return Eigen::Vector3d(0.65 * full + 0.35 * Eigen::Vector3d::Ones()); // lighter, for the shading
+  };
+
+  std::ostringstream title;
+  title << fs::path(index_file).filename().string() << " (" << index.size() << " models), method "
+        << index.encoder(method).specification() << ": each query, then its " << columns - 1 << " nearest models";
+  CGAL_bof::Svg_rendering_options opt;
+  opt.width = 180;
+  opt.height = 220;
+  static const std::size_t steps[] = {400, 300, 220, 160, 100};
+  std::uintmax_t size = 0;
+  for(std::size_t faces : steps)
+  {
+    CGAL_bof::internal::parallel_for(mesh.size(), o.threads, [&](std::size_t i) { simplify_mesh(mesh[i], faces); });
+    std::vector<CGAL_bof::Svg_grid_panel> panels;
+    for(std::size_t r = 0; r < rows.size(); ++r)
+    {
+      CGAL_bof::Svg_grid_panel q;
+      CGAL_bof::internal::mesh_arrays(mesh[query_slot[r]], q.points, q.triangles);
+      q.labels = {"query", fs::path(rows[r].file).filename().string()};
+      q.framed = true;
+      panels.push_back(std::move(q));
+      for(std::size_t j = 0; j + 1 < columns; ++j)
+      {
+        CGAL_bof::Svg_grid_panel p;
+        if(j < rows[r].matches.size())
+        {
+          const CGAL_bof::Index_match& a = rows[r].matches[j];
+          if(match_slot[r][j] != none) CGAL_bof::internal::mesh_arrays(mesh[match_slot[r][j]], p.points, p.triangles);
+          std::ostringstream d;
+          d << "distance " << std::showpoint << std::setprecision(4) << a.distance;
+          p.labels = {std::to_string(j + 1) + ". " + a.name, d.str()};
+          if(!a.label.empty())
+          {
+            const char* colour = palette[colour_of[a.label]];
+            p.labels.push_back(a.label);
+            p.label_color = colour;
+            p.mesh_color = rgb(colour);
+          }
+          if(p.points.empty()) p.labels.push_back("(no mesh)");
+        }
+        panels.push_back(std::move(p));
+      }
+    }
+    CGAL_bof::write_mesh_svg_grid(svg, panels, columns, title.str(), opt);
+    std::error_code ec;
+    size = fs::file_size(svg, ec);
+    if(ec || size <= 390000 || faces == steps[sizeof(steps) / sizeof(steps[0]) - 1])
+    {
+      if(!o.quiet)
+        std::cerr << "wrote " << svg << ": " << rows.size() << " queries, " << columns - 1 << " answers each, " << (size + 500) / 1000
+                  << " kB (meshes at " << faces << " faces at most)" << std::endl;
+      break;
+    }
+  }
+}
+
 int run_query(const std::string& file, const std::vector<std::string>& meshes, std::size_t k, const std::string& method,
-              bool json, const Common& o)
+              bool json, const std::string& svg, const std::string& meshes_dir, const Common& o)
 {
   const CGAL_bof::Shape_index index = CGAL_bof::Shape_index::load(file);
+  std::map<std::string, std::string> by_name; // the figure's mesh files, listed first: a bad folder fails before any work
+  if(!svg.empty()) by_name = meshes_by_name(meshes_dir);
+  std::vector<Figure_row> rows;
   std::size_t m = 0;
   if(!method.empty())
   {
@@ -302,8 +477,14 @@ int run_query(const std::string& file, const std::vector<std::string>& meshes, s
                   << std::setprecision(6) << top[r].distance << (top[r].label.empty() ? "" : "  " + top[r].label) << "\n";
     }
     out["queries"].push_back(qj);
+    if(!svg.empty()) rows.push_back({meshes[kept[j]], std::move(top)});
   }
   if(json) std::cout << out.dump(2, ' ', false, Json::error_handler_t::replace) << std::endl;
+  if(!svg.empty())
+  {
+    std::cout << std::flush;
+    write_query_svg(svg, rows, index, m, file, meshes_dir, by_name, o);
+  }
   return failed ? 1 : 0;
 }
 
@@ -437,7 +618,7 @@ int main(int argc, char** argv)
     c->add_option("--cache", common.cache,
                   "folder of the description cache: a mesh described once is read from it afterwards (none by default)");
   };
-  std::string file, dir, methods = "bof", labels, method, out_dir, label;
+  std::string file, dir, methods = "bof", labels, method, out_dir, label, svg, svg_meshes;
   std::vector<std::string> meshes;
   std::size_t k = 10;
   unsigned seed = 0;
@@ -467,6 +648,18 @@ int main(int argc, char** argv)
   query->add_option("-k", k, "number of answers per mesh")->capture_default_str()->check(CLI::PositiveNumber);
   query->add_option("--method", method, "the method to search with (default: the index's first)");
   query->add_flag("--json", json, "JSON on stdout");
+  CLI::Option* svg_option =
+      query->add_option("--svg", svg,
+                        "also draw the answers in this SVG file: one row per mesh, the mesh (prepared as the query is) then its k "
+                        "answers in rank order, captioned with rank, name, distance and label, coloured by label when the index "
+                        "has labels; meshes simplified to 400 faces, down to 100 while the file exceeds 390 kB");
+  CLI::Option* meshes_option =
+      query->add_option("--meshes", svg_meshes,
+                        "with --svg (required): the folder of the index's meshes, searched recursively (.off .ply .obj .stl) for "
+                        "the file of each answer by its model name, as `bof index` named it (path in the folder without the "
+                        "extension, or the file stem); an answer not found is named on stderr and drawn as an empty cell");
+  svg_option->needs(meshes_option);
+  meshes_option->needs(svg_option);
   add_common(query);
 
   CLI::App* info = app.add_subcommand("info", "what an index holds");
@@ -490,7 +683,7 @@ int main(int argc, char** argv)
   {
     if(*index) return run_index(dir, file, methods, labels, seed, common);
     if(*add) return run_add(file, meshes, label, common);
-    if(*query) return run_query(file, meshes, k, method, json, common);
+    if(*query) return run_query(file, meshes, k, method, json, svg, svg_meshes, common);
     if(*info) return run_info(file, json);
     if(*describe) return run_describe(file, out_dir);
   }

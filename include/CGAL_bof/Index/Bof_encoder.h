@@ -41,11 +41,15 @@ class Bof_encoder : public Shape_encoder
 public:
   /// Trains `specification` (`bof`, `bof-paper`, optionally followed by `:key=value` overrides of
   /// `Bof_configuration::apply_overrides()`) on `training`.
+  /// `shared`, if given, holds the tangent embedding of the training curves across calls on the
+  /// same training set (see `Bof_shared_work`): variants that align the curves alike (the same
+  /// `rep` option) then embed them once.
   /// \throws Invalid_input for a bad specification, a model without curves, or an option that has
   ///         no vector form
   CGAL_BOF_INLINE static std::shared_ptr<const Bof_encoder> train(const std::vector<const Shape_description*>& training,
                                                                   const std::string& specification,
-                                                                  const Training_options& options);
+                                                                  const Training_options& options,
+                                                                  Bof_shared_work* shared = nullptr);
   /// Reads the trained state written by `write()`; returns null and says why on bad data.
   CGAL_BOF_INLINE static std::shared_ptr<const Bof_encoder> read(internal::Byte_reader& in, std::string& why);
 

@@ -13,9 +13,9 @@
 /// library version or a file moved under another name misses the cache. Only descriptions computed
 /// with the default parameters (`describe_shape_file(file)`) belong in it.
 ///
-/// An entry `description_<key>.bin` is: the magic `CGALBOFD`, the format version (1), a zero word,
+/// An entry `description_<key>.bin` is: the magic `CGALBOFD`, the format version (2), a zero word,
 /// the key, the name, the preparation report, the eigenbasis (`write_eigenbasis()`'s bytes), the
-/// curves with their statistics, and the FNV-1a checksum of all preceding bytes. It is written to a
+/// curves with their statistics, a word 0|1 and if 1 the `spectral_basis` (same form), and the FNV-1a checksum of all preceding bytes. It is written to a
 /// temporary name and renamed. `load()` checks the magic, version, key, checksum, every size before
 /// allocating and every value: a truncated or damaged entry is `CORRUPT`, an entry of another key or
 /// version `STALE`, and the caller describes the mesh again.
@@ -54,7 +54,7 @@ public:
   CGAL_BOF_INLINE void store(std::uint64_t key, const Shape_description& d) const;
 
   /// The format version.
-  static constexpr std::uint32_t format_version = 1;
+  static constexpr std::uint32_t format_version = 2;
 
 private:
   std::string m_folder;

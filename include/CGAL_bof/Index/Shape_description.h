@@ -42,6 +42,16 @@ struct Shape_description
   Level_curve_statistics curve_statistics;
   /// The number of feature points found.
   std::size_t number_of_feature_points = 0;
+  /// Optional: the eigenbasis the spectral descriptors (ShapeDNA, heat kernel signatures) are
+  /// taken from when it is not `basis`, e.g. that of a partial model with its holes closed by
+  /// `fill_holes()` while its curves stay on the cut mesh. Empty (no vertex) otherwise.
+  Laplace_beltrami_eigenbasis spectral_basis;
+
+  /// The eigenbasis of the spectral descriptors: `spectral_basis` if it is set, else `basis`.
+  const Laplace_beltrami_eigenbasis& spectral() const
+  {
+    return spectral_basis.number_of_vertices() > 0 ? spectral_basis : basis;
+  }
 };
 
 } // namespace CGAL_bof

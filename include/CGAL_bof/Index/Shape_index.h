@@ -48,6 +48,13 @@ struct Index_match
 };
 
 /// \ingroup PkgCGAL_bofIndex
+/// The matrix of the distances under `metric` between the vectors `rows[i]` (each of `dimension`
+/// floats), computed in parallel on `number_of_threads` threads (0: all cores); zero diagonal,
+/// symmetric, each entry `vector_distance()` (independent of the number of threads).
+CGAL_BOF_INLINE Eigen::MatrixXd vector_distance_matrix(const std::vector<const float*>& rows, std::size_t dimension,
+                                                       Vector_metric metric, std::size_t number_of_threads = 0);
+
+/// \ingroup PkgCGAL_bofIndex
 /// An index of models (see the file documentation).
 class Shape_index
 {

@@ -52,7 +52,8 @@ CGAL_BOF_INLINE Bof_configuration Bof_encoder::configuration(const std::string& 
 
 CGAL_BOF_INLINE std::shared_ptr<const Bof_encoder> Bof_encoder::train(const std::vector<const Shape_description*>& training,
                                                                        const std::string& specification,
-                                                                       const Training_options& options)
+                                                                       const Training_options& options,
+                                                                       Bof_shared_work* shared)
 {
   auto e = std::make_shared<Bof_encoder>();
   e->m_configuration = configuration(specification);
@@ -71,8 +72,8 @@ CGAL_BOF_INLINE std::shared_ptr<const Bof_encoder> Bof_encoder::train(const std:
   o.seed = options.seed;
   o.number_of_threads = options.number_of_threads;
   o.progress = options.progress;
-  Bof_shared_work work;
-  internal::Bof_curve_training t = internal::train_bof_curves(curves, cfg, o, work);
+  Bof_shared_work own;
+  internal::Bof_curve_training t = internal::train_bof_curves(curves, cfg, o, shared ? *shared : own);
   e->m_vocabulary = std::move(t.vocabulary);
   e->m_tf_idf = std::move(t.tf_idf_weights);
   // What the vocabulary keeps only for training: not needed to encode.
@@ -85,7 +86,7 @@ CGAL_BOF_INLINE std::shared_ptr<const Bof_encoder> Bof_encoder::train(const std:
   if(cfg.hks_fusion > 0)
   {
     std::vector<const Laplace_beltrami_eigenbasis*> bases;
-    for(const Shape_description* d : training) bases.push_back(&d->basis);
+    for(const Shape_description* d : training) bases.push_back(&d->spectral());
     e->m_hks = build_hks_vocabulary(bases, parameters::random_seed(options.seed).number_of_threads(options.number_of_threads));
     g.resize(bases.size());
     internal::parallel_for(bases.size(), options.number_of_threads, [&](std::size_t i) { g[i] = e->m_hks.histogram(*bases[i]); });
@@ -127,7 +128,7 @@ CGAL_BOF_INLINE std::vector<float> Bof_encoder::assemble(const Eigen::VectorXd& 
 CGAL_BOF_INLINE std::vector<float> Bof_encoder::encode(const Shape_description& d) const
 {
   if(d.curves.empty()) throw Invalid_input(d.name, "has no closed curve (" + m_specification + " cannot describe it)");
-  if(fused() && d.basis.number_of_vertices() == 0) throw Invalid_input(d.name, "has no eigenbasis (the HKS half needs it)");
+  if(fused() && d.spectral().number_of_vertices() == 0) throw Invalid_input(d.name, "has no eigenbasis (the HKS half needs it)");
   const Eigen::Index T = internal::raw_dimension(m_vocabulary) / 3;
   for(const Closed_curve_3& c : d.curves)
     if(Eigen::Index(c.size()) != T)
@@ -136,7 +137,7 @@ CGAL_BOF_INLINE std::vector<float> Bof_encoder::encode(const Shape_description& 
   const internal::Row_matrix features = m_vocabulary.features(d.curves, 0);
   std::vector<int> levels;
   for(const Closed_curve_3& c : d.curves) levels.push_back(c.level);
-  return assemble(bag_of_features_from_features(features, levels, m_vocabulary, m_configuration.histogram), &d.basis);
+  return assemble(bag_of_features_from_features(features, levels, m_vocabulary, m_configuration.histogram), &d.spectral());
 }
 
 CGAL_BOF_INLINE void Bof_encoder::write(internal::Byte_writer& w) const

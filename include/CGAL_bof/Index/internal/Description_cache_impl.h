@@ -97,6 +97,14 @@ CGAL_BOF_INLINE void Description_cache::store(std::uint64_t key, const Shape_des
   write_eigenbasis(basis, d.basis, key);
   w.put_string(basis.str());
   internal::put_curves(w, d.number_of_feature_points, d.curve_statistics, d.curves);
+  const bool spectral = d.spectral_basis.number_of_vertices() > 0;
+  w.put(std::uint32_t(spectral ? 1 : 0));
+  if(spectral)
+  {
+    std::ostringstream s(std::ios::binary);
+    write_eigenbasis(s, d.spectral_basis, key);
+    w.put_string(s.str());
+  }
   const std::string bytes = w.finish();
 
   const std::string target = path(key);
@@ -157,6 +165,16 @@ CGAL_BOF_INLINE Eigenbasis_cache_status Description_cache::load(std::uint64_t ke
     return (why = "eigenbasis: " + basis_why), result(Eigenbasis_cache_status::CORRUPT);
   if(!internal::get_curves(r, d.number_of_feature_points, d.curve_statistics, d.curves, why))
     return result(Eigenbasis_cache_status::CORRUPT);
+  std::uint32_t spectral = 0;
+  if(!r.get(spectral) || spectral > 1) return (why = "truncated or bad spectral-basis flag"), result(Eigenbasis_cache_status::CORRUPT);
+  if(spectral)
+  {
+    std::string bytes2;
+    if(!r.get_string(bytes2)) return (why = "truncated spectral eigenbasis"), result(Eigenbasis_cache_status::CORRUPT);
+    std::istringstream s(bytes2, std::ios::binary);
+    if(read_eigenbasis(s, key, d.spectral_basis, &basis_why) != Eigenbasis_cache_status::LOADED)
+      return (why = "spectral eigenbasis: " + basis_why), result(Eigenbasis_cache_status::CORRUPT);
+  }
   if(r.remaining() != 0) return (why = "trailing bytes"), result(Eigenbasis_cache_status::CORRUPT);
   out = std::move(d);
   return result(Eigenbasis_cache_status::LOADED);

@@ -23,8 +23,8 @@ CGAL_BOF_INLINE std::shared_ptr<const Hks_bof_encoder> Hks_bof_encoder::train(co
   std::vector<const Laplace_beltrami_eigenbasis*> bases;
   for(const Shape_description* d : training)
   {
-    if(d->basis.number_of_vertices() == 0) throw Invalid_input(d->name, "has no eigenbasis");
-    bases.push_back(&d->basis);
+    if(d->spectral().number_of_vertices() == 0) throw Invalid_input(d->name, "has no eigenbasis");
+    bases.push_back(&d->spectral());
   }
   auto e = std::make_shared<Hks_bof_encoder>();
   e->m_vocabulary = build_hks_vocabulary(bases, parameters::random_seed(options.seed).number_of_threads(options.number_of_threads));
@@ -33,8 +33,8 @@ CGAL_BOF_INLINE std::shared_ptr<const Hks_bof_encoder> Hks_bof_encoder::train(co
 
 CGAL_BOF_INLINE std::vector<float> Hks_bof_encoder::encode(const Shape_description& d) const
 {
-  if(d.basis.number_of_vertices() == 0) throw Invalid_input(d.name, "has no eigenbasis");
-  const Eigen::VectorXd h = m_vocabulary.histogram(d.basis);
+  if(d.spectral().number_of_vertices() == 0) throw Invalid_input(d.name, "has no eigenbasis");
+  const Eigen::VectorXd h = m_vocabulary.histogram(d.spectral());
   return std::vector<float>(h.data(), h.data() + h.size());
 }
 

@@ -161,17 +161,24 @@ CGAL_BOF_INLINE std::vector<Index_match> Shape_index::query_vector(const std::ve
   return out;
 }
 
-CGAL_BOF_INLINE Eigen::MatrixXd Shape_index::distance_matrix(std::size_t method, std::size_t number_of_threads) const
+CGAL_BOF_INLINE Eigen::MatrixXd vector_distance_matrix(const std::vector<const float*>& rows, std::size_t dimension,
+                                                       Vector_metric metric, std::size_t number_of_threads)
 {
-  if(method >= m_encoders.size()) throw Invalid_input("index", "no method " + std::to_string(method));
-  const Shape_encoder& e = *m_encoders[method];
-  const std::size_t N = size(), D = e.dimension();
+  const std::size_t N = rows.size();
   Eigen::MatrixXd M = Eigen::MatrixXd::Zero(Eigen::Index(N), Eigen::Index(N));
   internal::parallel_for(N, number_of_threads, [&](std::size_t i) {
     for(std::size_t j = 0; j < N; ++j)
-      if(j != i) M(Eigen::Index(i), Eigen::Index(j)) = vector_distance(vector(method, i), vector(method, j), D, e.metric());
+      if(j != i) M(Eigen::Index(i), Eigen::Index(j)) = vector_distance(rows[i], rows[j], dimension, metric);
   });
   return M;
+}
+
+CGAL_BOF_INLINE Eigen::MatrixXd Shape_index::distance_matrix(std::size_t method, std::size_t number_of_threads) const
+{
+  if(method >= m_encoders.size()) throw Invalid_input("index", "no method " + std::to_string(method));
+  std::vector<const float*> rows(size());
+  for(std::size_t i = 0; i < rows.size(); ++i) rows[i] = vector(method, i);
+  return vector_distance_matrix(rows, m_encoders[method]->dimension(), m_encoders[method]->metric(), number_of_threads);
 }
 
 CGAL_BOF_INLINE void Shape_index::save(const std::string& file) const

@@ -27,7 +27,7 @@ CGAL_BOF_INLINE std::vector<float> Shapedna_encoder::encode(const Shape_descript
   Eigen::VectorXd x;
   try
   {
-    x = compute_shapedna(d.basis);
+    x = compute_shapedna(d.spectral());
   }
   catch(const Invalid_input& e)
   {
