@@ -544,3 +544,43 @@ TEST(BofCommand, IndexInfoQueryAddAndDescribeWorkAndBadInputIsNamed)
   EXPECT_NE(r.output.find("unknown method"), std::string::npos) << r.output;
 #endif
 }
+
+TEST(BofCommand, AnIndexRunKilledInTheMiddleLeavesThePreviousIndexAndItsDescriptionsAreReused)
+{
+#ifndef BOF_EXE
+  GTEST_SKIP() << "the bof command is not built in this configuration";
+#else
+  const std::string dir = bof_test::data_dir() + "/shrec10_subset25";
+  if(!bof_test::file_exists(dir + "/shrec10_subset25.cla")) GTEST_SKIP() << "data not found: " << dir;
+  using bof_test::shell_quote;
+  const fs::path d = temp_dir("cli_killed");
+  const std::string idx = (d / "subset.bofidx").string(), cache = (d / "cache").string();
+  // the previous index: ShapeDNA only, without the cache
+  auto r = bof_test::run_program(BOF_EXE, "index " + shell_quote(dir + "/meshes") + " -o " + shell_quote(idx) +
+                                              " --methods shapedna --threads 2 --quiet");
+  ASSERT_TRUE(r.exited && r.code == 0) << r.output;
+  const std::string previous = read_bytes(idx);
+  // a new index of the same file with another method, killed (SIGKILL) once 3 descriptions are
+  // in the cache (or after 60 s)
+  const std::string run = shell_quote(BOF_EXE) + " index " + shell_quote(dir + "/meshes") + " -o " + shell_quote(idx) +
+                          " --methods shapedna,hks-bof --threads 1 --quiet --cache " + shell_quote(cache);
+  const std::string script = run + " & pid=$!; i=0; while [ $(ls " + shell_quote(cache) +
+                             " 2>/dev/null | grep -c '^description_.*bin$') -lt 3 ] && [ $i -lt 1200 ]; do sleep 0.05; "
+                             "i=$((i+1)); done; kill -9 $pid; wait $pid; echo status=$?";
+  r = bof_test::run_program("/bin/sh", "-c " + shell_quote(script));
+  ASSERT_NE(r.output.find("status=137"), std::string::npos) << "not killed: " << r.output;
+  EXPECT_EQ(read_bytes(idx), previous) << "the killed run changed the index file";
+  std::size_t entries = 0;
+  for(const auto& e : fs::directory_iterator(cache)) entries += e.path().extension() == ".bin" ? 1 : 0;
+  ASSERT_GE(entries, 3u);
+  // run again: what the killed run described is read from the cache, the index is complete
+  r = bof_test::run_program(BOF_EXE, "index " + shell_quote(dir + "/meshes") + " -o " + shell_quote(idx) +
+                                         " --methods shapedna,hks-bof --threads 2 --cache " + shell_quote(cache));
+  ASSERT_TRUE(r.exited && r.code == 0) << r.output;
+  const std::string read = std::to_string(entries) + " of 25 read";
+  EXPECT_NE(r.output.find(read), std::string::npos) << "expected '" << read << "' in: " << r.output;
+  const CGAL_bof::Shape_index index = CGAL_bof::Shape_index::load(idx);
+  EXPECT_EQ(index.size(), 25u);
+  EXPECT_EQ(index.number_of_methods(), 2u);
+#endif
+}

@@ -432,7 +432,9 @@ void write_query_svg(const std::string& svg, const std::vector<Figure_row>& rows
 int run_query(const std::string& file, const std::vector<std::string>& meshes, std::size_t k, const std::string& method,
               bool json, const std::string& svg, const std::string& meshes_dir, const Common& o)
 {
+  const auto t0 = std::chrono::steady_clock::now();
   const CGAL_bof::Shape_index index = CGAL_bof::Shape_index::load(file);
+  const auto t1 = std::chrono::steady_clock::now();
   std::map<std::string, std::string> by_name; // the figure's mesh files, listed first: a bad folder fails before any work
   if(!svg.empty()) by_name = meshes_by_name(meshes_dir);
   std::vector<Figure_row> rows;
@@ -451,15 +453,27 @@ int run_query(const std::string& file, const std::vector<std::string>& meshes, s
   std::size_t failed = 0;
   Common q = o;
   q.quiet = o.quiet || meshes.size() == 1;
+  const auto t2 = std::chrono::steady_clock::now();
   const std::vector<CGAL_bof::Shape_description> d = describe_files(meshes, q, kept, failed);
-  Json out = {{"index", file}, {"method", index.encoder(m).specification()}, {"queries", Json::array()}};
+  const auto t3 = std::chrono::steady_clock::now();
+  auto seconds = [](std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
+    return std::chrono::duration<double>(b - a).count();
+  };
+  Json out = {{"index", file},
+              {"method", index.encoder(m).specification()},
+              {"seconds", {{"load_index", seconds(t0, t1)}, {"describe", seconds(t2, t3)}}},
+              {"queries", Json::array()}};
   for(std::size_t j = 0; j < d.size(); ++j)
   {
     Json qj = {{"file", meshes[kept[j]]}, {"matches", Json::array()}};
     std::vector<CGAL_bof::Index_match> top;
     try
     {
-      top = index.query(d[j], k, m, o.threads);
+      const auto a = std::chrono::steady_clock::now();
+      const std::vector<float> x = index.encoder(m).encode(d[j]);
+      const auto b = std::chrono::steady_clock::now();
+      top = index.query_vector(x, k, m, o.threads);
+      qj["seconds"] = {{"encode", seconds(a, b)}, {"search", seconds(b, std::chrono::steady_clock::now())}};
     }
     catch(const CGAL_bof::Invalid_input& e)
     {
