@@ -442,7 +442,7 @@ int main(int argc, char** argv)
       }
       t << "\n## Partial queries: " << run.set.label << " (removed " << fixed(run.set.mean_removed_fraction) << " of the area on average; "
         << usable_queries(run) << " of " << run.set.queries.models.size() << " queries usable)\n\n"
-        << "| method | queries | NN | FT | ST | E | DCG | NN (paper) | FT (paper) |\n|---|---|---|---|---|---|---|---|---|\n";
+        << "| method | protocol | NN | FT | ST | E | DCG | NN (paper) | FT (paper) |\n|---|---|---|---|---|---|---|---|---|\n";
       for(const auto& r : run.results)
         t << "| " << r.method << " | " << (r.out_of_sample ? "out-of-sample" : "transductive") << " | " << fixed(r.psb.nn) << " | " << fixed(r.psb.ft) << " | " << fixed(r.psb.st) << " | "
           << fixed(r.psb.e) << " | " << fixed(r.psb.dcg) << " | " << fixed(r.paper.nn) << " | " << fixed(r.paper.ft) << " |\n";
@@ -564,7 +564,7 @@ int main(int argc, char** argv)
       jr["methods"] = Json::object();
       for(const auto& r : run.results)
         jr["methods"][r.method] =
-            Json{{"queries", r.out_of_sample ? "out-of-sample" : "transductive"}, {"psb", psb_json(r.psb.micro())},
+            Json{{"protocol", r.out_of_sample ? "out-of-sample" : "transductive"}, {"psb", psb_json(r.psb.micro())},
                  {"paper", paper_json(r.paper.micro())}, {"seconds", json_number(r.seconds)}};
       js["partial"][run.mode][fixed(run.fraction, 2)] = jr;
     }

@@ -690,6 +690,7 @@ inline Method_output run_vector_method(const std::string& name, const Collection
   out.seconds.descriptors = seconds_between(t1, t2);
   out.seconds.matching = seconds_between(t2, std::chrono::steady_clock::now());
   std::ostringstream notes;
+  if(is_bof_spec(name)) notes << CGAL_bof::Bof_encoder::configuration(name).describe() << "; ";
   notes << "the library's index method " << encoder.specification() << " (" << CGAL_bof::Method_registry::instance().summary(encoder.method())
         << "): " << encoder.dimension() << " floats per model, " << (encoder.metric() == CGAL_bof::Vector_metric::L1 ? "L1" : "L2")
         << "; trained on " << training << " models";

@@ -234,7 +234,7 @@ inline std::vector<Query_method_result> evaluate_queries(Collection& database, c
       r.method = name;
       r.out_of_sample = has_vector_form(name);
       const auto t0 = std::chrono::steady_clock::now();
-      const Eigen::MatrixXd D = run_method_cached(name, joint, all, opt, shared, trained, cache, n).distances;
+      const Eigen::MatrixXd D = run_method_cached(name, joint, all, opt, shared, trained, cache, has_vector_form(name) ? n : all.size()).distances;
       r.seconds = seconds_between(t0, std::chrono::steady_clock::now());
       const Eigen::MatrixXd cross = D.bottomLeftCorner(static_cast<Eigen::Index>(q), static_cast<Eigen::Index>(n));
       if(set.second.empty())

@@ -727,6 +727,42 @@ TEST_F(BenchmarkCli, FillHolesGivesTheQueriesASecondEigenbasisAndKeepsTheirCurve
   EXPECT_FALSE(qa.contains("holes")) << "no hole count without --fill-holes";
 }
 
+// The index methods (bof and its vector-form variants, hks-bof, shapedna) encode the partial
+// queries against their training on the complete models; the pairwise ones (here the HKS time-scale
+// search) still run on the database and the queries together. --held-out K queries complete models
+// never seen, with the index methods only.
+TEST_F(BenchmarkCli, IndexMethodsQueryOutOfSampleAndPairwiseOnesTransductively)
+{
+  // 4 models per class: with 2 folds each query has 2 models of its class among the 4 it is ranked against
+  const fs::path d = make_dataset("eight", procedural_models(4, 4), cla_text({{"twolimbs", ids(1, 4)}, {"fourlimbs", ids(5, 8)}}));
+  const fs::path out = dir_ / "protocols";
+  const Run_result r = run("--dataset " + shell_quote(d.string()) + " --methods bof:hks=0,shapedna,hks-bof:hscale=1.25 --partial 0.2 "
+                           "--held-out 2 --seed 3 --quiet --threads 2 --out " + shell_quote(out.string()));
+  ASSERT_TRUE(r.exited && r.code == 0) << r.output;
+  const Json j = Json::parse(read_text(out / "results.json"));
+  const Json& q = j.at("partial").at("ball").at("0.20").at("methods");
+  EXPECT_EQ(q.at("bof:hks=0").at("protocol").get<std::string>(), "out-of-sample");
+  EXPECT_EQ(q.at("shapedna").at("protocol").get<std::string>(), "out-of-sample");
+  EXPECT_EQ(q.at("hks-bof:hscale=1.25").at("protocol").get<std::string>(), "transductive");
+  EXPECT_TRUE(contains(j.at("methods").at("shapedna").at("configuration").get<std::string>(), "index method")) << j.at("methods").at("shapedna");
+  const Json& h = j.at("held_out");
+  EXPECT_EQ(h.at("folds").get<int>(), 2);
+  EXPECT_EQ(keys(h.at("methods")), (std::vector<std::string>{"bof:hks=0", "shapedna"}));
+  for(const char* m : {"bof:hks=0", "shapedna"})
+  {
+    EXPECT_EQ(h.at("methods").at(m).at("queries").get<int>(), 8) << m; // every model held out once
+    const double nn = h.at("methods").at(m).at("psb").at("nn").get<double>();
+    EXPECT_GE(nn, 0.0);
+    EXPECT_LE(nn, 1.0);
+  }
+  EXPECT_TRUE(contains(read_text(out / "table.md"), "Complete models never seen: 2 stratified folds")) << read_text(out / "table.md");
+  // --held-out with pairwise methods only is a usage error
+  const Run_result u = run("--dataset " + shell_quote(d.string()) + " --methods icc --held-out 2 --quiet --out " +
+                           shell_quote((dir_ / "u").string()));
+  EXPECT_EQ(u.code, 2) << u.output;
+  EXPECT_TRUE(contains(u.output, "--held-out needs")) << u.output;
+}
+
 TEST_F(BenchmarkCli, ResumeWithoutCacheIsAUsageError)
 {
   const Run_result r = run("--resume --no-cache --quiet --out " + shell_quote((dir_ / "out").string()));
