@@ -28,6 +28,7 @@ bof_add_example(mesh_preparation TEST_ARGS --svg synthetic)
 bof_add_example(bag_of_features_histograms TEST_ARGS --svg synthetic)
 bof_add_example(shapedna_spectra TEST_ARGS --svg synthetic)
 bof_add_example(shape_index)
+bof_add_example(user_curve_aligner)
 # Search your own meshes (README): on shrec10_subset25 with two models of shrec10_nonrigid it has
 # never seen, an ant (T44) and a teddy (T100); passes if each one's nearest model is of its class.
 if(EXISTS ${CGAL_BOF_DATA_DIR}/shrec10_subset25/meshes AND EXISTS ${CGAL_BOF_DATA_DIR}/shrec10_nonrigid/meshes/T44.off)

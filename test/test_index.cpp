@@ -19,6 +19,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <cstring>
 #include <cmath>
 #include <filesystem>
@@ -436,6 +437,79 @@ private:
 };
 
 } // namespace
+
+// A user's curve aligner (Bof_stages): the library's own aligner passed as a user's gives the
+// library's method bit for bit; a counting aligner sees every training curve and every encoded
+// curve; another aligner gives another method, named by the stages, read back only with them.
+namespace {
+struct Counting_aligner
+{
+  std::shared_ptr<std::atomic<std::size_t>> calls = std::make_shared<std::atomic<std::size_t>>(0);
+  CGAL_bof::Elastic_closed_curve_distance distance{CGAL_bof::parameters::use_reparametrization(false)};
+  void align_to(const CGAL_bof::Srv_matrix& t, const CGAL_bof::Srv_matrix& q, CGAL_bof::Curve_alignment& out,
+                CGAL_bof::Elastic_alignment_workspace& ws) const
+  {
+    ++*calls;
+    distance.align_to(t, q, out, ws);
+  }
+};
+struct Identity_aligner // no alignment at all
+{
+  void align_to(const CGAL_bof::Srv_matrix& t, const CGAL_bof::Srv_matrix& q, CGAL_bof::Curve_alignment& out,
+                CGAL_bof::Elastic_alignment_workspace&) const
+  {
+    out.aligned_srv = q;
+    CGAL_bof::project_to_closed_srv(out.aligned_srv);
+    out.inner_product = std::clamp(CGAL_bof::srv_inner_product(t, out.aligned_srv), -1.0, 1.0);
+    out.distance = std::acos(out.inner_product);
+  }
+};
+} // namespace
+
+TEST(BofStages, AUserCurveAlignerReplacesTheElasticAlignmentEverywhere)
+{
+  NEED_DATA();
+  std::vector<const CGAL_bof::Shape_description*> training; // the 10 training models, 2 per class
+  for(const auto& d : collection().descriptions) training.push_back(&d);
+  const CGAL_bof::Shape_description& query = collection().others.front(); // never trained on
+  CGAL_bof::Training_options o;
+  o.seed = 5;
+  o.number_of_threads = 2;
+  const auto library = CGAL_bof::Bof_encoder::train(training, "bof:dp=0", o);
+
+  CGAL_bof::Bof_stages same;
+  Counting_aligner counting;
+  same.aligner = CGAL_bof::Curve_aligner(counting);
+  const auto wrapped = CGAL_bof::Bof_encoder::train(training, "bof:dp=0", o, nullptr, same);
+  EXPECT_EQ(wrapped->training_vectors(), library->training_vectors());
+  EXPECT_EQ(wrapped->specification(), "bof:dp=0");
+  std::size_t curves = 0;
+  for(const auto* d : training) curves += d->curves.size();
+  const std::size_t after_training = *counting.calls;
+  EXPECT_GT(after_training, curves); // the Karcher mean's sample, then every training curve
+  EXPECT_EQ(wrapped->encode(query), library->encode(query));
+  EXPECT_EQ(*counting.calls, after_training + query.curves.size());
+
+  CGAL_bof::Bof_stages none;
+  none.method = "bof-unaligned";
+  none.aligner = CGAL_bof::Curve_aligner(Identity_aligner());
+  const auto unaligned = CGAL_bof::Bof_encoder::train(training, "bof:dp=0", o, nullptr, none);
+  EXPECT_EQ(unaligned->method(), "bof-unaligned");
+  EXPECT_EQ(unaligned->specification(), "bof-unaligned:dp=0");
+  EXPECT_NE(unaligned->training_vectors(), library->training_vectors());
+  CGAL_bof::internal::Byte_writer w;
+  unaligned->write(w);
+  const std::string bytes = w.finish();
+  std::string why;
+  CGAL_bof::internal::Byte_reader r1(bytes.data(), bytes.size()), r2(bytes.data(), bytes.size());
+  const auto back = CGAL_bof::Bof_encoder::read(r1, why, none);
+  ASSERT_TRUE(back) << why;
+  EXPECT_EQ(back->specification(), "bof-unaligned:dp=0");
+  EXPECT_EQ(back->encode(query), unaligned->encode(query));
+  const auto without_stages = CGAL_bof::Bof_encoder::read(r2, why); // the elastic aligner again
+  ASSERT_TRUE(without_stages) << why;
+  EXPECT_NE(without_stages->encode(query), unaligned->encode(query));
+}
 
 TEST(MethodRegistry, AUserMethodIsTrainedSavedAndLoadedLikeTheLibrarysOwn)
 {

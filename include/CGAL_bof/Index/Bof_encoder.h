@@ -25,6 +25,7 @@
 /// HKS scale search of the fusion (`hscale` > 1, `htol` > 0), which are pairwise distances.
 
 #include <CGAL_bof/config.h>
+#include <CGAL_bof/Curve_distance/Curve_aligner.h>
 #include <CGAL_bof/Index/Shape_encoder.h>
 #include <CGAL_bof/Retrieval/bag_of_closed_curves.h>
 
@@ -33,6 +34,23 @@
 #include <vector>
 
 namespace CGAL_bof {
+
+/// \ingroup PkgCGAL_bofIndex
+/// \ingroup PkgCGAL_bofIndex
+/// The stages of a bag of closed curves that a method of one's own replaces; the defaults (empty)
+/// are the library's `bof` / `bof-paper`.
+struct Bof_stages
+{
+  /// The name of the method in an index and in `Method_registry` (empty: the specification's
+  /// preset, `bof` or `bof-paper`). A method with a stage of its own needs a name of its own,
+  /// registered with a read function that gives `Bof_encoder::read()` the same stages; its
+  /// specification is then this name followed by the options (`name:key=value...`).
+  std::string method;
+  /// The curve aligner of the tangent embedding: the mean shape, every training curve and every
+  /// curve encoded later are aligned with it (empty: `Elastic_closed_curve_distance` with the
+  /// configuration's `rep` option, which a user's aligner makes irrelevant).
+  Curve_aligner aligner;
+};
 
 /// \ingroup PkgCGAL_bofIndex
 /// The bag of closed curves, trained (see the file documentation).
@@ -46,12 +64,17 @@ public:
   /// `rep` option) then embed them once.
   /// \throws Invalid_input for a bad specification, a model without curves, or an option that has
   ///         no vector form
+  /// `stages` replaces stages of the method (see `Bof_stages`; a user's aligner is not shared
+  /// through `shared`).
   CGAL_BOF_INLINE static std::shared_ptr<const Bof_encoder> train(const std::vector<const Shape_description*>& training,
                                                                   const std::string& specification,
                                                                   const Training_options& options,
-                                                                  Bof_shared_work* shared = nullptr);
-  /// Reads the trained state written by `write()`; returns null and says why on bad data.
-  CGAL_BOF_INLINE static std::shared_ptr<const Bof_encoder> read(internal::Byte_reader& in, std::string& why);
+                                                                  Bof_shared_work* shared = nullptr,
+                                                                  const Bof_stages& stages = Bof_stages());
+  /// Reads the trained state written by `write()`, with the stages it was trained with; returns
+  /// null and says why on bad data.
+  CGAL_BOF_INLINE static std::shared_ptr<const Bof_encoder> read(internal::Byte_reader& in, std::string& why,
+                                                                 const Bof_stages& stages = Bof_stages());
 
   /// The configuration of a specification (`bof`, `bof-paper`, with overrides).
   /// \throws Invalid_input naming the specification and what is wrong
@@ -83,7 +106,10 @@ private:
   // The vector from the curve histogram (before tf-idf) and the model's basis.
   std::vector<float> assemble(const Eigen::VectorXd& histogram, const Laplace_beltrami_eigenbasis* basis) const;
 
-  std::string m_method, m_specification;
+  // Sets the method's name and public specification from the library specification and the stages.
+  void name(const Bof_stages& stages);
+
+  std::string m_method, m_specification, m_library_specification; // the last: bof[-paper][:options]
   Bof_configuration m_configuration;
   Keyshape_vocabulary m_vocabulary;
   Eigen::VectorXd m_tf_idf;

@@ -26,6 +26,7 @@
 #include <CGAL_bof/Bag_of_features/compute_bag_of_features.h>
 #include <CGAL_bof/Bag_of_features/histogram_distances.h>
 #include <CGAL_bof/Baselines/hks_bag_of_features.h>
+#include <CGAL_bof/Curve_distance/Curve_aligner.h>
 #include <CGAL_bof/Retrieval/distance_matrix.h>
 #include <CGAL_bof/Vocabulary/build_keyshape_vocabulary.h>
 #include <CGAL_bof/parameters.h>
@@ -130,6 +131,7 @@ struct Bof_distance_matrix_options
   unsigned seed = 0;
   std::size_t number_of_threads = 0;
   Progress_function progress;
+  Curve_aligner aligner; // if set, the tangent embedding's aligner (not shared through Bof_shared_work)
 };
 
 // What the curve half of a configuration learns from a collection: the vocabulary, the histogram

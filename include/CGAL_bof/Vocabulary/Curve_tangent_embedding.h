@@ -22,6 +22,7 @@
 
 #include <CGAL_bof/config.h>
 #include <CGAL_bof/Closed_curve_3.h>
+#include <CGAL_bof/Curve_distance/Curve_aligner.h>
 #include <CGAL_bof/Curve_distance/Elastic_closed_curve_distance.h>
 #include <CGAL_bof/Curve_distance/Square_root_velocity.h>
 #include <CGAL_bof/exceptions.h>
@@ -68,8 +69,12 @@ class Curve_tangent_embedding
 public:
   /// The mean shape μ (an SRV, 3 × T, unit norm, on C).
   Srv_matrix mean;
-  /// The curve aligner used for the embedding.
+  /// The curve aligner used for the embedding, unless `aligner` is set.
   Elastic_closed_curve_distance distance;
+  /// A user's curve aligner (`curve_distance` given a model of `CurveAligner` other than
+  /// `Elastic_closed_curve_distance`); when set it replaces `distance` for the mean shape and
+  /// every embedded curve.
+  Curve_aligner aligner;
   /// The tangent vectors, one row per curve (N × 3T).
   internal::Row_matrix vectors;
   /// The elastic distance of each curve to μ (radians).
@@ -104,6 +109,7 @@ namespace internal {
 struct Curve_tangent_embedding_options
 {
   Elastic_closed_curve_distance distance;
+  Curve_aligner aligner; // if set, replaces `distance`
   std::size_t karcher_sample_size = 500;
   std::uint64_t seed = 0;
   std::size_t number_of_threads = 0; // as given (0: all cores)
@@ -125,7 +131,7 @@ CGAL_BOF_INLINE Curve_tangent_embedding compute_curve_tangent_embedding_of_point
 /// \param np optional named parameters:
 /// | name | description | type | default |
 /// |---|---|---|---|
-/// | `curve_distance` | the aligner | `Elastic_closed_curve_distance` | `Elastic_closed_curve_distance()` (fast mode) |
+/// | `curve_distance` | the aligner | `Elastic_closed_curve_distance`, or any model of `CurveAligner` (`Curve_aligner.h`) | `Elastic_closed_curve_distance()` (fast mode) |
 /// | `karcher_sample_size` | curves in the sample of the Karcher mean | `std::size_t` | `500` |
 /// | `random_seed` (CGAL's) | seed of the sample | `unsigned int` | `0` |
 /// | `number_of_threads` | threads (0: all cores); the result does not depend on it | `std::size_t` | `0` |
@@ -139,7 +145,10 @@ Curve_tangent_embedding compute_curve_tangent_embedding(const CurveRange& curves
   using CGAL::parameters::get_parameter;
   const std::vector<const Closed_curve_3*> cs = internal::curve_pointers(curves);
   internal::Curve_tangent_embedding_options o;
-  o.distance = choose_parameter(get_parameter(np, internal_np::curve_distance), Elastic_closed_curve_distance());
+  const auto distance = choose_parameter(get_parameter(np, internal_np::curve_distance), Elastic_closed_curve_distance());
+  if constexpr(std::is_same<std::decay_t<decltype(distance)>, Elastic_closed_curve_distance>::value) o.distance = distance;
+  else if constexpr(std::is_same<std::decay_t<decltype(distance)>, Curve_aligner>::value) o.aligner = distance;
+  else o.aligner = Curve_aligner(distance);
   o.karcher_sample_size = choose_parameter(get_parameter(np, internal_np::karcher_sample_size), std::size_t(500));
   o.seed = choose_parameter(get_parameter(np, CGAL::internal_np::random_seed), 0u);
   o.number_of_threads = choose_parameter(get_parameter(np, internal_np::number_of_threads), std::size_t(0));

@@ -53,12 +53,13 @@ CGAL_BOF_INLINE Bof_configuration Bof_encoder::configuration(const std::string& 
 CGAL_BOF_INLINE std::shared_ptr<const Bof_encoder> Bof_encoder::train(const std::vector<const Shape_description*>& training,
                                                                        const std::string& specification,
                                                                        const Training_options& options,
-                                                                       Bof_shared_work* shared)
+                                                                       Bof_shared_work* shared,
+                                                                       const Bof_stages& stages)
 {
   auto e = std::make_shared<Bof_encoder>();
   e->m_configuration = configuration(specification);
-  e->m_specification = specification;
-  e->m_method = specification.substr(0, specification.find(':'));
+  e->m_library_specification = specification;
+  e->name(stages);
   const Bof_configuration& cfg = e->m_configuration;
   if(training.empty()) throw Invalid_input(specification, "training needs at least one model");
 
@@ -72,8 +73,9 @@ CGAL_BOF_INLINE std::shared_ptr<const Bof_encoder> Bof_encoder::train(const std:
   o.seed = options.seed;
   o.number_of_threads = options.number_of_threads;
   o.progress = options.progress;
+  o.aligner = stages.aligner;
   Bof_shared_work own;
-  internal::Bof_curve_training t = internal::train_bof_curves(curves, cfg, o, shared ? *shared : own);
+  internal::Bof_curve_training t = internal::train_bof_curves(curves, cfg, o, shared && !stages.aligner ? *shared : own);
   e->m_vocabulary = std::move(t.vocabulary);
   e->m_tf_idf = std::move(t.tf_idf_weights);
   // What the vocabulary keeps only for training: not needed to encode.
@@ -143,7 +145,7 @@ CGAL_BOF_INLINE std::vector<float> Bof_encoder::encode(const Shape_description& 
 CGAL_BOF_INLINE void Bof_encoder::write(internal::Byte_writer& w) const
 {
   const Keyshape_vocabulary& v = m_vocabulary;
-  w.put_string(m_specification);
+  w.put_string(m_library_specification);
   w.put(std::uint32_t(v.method));
   internal::put_matrix(w, v.embedding.mean);
   internal::put_matrix(w, v.pca_mean);
@@ -158,7 +160,15 @@ CGAL_BOF_INLINE void Bof_encoder::write(internal::Byte_writer& w) const
   internal::put_hks_vocabulary(w, m_hks);
 }
 
-CGAL_BOF_INLINE std::shared_ptr<const Bof_encoder> Bof_encoder::read(internal::Byte_reader& r, std::string& why)
+CGAL_BOF_INLINE void Bof_encoder::name(const Bof_stages& stages)
+{
+  const std::size_t colon = m_library_specification.find(':');
+  m_method = stages.method.empty() ? m_library_specification.substr(0, colon) : stages.method;
+  m_specification = colon == std::string::npos ? m_method : m_method + m_library_specification.substr(colon);
+}
+
+CGAL_BOF_INLINE std::shared_ptr<const Bof_encoder> Bof_encoder::read(internal::Byte_reader& r, std::string& why,
+                                                                      const Bof_stages& stages)
 {
   auto e = std::make_shared<Bof_encoder>();
   std::string spec;
@@ -171,8 +181,8 @@ CGAL_BOF_INLINE std::shared_ptr<const Bof_encoder> Bof_encoder::read(internal::B
   {
     return (why = std::string("bad specification: ") + x.what()), nullptr;
   }
-  e->m_specification = spec;
-  e->m_method = spec.substr(0, spec.find(':'));
+  e->m_library_specification = spec;
+  e->name(stages);
   Keyshape_vocabulary& v = e->m_vocabulary;
   std::uint32_t method = 0;
   if(!r.get(method) || method > std::uint32_t(Clustering_method::LITERAL_KMEANS) ||
@@ -180,6 +190,7 @@ CGAL_BOF_INLINE std::shared_ptr<const Bof_encoder> Bof_encoder::read(internal::B
     return (why = "bad clustering method"), nullptr;
   v.method = Clustering_method(method);
   v.embedding.distance = Elastic_closed_curve_distance(parameters::use_reparametrization(e->m_configuration.reparametrization));
+  v.embedding.aligner = stages.aligner;
   if(!internal::get_matrix(r, v.embedding.mean, "mean shape", why) || !internal::get_matrix(r, v.pca_mean, "PCA mean", why) ||
      !internal::get_matrix(r, v.pca_axes, "PCA axes", why))
     return nullptr;

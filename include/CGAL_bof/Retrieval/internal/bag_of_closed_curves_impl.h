@@ -139,7 +139,14 @@ CGAL_BOF_INLINE Bof_curve_training train_bof_curves(const std::vector<const std:
                           .number_of_threads(threads);
   Bof_curve_training out;
   Keyshape_vocabulary& voc = out.vocabulary;
-  if(cfg.clustering == Clustering_method::TANGENT_KMEANS)
+  if(cfg.clustering == Clustering_method::TANGENT_KMEANS && o.aligner)
+    voc = build_keyshape_vocabulary(all,
+                                    compute_curve_tangent_embedding(all, parameters::curve_distance(o.aligner)
+                                                                             .random_seed(seed)
+                                                                             .number_of_threads(threads)
+                                                                             .progress_callback(o.progress)),
+                                    voc_np);
+  else if(cfg.clustering == Clustering_method::TANGENT_KMEANS)
   {
     auto it = work.embeddings.find(cfg.reparametrization);
     if(it == work.embeddings.end())

@@ -27,7 +27,8 @@ CGAL_BOF_INLINE void Curve_tangent_embedding::embed(const Closed_curve_3& c, dou
     throw Invalid_input("curve", "the curve has " + std::to_string(q.cols()) + " samples, the vocabulary " +
                                      std::to_string(mean.cols()));
   Curve_alignment a;
-  distance.align_to(mean, q, a, ws);
+  if(aligner) aligner.align_to(mean, q, a, ws);
+  else distance.align_to(mean, q, a, ws);
   const Srv_matrix v = srv_log_map(mean, a.aligned_srv);
   internal::check_finite(v, "tangent embedding", "an entry of the tangent vector of a curve (coordinate, sample)", "curve");
   for(Eigen::Index j = 0; j < v.cols(); ++j)
@@ -66,6 +67,7 @@ CGAL_BOF_INLINE Curve_tangent_embedding compute_curve_tangent_embedding_of_point
   if(cs.empty()) throw Invalid_input("vocabulary", "no curve to build a vocabulary from");
   Curve_tangent_embedding e;
   e.distance = o.distance;
+  e.aligner = o.aligner;
   const std::size_t sample_size = o.karcher_sample_size;
   const std::uint64_t seed = o.seed;
   const std::size_t threads = resolve_threads(o.number_of_threads);
@@ -83,7 +85,8 @@ CGAL_BOF_INLINE Curve_tangent_embedding compute_curve_tangent_embedding_of_point
   sample.reserve(m);
   for(std::size_t i : idx) sample.push_back(srv_of_closed_curve(*cs[i], "curve " + std::to_string(i)));
   const Karcher_mean_result km =
-      karcher_mean(sample, parameters::curve_distance(e.distance).number_of_threads(static_cast<unsigned>(threads)));
+      o.aligner ? karcher_mean(sample, parameters::curve_distance(o.aligner).number_of_threads(static_cast<unsigned>(threads)))
+                : karcher_mean(sample, parameters::curve_distance(e.distance).number_of_threads(static_cast<unsigned>(threads)));
   e.mean = km.mean;
   e.vectors = e.embed_all(cs, threads, progress, &e.distances_to_mean);
   return e;

@@ -85,6 +85,7 @@ CGAL_BOF_INLINE Keyshape_vocabulary build_keyshape_vocabulary_of_pointers(const 
   if(K < 1) throw Invalid_input("vocabulary", "number_of_keyshapes must be at least 1");
   voc.embedding.mean = embedding.mean;
   voc.embedding.distance = embedding.distance;
+  voc.embedding.aligner = embedding.aligner;
 
   if(voc.method == Clustering_method::ELASTIC_KMEDOIDS)
   {
