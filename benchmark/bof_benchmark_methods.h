@@ -37,6 +37,7 @@
 #include <memory>
 #include <mutex>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -642,6 +643,7 @@ struct Trained_methods
 {
   std::map<std::string, std::shared_ptr<const CGAL_bof::Shape_encoder>> encoders;
   CGAL_bof::Bof_shared_work work;
+  std::vector<std::uint64_t> training_keys; // the models all of them were trained on (method_input_key)
 };
 
 // A method of the library's index on the models `ok` of `col`: the encoder trained on the first
@@ -653,6 +655,11 @@ inline Method_output run_vector_method(const std::string& name, const Collection
   Method_output out;
   std::vector<const CGAL_bof::Shape_description*> models;
   for(std::size_t i : ok) models.push_back(&col.models[i]);
+  std::vector<std::uint64_t> keys;
+  for(std::size_t k = 0; k < training; ++k) keys.push_back(col.models[ok[k]].method_input_key());
+  if(trained.training_keys.empty()) trained.training_keys = keys;
+  else if(trained.training_keys != keys)
+    throw std::logic_error("run_vector_method: trained methods reused on another training set"); // a bug of the caller
   const auto t0 = std::chrono::steady_clock::now();
   auto it = trained.encoders.find(name);
   if(it == trained.encoders.end())

@@ -344,7 +344,6 @@ inline std::vector<Held_out_result> evaluate_held_out(const Collection& database
   std::vector<Held_out_result> out;
   for(const std::string& name : opt.methods)
     if(has_vector_form(name)) out.push_back(Held_out_result{name, {}, 0});
-  std::vector<double> counted(out.size() * 2, 0);
   for(std::size_t f = 0; f < folds; ++f)
   {
     std::vector<std::size_t> order, test; // the fold's training models first, then its queries

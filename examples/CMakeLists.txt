@@ -5,10 +5,10 @@ function(bof_add_example name)
   if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cpp)
     return()
   endif()
-  cmake_parse_arguments(PARSE_ARGV 1 bof_example "" "" "TEST_ARGS")
+  cmake_parse_arguments(PARSE_ARGV 1 bof_example "NO_TEST" "" "TEST_ARGS")
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE ${CGAL_BOF_LINK_TARGET})
-  if(CGAL_BOF_BUILD_TESTS)
+  if(CGAL_BOF_BUILD_TESTS AND NOT bof_example_NO_TEST)
     set(run_dir ${CMAKE_CURRENT_BINARY_DIR}/example_runs)
     file(MAKE_DIRECTORY ${run_dir})
     add_test(NAME example_${name} COMMAND ${name} ${bof_example_TEST_ARGS} WORKING_DIRECTORY ${run_dir})
@@ -30,15 +30,18 @@ bof_add_example(shapedna_spectra TEST_ARGS --svg synthetic)
 bof_add_example(shape_index)
 bof_add_example(user_curve_aligner)
 # Search your own meshes (README): on shrec10_subset25 with two models of shrec10_nonrigid it has
-# never seen, an ant (T44) and a teddy (T100); passes if each one's nearest model is of its class.
-if(EXISTS ${CGAL_BOF_DATA_DIR}/shrec10_subset25/meshes AND EXISTS ${CGAL_BOF_DATA_DIR}/shrec10_nonrigid/meshes/T44.off)
-  bof_add_example(search_your_meshes TEST_ARGS ${CGAL_BOF_DATA_DIR}/shrec10_subset25/meshes
-                  ${CGAL_BOF_DATA_DIR}/shrec10_nonrigid/meshes/T44.off ${CGAL_BOF_DATA_DIR}/shrec10_nonrigid/meshes/T100.off)
+# never seen, an ant (T44) and a teddy (T100); passes if each one's nearest model is of its class
+# (the ants and the teddies of shrec10_subset25). Without the data it is built, not run.
+set(bof_subset ${CGAL_BOF_DATA_DIR}/shrec10_subset25/meshes)
+set(bof_nonrigid ${CGAL_BOF_DATA_DIR}/shrec10_nonrigid/meshes)
+if(EXISTS ${bof_subset} AND EXISTS ${bof_nonrigid}/T44.off AND EXISTS ${bof_nonrigid}/T100.off)
+  bof_add_example(search_your_meshes TEST_ARGS ${bof_subset} ${bof_nonrigid}/T44.off ${bof_nonrigid}/T100.off)
   if(CGAL_BOF_BUILD_TESTS)
-    # the ants and the teddies of shrec10_subset25
-    set_tests_properties(example_search_your_meshes PROPERTIES PASS_REGULAR_EXPRESSION
-                         "T44\\.off  1  T(8|24|37|39|42)  [^\n]*\nT44[^\n]*\n[^\n]*\n[^\n]*\n[^\n]*\nT100\\.off  1  T(10|13|29|33|34)  ")
+    set_tests_properties(example_search_your_meshes PROPERTIES
+                         PASS_REGULAR_EXPRESSION "T44\\.off  1  T(8|24|37|39|42)  [^\n]*\n[^\n]*T44[^\n]*\n[^\n]*\n[^\n]*\n[^\n]*\n[^\n]*T100\\.off  1  T(10|13|29|33|34)  "
+                         FAIL_REGULAR_EXPRESSION "skipped|usage|cannot|terminate")
   endif()
 else()
-  message(STATUS "examples: search_your_meshes needs ${CGAL_BOF_DATA_DIR}/shrec10_subset25 and shrec10_nonrigid; not built")
+  bof_add_example(search_your_meshes NO_TEST)
+  message(STATUS "examples: search_your_meshes is not run as a test: ${CGAL_BOF_DATA_DIR} lacks shrec10_subset25 or shrec10_nonrigid")
 endif()

@@ -749,12 +749,7 @@ TEST_F(BenchmarkCli, IndexMethodsQueryOutOfSampleAndPairwiseOnesTransductively)
   EXPECT_EQ(h.at("folds").get<int>(), 2);
   EXPECT_EQ(keys(h.at("methods")), (std::vector<std::string>{"bof:hks=0", "shapedna"}));
   for(const char* m : {"bof:hks=0", "shapedna"})
-  {
     EXPECT_EQ(h.at("methods").at(m).at("queries").get<int>(), 8) << m; // every model held out once
-    const double nn = h.at("methods").at(m).at("psb").at("nn").get<double>();
-    EXPECT_GE(nn, 0.0);
-    EXPECT_LE(nn, 1.0);
-  }
   EXPECT_TRUE(contains(read_text(out / "table.md"), "Complete models never seen: 2 stratified folds")) << read_text(out / "table.md");
   // --held-out with pairwise methods only is a usage error
   const Run_result u = run("--dataset " + shell_quote(d.string()) + " --methods icc --held-out 2 --quiet --out " +

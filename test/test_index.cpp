@@ -183,6 +183,13 @@ TEST(DescriptionCache, StoredDescriptionsComeBackIdenticalAndBadEntriesAreNotUse
     EXPECT_EQ(enc.encode(e), enc.encode(collection().descriptions[7])) << spectral_method;
     EXPECT_NE(enc.encode(e), enc.encode(a)) << spectral_method;
   }
+  // bof: the curve half from the curves (those of a), the HKS half from the spectral basis
+  const CGAL_bof::Shape_encoder& bof = index_of_all_methods().encoder(index_of_all_methods().find_method("bof:dp=0"));
+  const std::vector<float> xe = bof.encode(e), xa = bof.encode(a), x7 = bof.encode(collection().descriptions[7]);
+  const std::size_t hks = 64, curve_half = xe.size() - hks;
+  EXPECT_TRUE(std::equal(xe.begin(), xe.begin() + std::ptrdiff_t(curve_half), xa.begin()));
+  EXPECT_TRUE(std::equal(xe.begin() + std::ptrdiff_t(curve_half), xe.end(), x7.begin() + std::ptrdiff_t(curve_half)));
+  EXPECT_FALSE(std::equal(xe.begin() + std::ptrdiff_t(curve_half), xe.end(), xa.begin() + std::ptrdiff_t(curve_half)));
 
   const std::string bytes = read_bytes(cache.path(key));
   CGAL_bof::Shape_description untouched;
@@ -480,9 +487,16 @@ TEST(BofStages, AUserCurveAlignerReplacesTheElasticAlignmentEverywhere)
   CGAL_bof::Bof_stages same;
   Counting_aligner counting;
   same.aligner = CGAL_bof::Curve_aligner(counting);
+  // under the library's name it would be read back with the library's aligner: refused
+  EXPECT_THROW(CGAL_bof::Bof_encoder::train(training, "bof:dp=0", o, nullptr, same), CGAL_bof::Invalid_input);
+  same.method = "bof";
+  EXPECT_THROW(CGAL_bof::Bof_encoder::train(training, "bof:dp=0", o, nullptr, same), CGAL_bof::Invalid_input);
+  same.method = "bof-counted";
+  const std::size_t refused = *counting.calls;
+  EXPECT_EQ(refused, 0u) << "refused before any work";
   const auto wrapped = CGAL_bof::Bof_encoder::train(training, "bof:dp=0", o, nullptr, same);
   EXPECT_EQ(wrapped->training_vectors(), library->training_vectors());
-  EXPECT_EQ(wrapped->specification(), "bof:dp=0");
+  EXPECT_EQ(wrapped->specification(), "bof-counted:dp=0");
   std::size_t curves = 0;
   for(const auto* d : training) curves += d->curves.size();
   const std::size_t after_training = *counting.calls;
@@ -635,7 +649,9 @@ TEST(BofCommand, AnIndexRunKilledInTheMiddleLeavesThePreviousIndexAndItsDescript
   ASSERT_TRUE(r.exited && r.code == 0) << r.output;
   const std::string previous = read_bytes(idx);
   // a new index of the same file with another method, killed (SIGKILL) once 3 descriptions are
-  // in the cache (or after 60 s)
+  // in the cache (or after 60 s). It is killed while describing, before anything is written to
+  // the index file: the test checks that the index file is not touched until the end and that the
+  // descriptions survive; the write itself (temporary file + rename) is not interrupted here.
   const std::string run = shell_quote(BOF_EXE) + " index " + shell_quote(dir + "/meshes") + " -o " + shell_quote(idx) +
                           " --methods shapedna,hks-bof --threads 1 --quiet --cache " + shell_quote(cache);
   const std::string script = run + " & pid=$!; i=0; while [ $(ls " + shell_quote(cache) +

@@ -92,19 +92,6 @@ std::vector<std::string> split_list(const std::string& s)
   return out;
 }
 
-// The mesh files under `dir`, recursively, sorted (the order of the index).
-std::vector<std::string> mesh_files(const std::string& dir)
-{
-  std::error_code ec;
-  if(!fs::is_directory(dir, ec)) throw CGAL_bof::Invalid_input(dir, "is not a folder");
-  std::vector<std::string> out;
-  for(fs::recursive_directory_iterator it(dir, fs::directory_options::skip_permission_denied, ec), end; !ec && it != end; it.increment(ec))
-    if(it->is_regular_file(ec) && CGAL_bof::internal::is_mesh_extension(it->path())) out.push_back(it->path().string());
-  if(ec) throw CGAL_bof::Invalid_input(dir, "cannot be listed (" + ec.message() + ")");
-  std::sort(out.begin(), out.end());
-  if(out.empty()) throw CGAL_bof::Invalid_input(dir, "holds no mesh file (.off, .ply, .obj, .stl)");
-  return out;
-}
 
 // The label of every file from a classification: a model id names the file whose stem is the id,
 // or a prefix without digits followed by the id (the rule of read_dataset()).
@@ -205,7 +192,7 @@ std::vector<CGAL_bof::Shape_description> describe_files(const std::vector<std::s
 int run_index(const std::string& dir, const std::string& file, const std::string& methods, const std::string& labels_file,
               unsigned seed, const Common& o)
 {
-  const std::vector<std::string> files = mesh_files(dir);
+  const std::vector<std::string> files = CGAL_bof::find_mesh_files(dir);
   std::vector<std::string> labels;
   if(!labels_file.empty())
   {
@@ -265,10 +252,10 @@ int run_add(const std::string& file, const std::vector<std::string>& meshes, con
 
 // The mesh files under `dir` by model name, to find the meshes of an index's models: the name
 // `bof index DIR` gives a file (its path relative to DIR without the extension) and, if no other
-// file has its stem, its stem (the name `bof add` gives). The files are those of mesh_files().
+// file has its stem, its stem (the name `bof add` gives). The files are those of find_mesh_files().
 std::map<std::string, std::string> meshes_by_name(const std::string& dir)
 {
-  const std::vector<std::string> files = mesh_files(dir);
+  const std::vector<std::string> files = CGAL_bof::find_mesh_files(dir);
   std::map<std::string, std::string> out;
   std::map<std::string, std::size_t> stems;
   for(const auto& f : files)

@@ -1,11 +1,12 @@
 // Google Benchmark of one query against an index, stage by stage: read and prepare the mesh, its
 // eigenbasis, its closed curves (feature points, mapping function, level curves), the encoding by
-// each method of the index, and the exact search. Sum of the stages = the library call of a query
-// (describe_shape_file() + Shape_index::query()).
+// each method of the index, and the exact search; then the whole library call of a query
+// (describe_shape_file() + Shape_index::query(), method 0), which the stages add up to within the
+// run-to-run variation of the eigensolve and the encoding.
 //   bm_query INDEX MESH [--benchmark_...]
-// e.g. an index of the 200 models of shrec10_nonrigid and a mesh it does not hold:
-//   build/release/tools/bof index ../shared/data/shrec10_nonrigid/meshes -o nonrigid.bofidx
-//   build/release/benchmark/bm_query nonrigid.bofidx ../shared/data/mcgill_3dsb/meshes/ant/b1.off
+// e.g. an index of the 200 models of shrec10_nonrigid and a mesh it does not hold (README):
+//   build/release/tools/bof index ../shared/data/shrec10_nonrigid/meshes -o nonrigid.bofidx --methods bof,hks-bof,shapedna
+//   build/release/benchmark/bm_query nonrigid.bofidx ../shared/data/mcgill_3dsb/meshes/b1.off
 #include <CGAL_bof/Index/Shape_index.h>
 #include <CGAL_bof/Index/describe_shape.h>
 #include <CGAL_bof/Level_curves/extract_shape_curves.h>

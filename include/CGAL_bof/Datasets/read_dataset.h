@@ -131,6 +131,12 @@ CGAL_BOF_INLINE std::filesystem::path choose_classification_file(const std::file
 ///         problem in the classification file)
 CGAL_BOF_INLINE Dataset read_dataset(const std::string& folder, const std::string& classification_file = std::string());
 
+/// \ingroup PkgCGAL_bofDatasets
+/// The mesh files (`.off`, `.ply`, `.obj`, `.stl`, in any case) below `folder`, recursively,
+/// sorted by path: a folder of meshes without any classification, as `bof index` takes it.
+/// \throws Invalid_input naming the folder if it is not a folder, cannot be listed or holds no mesh
+CGAL_BOF_INLINE std::vector<std::string> find_mesh_files(const std::string& folder);
+
 } // namespace CGAL_bof
 
 #if CGAL_BOF_HEADER_ONLY

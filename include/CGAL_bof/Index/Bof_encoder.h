@@ -36,14 +36,14 @@
 namespace CGAL_bof {
 
 /// \ingroup PkgCGAL_bofIndex
-/// \ingroup PkgCGAL_bofIndex
 /// The stages of a bag of closed curves that a method of one's own replaces; the defaults (empty)
 /// are the library's `bof` / `bof-paper`.
 struct Bof_stages
 {
   /// The name of the method in an index and in `Method_registry` (empty: the specification's
   /// preset, `bof` or `bof-paper`). A method with a stage of its own needs a name of its own,
-  /// registered with a read function that gives `Bof_encoder::read()` the same stages; its
+  /// registered with a read function that gives `Bof_encoder::read()` the same stages (with an
+  /// aligner and no name, or the name `bof` / `bof-paper`, training throws `Invalid_input`); its
   /// specification is then this name followed by the options (`name:key=value...`).
   std::string method;
   /// The curve aligner of the tangent embedding: the mean shape, every training curve and every

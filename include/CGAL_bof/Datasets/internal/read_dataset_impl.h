@@ -230,6 +230,21 @@ CGAL_BOF_INLINE Dataset read_dataset(const std::string& folder, const std::strin
   return d;
 }
 
+CGAL_BOF_INLINE std::vector<std::string> find_mesh_files(const std::string& folder)
+{
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if(!fs::is_directory(folder, ec)) throw Invalid_input(folder, "is not a folder");
+  std::vector<std::string> out;
+  for(fs::recursive_directory_iterator it(folder, fs::directory_options::skip_permission_denied, ec), end; !ec && it != end;
+      it.increment(ec))
+    if(it->is_regular_file(ec) && internal::is_mesh_extension(it->path())) out.push_back(it->path().string());
+  if(ec) throw Invalid_input(folder, "cannot be listed (" + ec.message() + ")");
+  std::sort(out.begin(), out.end());
+  if(out.empty()) throw Invalid_input(folder, "holds no mesh file (.off, .ply, .obj, .stl)");
+  return out;
+}
+
 } // namespace CGAL_bof
 
 #endif // CGAL_BOF_DATASETS_INTERNAL_READ_DATASET_IMPL_H

@@ -162,6 +162,12 @@ CGAL_BOF_INLINE void Bof_encoder::write(internal::Byte_writer& w) const
 
 CGAL_BOF_INLINE void Bof_encoder::name(const Bof_stages& stages)
 {
+  // A replaced stage under the library's name would be read back with the library's stages.
+  if(stages.aligner && (stages.method.empty() || stages.method == "bof" || stages.method == "bof-paper"))
+    throw Invalid_input(m_library_specification, "a method with a curve aligner of its own needs a name of its own (Bof_stages::method), "
+                                                 "not bof or bof-paper: an index would read it back with the library's aligner");
+  if(stages.method.find(':') != std::string::npos)
+    throw Invalid_input(stages.method, "a method name must contain no ':'");
   const std::size_t colon = m_library_specification.find(':');
   m_method = stages.method.empty() ? m_library_specification.substr(0, colon) : stages.method;
   m_specification = colon == std::string::npos ? m_method : m_method + m_library_specification.substr(colon);
@@ -182,7 +188,14 @@ CGAL_BOF_INLINE std::shared_ptr<const Bof_encoder> Bof_encoder::read(internal::B
     return (why = std::string("bad specification: ") + x.what()), nullptr;
   }
   e->m_library_specification = spec;
-  e->name(stages);
+  try
+  {
+    e->name(stages);
+  }
+  catch(const Invalid_input& x)
+  {
+    return (why = x.what()), nullptr;
+  }
   Keyshape_vocabulary& v = e->m_vocabulary;
   std::uint32_t method = 0;
   if(!r.get(method) || method > std::uint32_t(Clustering_method::LITERAL_KMEANS) ||

@@ -55,6 +55,24 @@ inline bool get_report(Byte_reader& r, Mesh_preparation_report& p, std::string& 
   return true;
 }
 
+// An eigenbasis as one length-prefixed string of write_eigenbasis()'s bytes.
+inline void put_basis(Byte_writer& w, const Laplace_beltrami_eigenbasis& b, std::uint64_t key)
+{
+  std::ostringstream s(std::ios::binary);
+  write_eigenbasis(s, b, key);
+  w.put_string(s.str());
+}
+
+inline bool get_basis(Byte_reader& r, std::uint64_t key, Laplace_beltrami_eigenbasis& b, const char* what, std::string& why)
+{
+  std::string bytes;
+  if(!r.get_string(bytes)) return (why = std::string("truncated ") + what), false;
+  std::istringstream s(bytes, std::ios::binary);
+  std::string reason;
+  if(read_eigenbasis(s, key, b, &reason) != Eigenbasis_cache_status::LOADED) return (why = std::string(what) + ": " + reason), false;
+  return true;
+}
+
 } // namespace internal
 
 CGAL_BOF_INLINE std::uint64_t Description_cache::key_of_file(const std::string& file, const std::string& name)
@@ -93,18 +111,11 @@ CGAL_BOF_INLINE void Description_cache::store(std::uint64_t key, const Shape_des
   w.put(key);
   w.put_string(d.name);
   internal::put_report(w, d.preparation);
-  std::ostringstream basis(std::ios::binary);
-  write_eigenbasis(basis, d.basis, key);
-  w.put_string(basis.str());
+  internal::put_basis(w, d.basis, key);
   internal::put_curves(w, d.number_of_feature_points, d.curve_statistics, d.curves);
   const bool spectral = d.spectral_basis.number_of_vertices() > 0;
   w.put(std::uint32_t(spectral ? 1 : 0));
-  if(spectral)
-  {
-    std::ostringstream s(std::ios::binary);
-    write_eigenbasis(s, d.spectral_basis, key);
-    w.put_string(s.str());
-  }
+  if(spectral) internal::put_basis(w, d.spectral_basis, key);
   const std::string bytes = w.finish();
 
   const std::string target = path(key);
@@ -155,26 +166,15 @@ CGAL_BOF_INLINE Eigenbasis_cache_status Description_cache::load(std::uint64_t ke
   if(!internal::checksum_ok(bytes, payload)) return (why = "checksum mismatch (truncated or damaged)"), result(Eigenbasis_cache_status::CORRUPT);
   r = internal::Byte_reader(bytes.data() + 24, payload - 24);
   Shape_description d;
-  std::string basis_bytes;
   if(!r.get_string(d.name)) return (why = "truncated name"), result(Eigenbasis_cache_status::CORRUPT);
   if(!internal::get_report(r, d.preparation, why)) return result(Eigenbasis_cache_status::CORRUPT);
-  if(!r.get_string(basis_bytes)) return (why = "truncated eigenbasis"), result(Eigenbasis_cache_status::CORRUPT);
-  std::istringstream basis(basis_bytes, std::ios::binary);
-  std::string basis_why;
-  if(read_eigenbasis(basis, key, d.basis, &basis_why) != Eigenbasis_cache_status::LOADED)
-    return (why = "eigenbasis: " + basis_why), result(Eigenbasis_cache_status::CORRUPT);
+  if(!internal::get_basis(r, key, d.basis, "eigenbasis", why)) return result(Eigenbasis_cache_status::CORRUPT);
   if(!internal::get_curves(r, d.number_of_feature_points, d.curve_statistics, d.curves, why))
     return result(Eigenbasis_cache_status::CORRUPT);
   std::uint32_t spectral = 0;
   if(!r.get(spectral) || spectral > 1) return (why = "truncated or bad spectral-basis flag"), result(Eigenbasis_cache_status::CORRUPT);
-  if(spectral)
-  {
-    std::string bytes2;
-    if(!r.get_string(bytes2)) return (why = "truncated spectral eigenbasis"), result(Eigenbasis_cache_status::CORRUPT);
-    std::istringstream s(bytes2, std::ios::binary);
-    if(read_eigenbasis(s, key, d.spectral_basis, &basis_why) != Eigenbasis_cache_status::LOADED)
-      return (why = "spectral eigenbasis: " + basis_why), result(Eigenbasis_cache_status::CORRUPT);
-  }
+  if(spectral && !internal::get_basis(r, key, d.spectral_basis, "spectral eigenbasis", why))
+    return result(Eigenbasis_cache_status::CORRUPT);
   if(r.remaining() != 0) return (why = "trailing bytes"), result(Eigenbasis_cache_status::CORRUPT);
   out = std::move(d);
   return result(Eigenbasis_cache_status::LOADED);

@@ -84,6 +84,9 @@ CGAL_BOF_INLINE Shape_index Shape_index::build(const std::vector<Shape_descripti
   {
     if(index.find_method(spec) != index.number_of_methods()) throw Invalid_input(spec, "the method is given twice");
     std::shared_ptr<const Shape_encoder> enc = Method_registry::instance().train(training, spec, options);
+    if(enc->specification() != spec)
+      throw Invalid_input(spec, "the method's training returned an encoder of another specification ('" + enc->specification() +
+                                    "'): it could not be found again in the index");
     const std::size_t D = enc->dimension();
     std::vector<float> v(descriptions.size() * D);
     const std::vector<std::vector<float>>& trained = enc->training_vectors();

@@ -87,6 +87,9 @@ CGAL_BOF_INLINE Keyshape_vocabulary build_keyshape_vocabulary_of_pointers(const 
   voc.embedding.distance = embedding.distance;
   voc.embedding.aligner = embedding.aligner;
 
+  if(voc.method == Clustering_method::ELASTIC_KMEDOIDS && embedding.aligner)
+    throw Invalid_input("vocabulary", "the elastic k-medoids take the distance of Elastic_closed_curve_distance; a curve aligner "
+                                      "of one's own is for the tangent k-means");
   if(voc.method == Clustering_method::ELASTIC_KMEDOIDS)
   {
     // PAM-style alternating k-medoids on a sample of the curves.
