@@ -7,7 +7,6 @@
 
 #include <CGAL_bof/Baselines/hks_bag_of_features.h>
 #include <CGAL_bof/Baselines/icc_distance.h>
-#include <CGAL_bof/Baselines/shapedna.h>
 #include <CGAL_bof/Bag_of_features/histogram_distances.h>
 #include <CGAL_bof/Retrieval/bag_of_closed_curves.h>
 #include <CGAL_bof/Datasets/read_dataset.h>
@@ -496,21 +495,6 @@ struct Method_output
   std::string notes;
 };
 
-inline Method_output run_shapedna(const Collection& col, const std::vector<std::size_t>& ok, const Options& opt)
-{
-  Method_output out;
-  const auto t0 = std::chrono::steady_clock::now();
-  std::vector<Eigen::VectorXd> d;
-  for(std::size_t i : ok) d.push_back(CGAL_bof::compute_shapedna(col.models[i].spectral()));
-  const auto t1 = std::chrono::steady_clock::now();
-  out.distances = CGAL_bof::compute_distance_matrix(
-      d, CGAL_bof::parameters::histogram_distance(CGAL_bof::Shapedna_distance()).number_of_threads(opt.threads));
-  out.seconds.descriptors = seconds_between(t0, t1);
-  out.seconds.matching = seconds_between(t1, std::chrono::steady_clock::now());
-  out.notes = "first 50 non-zero eigenvalues of the unit-area mesh, divided by their index; Euclidean distance";
-  return out;
-}
-
 inline Method_output run_hks_bof(const std::string& spec, const Collection& col, const std::vector<std::size_t>& ok,
                                  const Options& opt)
 {
@@ -713,7 +697,6 @@ inline Method_output run_method(const std::string& name, const Collection& col, 
   if(has_vector_form(name)) return run_vector_method(name, col, ok, training, opt, trained);
   if(training != ok.size())
     throw std::logic_error("run_method: the pairwise method " + name + " has no out-of-sample form");
-  if(name == "shapedna") return run_shapedna(col, ok, opt);
   if(is_hks_spec(name))
   {
     Method_output o = run_hks_bof(name, col, ok, opt);

@@ -29,13 +29,12 @@
 #include <CGAL_bof/Datasets/make_combined_model.h>
 #include <CGAL_bof/Datasets/make_partial_model.h>
 #include <CGAL_bof/Preparation/fill_holes.h>
+#include <CGAL_bof/IO/internal/simplify_for_drawing.h>
 #include <CGAL_bof/IO/write_mesh_svg_grid.h>
 #include <CGAL_bof/Preparation/prepare_triangle_mesh.h>
 #include <CGAL_bof/Retrieval/evaluate_retrieval.h>
 #include <CGAL_bof/internal/random.h>
 
-#include <CGAL/Surface_mesh_simplification/edge_collapse.h>
-#include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/Count_stop_predicate.h>
 
 #include <filesystem>
 #include <fstream>
@@ -425,21 +424,7 @@ inline void write_partial_svg(const std::string& file, const std::string& title,
 // `max_faces` faces (the full mesh if the simplification fails).
 inline CGAL_bof::Svg_grid_panel simplified_panel(Mesh mesh, std::size_t max_faces)
 {
-  namespace SMS = CGAL::Surface_mesh_simplification;
-  if(mesh.number_of_faces() > max_faces && CGAL::is_triangle_mesh(mesh))
-  {
-    Mesh copy = mesh;
-    try
-    {
-      SMS::Count_stop_predicate<Mesh> stop(max_faces * 3 / 2); // edges of a closed triangle mesh of max_faces faces
-      SMS::edge_collapse(copy, stop);
-      copy.collect_garbage();
-      if(copy.number_of_faces() > 0) mesh = std::move(copy);
-    }
-    catch(const std::exception&)
-    {
-    }
-  }
+  CGAL_bof::internal::simplify_for_drawing(mesh, max_faces);
   CGAL_bof::Svg_grid_panel p;
   CGAL_bof::internal::mesh_arrays(mesh, p.points, p.triangles);
   return p;

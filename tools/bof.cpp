@@ -16,12 +16,11 @@
 #include <CGAL_bof/Index/Description_cache.h>
 #include <CGAL_bof/Index/Shape_index.h>
 #include <CGAL_bof/Index/describe_shape.h>
+#include <CGAL_bof/IO/internal/simplify_for_drawing.h>
 #include <CGAL_bof/IO/write_mesh_svg_grid.h>
 #include <CGAL_bof/internal/parallel_for.h>
 
 #include <CGAL/IO/OFF.h>
-#include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/Count_stop_predicate.h>
-#include <CGAL/Surface_mesh_simplification/edge_collapse.h>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -268,25 +267,6 @@ std::map<std::string, std::string> meshes_by_name(const std::string& dir)
   return out;
 }
 
-// Simplifies a triangle mesh by edge collapse (Lindstrom-Turk) to about `max_faces` faces; the
-// mesh is left as it is if it has no more faces or if the simplification fails.
-void simplify_mesh(Mesh& mesh, std::size_t max_faces)
-{
-  namespace SMS = CGAL::Surface_mesh_simplification;
-  if(mesh.number_of_faces() <= max_faces || !CGAL::is_triangle_mesh(mesh)) return;
-  Mesh copy = mesh;
-  try
-  {
-    SMS::Count_stop_predicate<Mesh> stop(max_faces * 3 / 2); // the edges of a closed mesh of max_faces triangles
-    SMS::edge_collapse(copy, stop);
-    copy.collect_garbage();
-    if(copy.number_of_faces() > 0) mesh = std::move(copy);
-  }
-  catch(const std::exception&)
-  {
-  }
-}
-
 // One row of the figure of `bof query --svg`: a query file and its answers.
 struct Figure_row
 {
@@ -372,7 +352,7 @@ void write_query_svg(const std::string& svg, const std::vector<Figure_row>& rows
   std::uintmax_t size = 0;
   for(std::size_t faces : steps)
   {
-    CGAL_bof::internal::parallel_for(mesh.size(), o.threads, [&](std::size_t i) { simplify_mesh(mesh[i], faces); });
+    CGAL_bof::internal::parallel_for(mesh.size(), o.threads, [&](std::size_t i) { CGAL_bof::internal::simplify_for_drawing(mesh[i], faces); });
     std::vector<CGAL_bof::Svg_grid_panel> panels;
     for(std::size_t r = 0; r < rows.size(); ++r)
     {
