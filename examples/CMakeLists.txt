@@ -29,6 +29,12 @@ bof_add_example(bag_of_features_histograms TEST_ARGS --svg synthetic)
 bof_add_example(shapedna_spectra TEST_ARGS --svg synthetic)
 bof_add_example(shape_index)
 bof_add_example(user_curve_aligner)
+bof_add_example(user_curve_quantizer)
+if(CGAL_BOF_BUILD_TESTS)
+  # a pliers never seen finds pliers first, with the library's quantiser and with VLAD
+  set_tests_properties(example_user_curve_quantizer PROPERTIES PASS_REGULAR_EXPRESSION
+                       "pliers4, bof \\([0-9]+ values\\):  pliers[0-9] [^\n]*\npliers4, bof-vlad:k=8 \\([0-9]+ values\\):  pliers[0-9] ")
+endif()
 # Search your own meshes (README): on shrec10_subset25 with two models of shrec10_nonrigid it has
 # never seen, an ant (T44) and a teddy (T100); passes if each one's nearest model is of its class
 # (the ants and the teddies of shrec10_subset25). Without the data it is built, not run.

@@ -8,7 +8,10 @@
 #include <CGAL_bof/Curve_distance/internal/kabsch.h>
 #include <CGAL_bof/Curve_distance/internal/resample_closed_polyline.h>
 #include <CGAL_bof/Curve_distance/internal/synthetic_closed_curves.h>
+#include <CGAL_bof/Curve_distance/internal/warp_refinement.h>
 #include <CGAL_bof/Curve_distance/karcher_mean.h>
+
+#include <Eigen/Cholesky>
 
 #include <gtest/gtest.h>
 
@@ -294,6 +297,103 @@ TEST(CurveDistanceInternals, DynamicProgrammeIsExactForTheIdentityAndSymmetric)
     Srv_matrix w;
     CGAL_bof::warp_srv(q2, 0.0, gamma, w);
     EXPECT_NEAR(CGAL_bof::srv_inner_product(q1, w), v12, 0.02);
+  }
+}
+
+// The textbook cell-by-cell form of the DP of internal/dp_grid.h, the reference of its row-by-row
+// implementation.
+static double cell_by_cell_dp(const double* P, int T, const bi::Dp_steps& steps, int band, std::vector<double>& E,
+                              std::vector<int>& S)
+{
+  const int n = T + 1;
+  const double none = -std::numeric_limits<double>::infinity();
+  E.assign(std::size_t(n * n), none);
+  S.assign(std::size_t(n * n), -1);
+  E[0] = 0;
+  for(int i = 1; i <= T; ++i)
+    for(int j = std::max(1, i - band); j <= std::min(T, i + band); ++j)
+      for(std::size_t s = 0; s < steps.steps().size(); ++s)
+      {
+        const bi::Dp_steps::Step& st = steps.steps()[s];
+        const int k = i - st.a, l = j - st.b;
+        if(k < 0 || l < 0 || E[std::size_t(k * n + l)] == none) continue;
+        double cross = 0;
+        for(int p = st.first; p < st.last; ++p)
+        {
+          const bi::Dp_steps::Piece& pc = steps.pieces()[std::size_t(p)];
+          cross += pc.weight * P[(k + pc.dx) * T + l + pc.dy];
+        }
+        const double v = E[std::size_t(k * n + l)] + cross;
+        if(v > E[std::size_t(i * n + j)])
+        {
+          E[std::size_t(i * n + j)] = v;
+          S[std::size_t(i * n + j)] = int(s);
+        }
+      }
+  return E[std::size_t(T * n + T)] / double(T);
+}
+
+TEST(CurveDistanceInternals, DpRowByRowEqualsCellByCell)
+{
+  CGAL_bof::internal::Random rng(17);
+  const int t = int(T);
+  for(int trial = 0; trial < 3; ++trial)
+  {
+    const Srv_matrix q1 = CGAL_bof::srv_of_closed_curve(uniform(bi::random_level_curve(rng, 2)));
+    const Srv_matrix q2 = CGAL_bof::srv_of_closed_curve(uniform(bi::random_level_curve(rng, 3)));
+    std::vector<double> P(T * T);
+    Eigen::Map<Eigen::Matrix<double, -1, -1, Eigen::RowMajor>>(P.data(), t, t) = q1.transpose() * q2;
+    for(int nb : {1, 3, 5, 10})
+      for(int band : {1, 7, 25, t})
+      {
+        const bi::Dp_steps steps(nb);
+        bi::Dp_buffers buf;
+        std::vector<double> gamma, E;
+        std::vector<int> S;
+        const double fast = bi::dp_reparametrization(P.data(), t, steps, band, buf, gamma);
+        const double reference = cell_by_cell_dp(P.data(), t, steps, band, E, S);
+        EXPECT_EQ(fast, reference) << "nb " << nb << ", band " << band;
+        for(std::size_t c = 0; c < E.size(); ++c)
+        {
+          ASSERT_EQ(buf.value[c], E[c]) << "node " << c << ", nb " << nb << ", band " << band;
+          ASSERT_EQ(int(buf.step[c]), S[c]) << "node " << c << ", nb " << nb << ", band " << band;
+        }
+      }
+  }
+}
+
+TEST(CurveDistanceInternals, CyclicTridiagonalSolvesMatchADenseSolveAndEachOther)
+{
+  CGAL_bof::internal::Random rng(23);
+  for(std::size_t T : {3u, 4u, 7u, 100u})
+  {
+    std::vector<double> diag(T), off(T);
+    Eigen::MatrixXd A = Eigen::MatrixXd::Zero(Eigen::Index(T), Eigen::Index(T));
+    for(std::size_t j = 0; j < T; ++j) off[j] = rng.uniform() - 0.5;
+    for(std::size_t j = 0; j < T; ++j)
+    {
+      diag[j] = 1.5 + rng.uniform(); // diagonally dominant: |off| ≤ 0.5 on each side
+      A(Eigen::Index(j), Eigen::Index(j)) = diag[j];
+      const Eigen::Index k = Eigen::Index((j + 1) % T);
+      A(Eigen::Index(j), k) += off[j];
+      A(k, Eigen::Index(j)) += off[j];
+    }
+    bi::Warp_refinement_buffers b;
+    bi::factor_cyclic_tridiagonal(diag, off, b);
+    std::vector<std::vector<double>> rhs(4, std::vector<double>(T)), one(4), four(4, std::vector<double>(T));
+    for(auto& r : rhs)
+      for(double& v : r) v = rng.uniform() - 0.5;
+    for(int c = 0; c < 4; ++c)
+    {
+      bi::solve_factored_cyclic_tridiagonal(rhs[std::size_t(c)], one[std::size_t(c)], b);
+      const Eigen::VectorXd dense =
+          A.ldlt().solve(Eigen::Map<const Eigen::VectorXd>(rhs[std::size_t(c)].data(), Eigen::Index(T)));
+      for(std::size_t j = 0; j < T; ++j) EXPECT_NEAR(one[std::size_t(c)][j], dense[Eigen::Index(j)], 1e-12) << "T " << T;
+    }
+    const double* r4[4] = {rhs[0].data(), rhs[1].data(), rhs[2].data(), rhs[3].data()};
+    double* x4[4] = {four[0].data(), four[1].data(), four[2].data(), four[3].data()};
+    bi::solve_factored_cyclic_tridiagonal_4(r4, x4, b);
+    EXPECT_EQ(four, one) << "T " << T;
   }
 }
 

@@ -25,6 +25,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 
 namespace {
 
@@ -523,6 +524,118 @@ TEST(BofStages, AUserCurveAlignerReplacesTheElasticAlignmentEverywhere)
   const auto without_stages = CGAL_bof::Bof_encoder::read(r2, why); // the elastic aligner again
   ASSERT_TRUE(without_stages) << why;
   EXPECT_NE(without_stages->encode(query), unaligned->encode(query));
+}
+
+// The quantiser stage: the library's Keyshape_quantizer given as a user's quantiser reproduces
+// the library's vectors bit for bit (fused with the HKS half, soft or hard, with or without
+// bands); a counting quantiser is trained once on every training curve and asked once per model;
+// another quantiser gives another method, whose trained state the index file keeps and which is
+// read back only with its stages; a damaged state is refused with the reason.
+namespace {
+struct Counting_quantizer
+{
+  std::shared_ptr<std::atomic<std::size_t>> trained_rows = std::make_shared<std::atomic<std::size_t>>(0),
+                                            histograms = std::make_shared<std::atomic<std::size_t>>(0);
+  CGAL_bof::Keyshape_quantizer q;
+  void train(const CGAL_bof::Curve_coordinates& x, const std::vector<int>& l, const CGAL_bof::Quantizer_training& how)
+  {
+    *trained_rows += std::size_t(x.rows());
+    q.train(x, l, how);
+  }
+  std::size_t dimension() const { return q.dimension(); }
+  Eigen::VectorXd histogram(const CGAL_bof::Curve_coordinates& x, const std::vector<int>& l) const
+  {
+    ++*histograms;
+    return q.histogram(x, l);
+  }
+  void write(std::ostream& out) const { q.write(out); }
+  void read(std::istream& in) { q.read(in); }
+};
+struct Band_mean_quantizer // per level band: the number of curves and the mean of their coordinates
+{
+  Eigen::Index d = 0;
+  std::size_t bands = 5;
+  void train(const CGAL_bof::Curve_coordinates& x, const std::vector<int>&, const CGAL_bof::Quantizer_training&) { d = x.cols(); }
+  std::size_t dimension() const { return bands * std::size_t(d + 1); }
+  Eigen::VectorXd histogram(const CGAL_bof::Curve_coordinates& x, const std::vector<int>& levels) const
+  {
+    Eigen::VectorXd h = Eigen::VectorXd::Zero(Eigen::Index(dimension()));
+    for(Eigen::Index i = 0; i < x.rows(); ++i)
+    {
+      const Eigen::Index b = Eigen::Index(std::min<std::size_t>(bands - 1, std::size_t(levels[std::size_t(i)] - 1) * bands / 25));
+      h[b * (d + 1)] += 1;
+      h.segment(b * (d + 1) + 1, d) += x.row(i).transpose();
+    }
+    for(std::size_t b = 0; b < bands; ++b)
+      if(h[Eigen::Index(b) * (d + 1)] > 0) h.segment(Eigen::Index(b) * (d + 1) + 1, d) /= h[Eigen::Index(b) * (d + 1)];
+    return h;
+  }
+  void write(std::ostream& out) const { out << "band-mean " << d << ' ' << bands; }
+  void read(std::istream& in)
+  {
+    std::string tag;
+    if(!(in >> tag >> d >> bands) || tag != "band-mean" || d < 1 || bands < 1) throw std::runtime_error("bad band-mean state");
+  }
+};
+} // namespace
+
+TEST(BofStages, AUserQuantizerReplacesTheWordsAndTheVotes)
+{
+  NEED_DATA();
+  std::vector<const CGAL_bof::Shape_description*> training;
+  for(const auto& d : collection().descriptions) training.push_back(&d);
+  const CGAL_bof::Shape_description& query = collection().others.front();
+  CGAL_bof::Training_options o;
+  o.seed = 3;
+  o.number_of_threads = 2;
+  std::size_t curves = 0;
+  for(const auto* d : training) curves += d->curves.size();
+  for(const std::string options : {":dp=0", ":dp=0:soft=0:bands=1", ":dp=0:hks=0:k=12"})
+  {
+    CGAL_bof::Bof_shared_work shared; // the library's and the user's quantiser on one embedding
+    const auto library = CGAL_bof::Bof_encoder::train(training, "bof" + options, o, &shared);
+    CGAL_bof::Bof_stages stages;
+    Counting_quantizer counting;
+    stages.quantizer = CGAL_bof::Curve_quantizer(counting);
+    EXPECT_THROW(CGAL_bof::Bof_encoder::train(training, "bof" + options, o, &shared, stages), CGAL_bof::Invalid_input);
+    stages.method = "bof-quantized";
+    const auto wrapped = CGAL_bof::Bof_encoder::train(training, "bof" + options, o, &shared, stages);
+    EXPECT_EQ(*counting.trained_rows, curves) << options;
+    EXPECT_EQ(*counting.histograms, training.size()) << options;
+    EXPECT_EQ(wrapped->dimension(), library->dimension()) << options;
+    EXPECT_EQ(wrapped->training_vectors(), library->training_vectors()) << options;
+    EXPECT_EQ(wrapped->encode(query), library->encode(query)) << options;
+    EXPECT_EQ(*counting.histograms, training.size() + 1) << options;
+    EXPECT_EQ(wrapped->specification(), "bof-quantized" + options);
+    EXPECT_EQ(wrapped->vocabulary().size(), 0u) << "the k-means words are the quantiser's, not computed twice";
+  }
+
+  CGAL_bof::Bof_stages band;
+  band.method = "bof-band-mean";
+  band.quantizer = CGAL_bof::Curve_quantizer(Band_mean_quantizer());
+  const auto mine = CGAL_bof::Bof_encoder::train(training, "bof:dp=0", o, nullptr, band);
+  const auto library = CGAL_bof::Bof_encoder::train(training, "bof:dp=0", o);
+  EXPECT_EQ(mine->quantizer().dimension(), 5 * std::size_t(library->vocabulary().dimension() + 1));
+  EXPECT_EQ(mine->dimension() - mine->quantizer().dimension(), library->dimension() - library->vocabulary().size() * library->configuration().histogram.number_of_level_bands);
+  EXPECT_NE(mine->encode(query), library->encode(query));
+  CGAL_bof::internal::Byte_writer w;
+  mine->write(w);
+  const std::string bytes = w.finish();
+  std::string why;
+  CGAL_bof::internal::Byte_reader r1(bytes.data(), bytes.size()), r2(bytes.data(), bytes.size());
+  const auto back = CGAL_bof::Bof_encoder::read(r1, why, band);
+  ASSERT_TRUE(back) << why;
+  EXPECT_EQ(back->encode(query), mine->encode(query));
+  EXPECT_FALSE(CGAL_bof::Bof_encoder::read(r2, why)) << "without its quantiser the vocabulary has no words";
+  // the quantiser's state damaged (the file checksum would catch a flipped byte; this is a
+  // quantiser that refuses what it reads)
+  const std::size_t at = bytes.rfind("band-mean");
+  ASSERT_NE(at, std::string::npos);
+  std::string damaged = bytes;
+  damaged[at + 6] = 'x';
+  CGAL_bof::internal::Byte_reader r3(damaged.data(), damaged.size());
+  EXPECT_FALSE(CGAL_bof::Bof_encoder::read(r3, why, band));
+  EXPECT_NE(why.find("quantiser"), std::string::npos) << why;
 }
 
 TEST(MethodRegistry, AUserMethodIsTrainedSavedAndLoadedLikeTheLibrarysOwn)

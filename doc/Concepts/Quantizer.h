@@ -14,7 +14,9 @@ How to swap it: `CGAL_bof::compute_bag_of_features()` and `CGAL_bof::compute_bof
 take the default model, `CGAL_bof::Keyshape_vocabulary`, directly (they use its word-space
 coordinates to share work between curves). With another model, build the histogram of a shape
 from `nearest()` (or `weights()`) of its curves, normalise it as stage 7 does, and compare the
-histograms with `CGAL_bof::compute_distance_matrix()`.
+histograms with `CGAL_bof::compute_distance_matrix()`. To replace the quantiser inside `bof` and the index (training,
+encoding and the index file handled by the library), write a `CurveQuantizer` instead: it sees
+all the curves of a model at once, as word-space coordinates.
 
 \cgalHasModelsBegin
 \cgalHasModels{CGAL_bof::Keyshape_vocabulary (default, built by CGAL_bof::build_keyshape_vocabulary())}

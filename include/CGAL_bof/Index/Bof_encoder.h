@@ -50,6 +50,11 @@ struct Bof_stages
   /// curve encoded later are aligned with it (empty: `Elastic_closed_curve_distance` with the
   /// configuration's `rep` option, which a user's aligner makes irrelevant).
   Curve_aligner aligner;
+  /// The quantiser: the word-space coordinates of a model's curves → its curve histogram, trained
+  /// on those of the training curves (empty: the k-means words and votes of the configuration,
+  /// i.e. `Keyshape_quantizer`). A prototype: training trains a copy, reading reads a copy; its
+  /// trained state is stored in the index file (`CurveQuantizer::write()`).
+  Curve_quantizer quantizer;
 };
 
 /// \ingroup PkgCGAL_bofIndex
@@ -85,7 +90,7 @@ public:
   Vector_metric metric() const override { return Vector_metric::L1; }
   std::size_t dimension() const override
   {
-    return m_vocabulary.size() * m_configuration.histogram.number_of_level_bands + (fused() ? m_hks.size() : 0);
+    return curve_dimension() + (fused() ? m_hks.size() : 0);
   }
   bool needs_curves() const override { return true; }
   CGAL_BOF_INLINE std::vector<float> encode(const Shape_description& d) const override;
@@ -94,8 +99,11 @@ public:
 
   /// The configuration in use.
   const Bof_configuration& configuration() const { return m_configuration; }
-  /// The keyshape vocabulary (without its training data).
+  /// The keyshape vocabulary (without its training data; without words when a quantiser of one's
+  /// own is used).
   const Keyshape_vocabulary& vocabulary() const { return m_vocabulary; }
+  /// The trained quantiser of one's own (empty with the library's words).
+  const Curve_quantizer& quantizer() const { return m_quantizer; }
   /// The scale 1/m_c of the curve half and w/m_h of the HKS half (see the file documentation).
   double curve_scale() const { return m_curve_scale; }
   /// See `curve_scale()`.
@@ -103,6 +111,10 @@ public:
 
 private:
   bool fused() const { return m_configuration.hks_fusion > 0; }
+  std::size_t curve_dimension() const
+  {
+    return m_quantizer ? m_quantizer.dimension() : m_vocabulary.size() * m_configuration.histogram.number_of_level_bands;
+  }
   // The vector from the curve histogram (before tf-idf) and the model's basis.
   std::vector<float> assemble(const Eigen::VectorXd& histogram, const Laplace_beltrami_eigenbasis* basis) const;
 
@@ -112,6 +124,7 @@ private:
   std::string m_method, m_specification, m_library_specification; // the last: bof[-paper][:options]
   Bof_configuration m_configuration;
   Keyshape_vocabulary m_vocabulary;
+  Curve_quantizer m_quantizer;
   Eigen::VectorXd m_tf_idf;
   Hks_vocabulary m_hks;
   double m_curve_scale = 1, m_hks_scale = 0;

@@ -23,6 +23,7 @@
 /// Every field of the configuration is also a switch of the ablation study.
 
 #include <CGAL_bof/config.h>
+#include <CGAL_bof/Bag_of_features/Curve_quantizer.h>
 #include <CGAL_bof/Bag_of_features/compute_bag_of_features.h>
 #include <CGAL_bof/Bag_of_features/histogram_distances.h>
 #include <CGAL_bof/Baselines/hks_bag_of_features.h>
@@ -132,13 +133,15 @@ struct Bof_distance_matrix_options
   std::size_t number_of_threads = 0;
   Progress_function progress;
   Curve_aligner aligner; // if set, the tangent embedding's aligner (not shared through Bof_shared_work)
+  Curve_quantizer quantizer; // if set, replaces the k-means words and the votes (trained, then in Bof_curve_training)
 };
 
 // What the curve half of a configuration learns from a collection: the vocabulary, the histogram
 // of every shape (tf-idf applied) and the tf-idf weights (empty without tf-idf).
 struct Bof_curve_training
 {
-  Keyshape_vocabulary vocabulary;
+  Keyshape_vocabulary vocabulary; // without words when a quantiser of one's own is used
+  Curve_quantizer quantizer;      // that quantiser, trained (empty otherwise)
   std::vector<Eigen::VectorXd> histograms;
   Eigen::VectorXd tf_idf_weights;
 };

@@ -93,7 +93,7 @@ Keyshape_vocabulary build_keyshape_vocabulary(const CurveRange& curves, const Cu
 /// \param np optional named parameters:
 /// | name | description | type | default |
 /// |---|---|---|---|
-/// | `number_of_keyshapes` | K | `int` | `32` |
+/// | `number_of_keyshapes` | K (0: no words, only the embedding, the PCA and `training_features`, for a `CurveQuantizer` of one's own; k-means methods) | `int` | `32` |
 /// | `clustering_method` | how the keyshapes are found | `Clustering_method` | `TANGENT_KMEANS` |
 /// | `pca_dimension` | principal components kept (0: none) | `int` | `30` |
 /// | `number_of_restarts` | k-means(++)/k-medoids restarts | `int` | `10` |

@@ -77,6 +77,7 @@ struct Dp_buffers
 {
   std::vector<double> value;        // (T+1)^2
   std::vector<std::int16_t> step;   // (T+1)^2, index of the best incoming step, −1 if none
+  std::vector<double> cross, arg;   // T+1, the step values and the best step (as a double) of one row
 };
 
 // Maximises <q1, (q2, γ)> over the paths of `steps` within the band |i − j| ≤ band, given the

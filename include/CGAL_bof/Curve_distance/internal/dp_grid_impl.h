@@ -25,33 +25,47 @@ CGAL_BOF_INLINE double dp_reparametrization(const double* P, int T, const Dp_ste
   const auto& st = steps.steps();
   const Dp_steps::Piece* pc = steps.pieces().data();
   const int ns = int(st.size());
+  // Row by row: every step has a ≥ 1, so the nodes of row i depend only on earlier rows and a
+  // row is computed for all its j at once, step by step (contiguous, branch-free loops over j).
+  // Same sums in the same order and the same strict-> tie-breaking in step order as a cell-by-cell
+  // loop, so the result is bit-identical to it (test `DpRowByRowEqualsCellByCell`).
+  buf.cross.resize(std::size_t(n));
+  buf.arg.assign(std::size_t(n), -1.0);
+  double* cross = buf.cross.data();
+  double* arg = buf.arg.data();
   for(int i = 1; i <= T; ++i)
   {
     const int jlo = std::max(1, i - band), jhi = std::min(T, i + band);
-    for(int j = jlo; j <= jhi; ++j)
+    double* Ei = E + std::size_t(i) * std::size_t(n);
+    std::int16_t* Si = S + std::size_t(i) * std::size_t(n);
+    for(int j = jlo; j <= jhi; ++j) arg[j] = -1;
+    for(int s = 0; s < ns; ++s)
     {
-      double best = none;
-      int arg = -1;
-      for(int s = 0; s < ns; ++s)
+      const Dp_steps::Step& step = st[std::size_t(s)];
+      const int k = i - step.a;
+      if(k < 0) continue;
+      const int j0 = std::max(jlo, step.b);
+      if(j0 > jhi) continue;
+      const int b = step.b;
+      // cross[j] = Σ_p w_p P[(k + dx_p) T + (j − b) + dy_p]
+      for(int j = j0; j <= jhi; ++j) cross[j] = 0;
+      for(int p = step.first; p < step.last; ++p)
       {
-        const int k = i - st[std::size_t(s)].a, l = j - st[std::size_t(s)].b;
-        if(k < 0 || l < 0) continue;
-        const double e = E[k * n + l];
-        if(e == none) continue;
-        const double* base = P + std::size_t(k) * std::size_t(T) + std::size_t(l);
-        double cross = 0;
-        for(int p = st[std::size_t(s)].first; p < st[std::size_t(s)].last; ++p)
-          cross += pc[p].weight * base[pc[p].dx * T + pc[p].dy];
-        const double v = e + cross;
-        if(v > best)
-        {
-          best = v;
-          arg = s;
-        }
+        const double w = pc[p].weight;
+        const double* row = P + std::ptrdiff_t(k + pc[p].dx) * T + pc[p].dy - b;
+        for(int j = j0; j <= jhi; ++j) cross[j] += w * row[j];
       }
-      E[i * n + j] = best;
-      S[i * n + j] = std::int16_t(arg);
+      const double* Ek = E + std::ptrdiff_t(k) * n - b;
+      const double sd = double(s); // the step index as a double: the loop compiles to packed compares and blends
+      for(int j = j0; j <= jhi; ++j)
+      {
+        const double v = Ek[j] + cross[j], current = Ei[j];
+        const bool better = v > current;
+        Ei[j] = better ? v : current;
+        arg[j] = better ? sd : arg[j];
+      }
     }
+    for(int j = jlo; j <= jhi; ++j) Si[j] = std::int16_t(arg[j]);
   }
   // Back-tracking: γ at the path vertices, linear inside each step.
   gamma.assign(std::size_t(n), 0.0);

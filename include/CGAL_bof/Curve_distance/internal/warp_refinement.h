@@ -39,11 +39,17 @@ struct Warp_refinement_buffers
   std::vector<double> g_trial, diag, off, grad, delta, damped, rhs, col, sol, D, lsub, last, z;
 };
 
-// Solves A x = rhs for a symmetric positive definite cyclic tridiagonal A of size T ≥ 3:
-// diag[j] = A(j,j), off[j] = A(j, j+1 mod T) (off[T-1] = A(T-1, 0)). Bordered LDLᵀ, O(T).
-CGAL_BOF_INLINE void solve_cyclic_tridiagonal(const std::vector<double>& diag, const std::vector<double>& off,
-                                     const std::vector<double>& rhs, std::vector<double>& x,
-                                     Warp_refinement_buffers& b);
+// Factors a symmetric positive definite cyclic tridiagonal A of size T ≥ 3 (diag[j] = A(j,j),
+// off[j] = A(j, j+1 mod T), off[T-1] = A(T-1, 0)) by a bordered LDLᵀ, O(T), into b.D, b.lsub,
+// b.last; then solve_factored_cyclic_tridiagonal() solves A x = rhs with it, O(T) per right-hand
+// side (one LM attempt solves four: the node moves and the three rotation columns).
+CGAL_BOF_INLINE void factor_cyclic_tridiagonal(const std::vector<double>& diag, const std::vector<double>& off,
+                                               Warp_refinement_buffers& b);
+CGAL_BOF_INLINE void solve_factored_cyclic_tridiagonal(const std::vector<double>& rhs, std::vector<double>& x,
+                                                       Warp_refinement_buffers& b);
+// The same for four right-hand sides rhs[c] (T values each) into x[c], bit for bit the values of
+// four calls of solve_factored_cyclic_tridiagonal().
+CGAL_BOF_INLINE void solve_factored_cyclic_tridiagonal_4(const double* const rhs[4], double* const x[4], Warp_refinement_buffers& b);
 
 // y_j = c(g_j), j = 0..T (g has T+1 entries), and the SRV of y into q.
 CGAL_BOF_INLINE void warped_srv(const Periodic_polygon& c, const std::vector<double>& g,

@@ -14,19 +14,16 @@
 namespace CGAL_bof {
 namespace internal {
 
-CGAL_BOF_INLINE void solve_cyclic_tridiagonal(const std::vector<double>& diag, const std::vector<double>& off,
-                                     const std::vector<double>& rhs, std::vector<double>& x,
-                                     Warp_refinement_buffers& b)
+CGAL_BOF_INLINE void factor_cyclic_tridiagonal(const std::vector<double>& diag, const std::vector<double>& off,
+                                               Warp_refinement_buffers& b)
 {
   const std::size_t T = diag.size(), L = T - 1;
   std::vector<double>& D = b.D;
   std::vector<double>& lsub = b.lsub; // L(j+1, j), j = 0..T-3
   std::vector<double>& last = b.last; // L(T-1, j), j = 0..T-2
-  std::vector<double>& z = b.z;
   D.assign(T, 0.0);
   lsub.assign(T, 0.0);
   last.assign(T, 0.0);
-  z.assign(T, 0.0);
   double dl = diag[L];
   for(std::size_t j = 0; j + 1 < T; ++j)
   {
@@ -38,6 +35,17 @@ CGAL_BOF_INLINE void solve_cyclic_tridiagonal(const std::vector<double>& diag, c
     if(j + 2 < T) lsub[j] = off[j] / D[j];
   }
   D[L] = dl;
+}
+
+CGAL_BOF_INLINE void solve_factored_cyclic_tridiagonal(const std::vector<double>& rhs, std::vector<double>& x,
+                                                       Warp_refinement_buffers& b)
+{
+  const std::vector<double>& D = b.D;
+  const std::vector<double>& lsub = b.lsub;
+  const std::vector<double>& last = b.last;
+  const std::size_t T = D.size(), L = T - 1;
+  std::vector<double>& z = b.z;
+  z.assign(T, 0.0);
   // L z = rhs
   double zl = rhs[L];
   for(std::size_t j = 0; j + 1 < T; ++j)
@@ -55,6 +63,34 @@ CGAL_BOF_INLINE void solve_cyclic_tridiagonal(const std::vector<double>& diag, c
     if(jj + 2 < T) v -= lsub[jj] * x[jj + 1];
     x[jj] = v;
   }
+}
+
+CGAL_BOF_INLINE void solve_factored_cyclic_tridiagonal_4(const double* const rhs[4], double* const x[4], Warp_refinement_buffers& b)
+{
+  // solve_factored_cyclic_tridiagonal() on four right-hand sides at once: the same operations on
+  // each, interleaved (the recurrences are latency-bound one at a time).
+  const double* D = b.D.data();
+  const double* lsub = b.lsub.data();
+  const double* last = b.last.data();
+  const std::size_t T = b.D.size(), L = T - 1;
+  b.z.resize(4 * T);
+  double* z = b.z.data();
+  double zl[4], xl[4];
+  for(int c = 0; c < 4; ++c) zl[c] = rhs[c][L];
+  for(std::size_t j = 0; j + 1 < T; ++j)
+    for(int c = 0; c < 4; ++c)
+    {
+      z[4 * j + c] = rhs[c][j] - (j > 0 ? lsub[j - 1] * z[4 * (j - 1) + c] : 0.0);
+      zl[c] -= last[j] * z[4 * j + c];
+    }
+  for(int c = 0; c < 4; ++c) x[c][L] = xl[c] = zl[c] / D[L];
+  for(std::size_t jj = L; jj-- > 0;)
+    for(int c = 0; c < 4; ++c)
+    {
+      double v = z[4 * jj + c] / D[jj] - last[jj] * xl[c];
+      if(jj + 2 < T) v -= lsub[jj] * x[c][jj + 1];
+      x[c][jj] = v;
+    }
 }
 
 CGAL_BOF_INLINE void warped_srv(const Periodic_polygon& c, const std::vector<double>& g,
@@ -145,13 +181,11 @@ CGAL_BOF_INLINE double refine_warp(const Eigen::Matrix<double, 3, Eigen::Dynamic
       Eigen::Matrix3d Cd = C;
       Cd.diagonal() = Cd.diagonal() * (1 + lambda) + Eigen::Vector3d::Constant(1e-12 * scale);
       // Schur complement on the rotation block.
-      solve_cyclic_tridiagonal(b.damped, b.off, b.rhs, b.delta, b);
-      for(int a = 0; a < 3; ++a)
-      {
-        for(std::size_t j = 0; j < n; ++j) b.col[j] = b.B(Eigen::Index(j), a);
-        solve_cyclic_tridiagonal(b.damped, b.off, b.col, b.sol, b);
-        for(std::size_t j = 0; j < n; ++j) b.X(Eigen::Index(j), a) = b.sol[j];
-      }
+      factor_cyclic_tridiagonal(b.damped, b.off, b);
+      b.delta.resize(n);
+      const double* rhs[4] = {b.rhs.data(), b.B.col(0).data(), b.B.col(1).data(), b.B.col(2).data()};
+      double* sol[4] = {b.delta.data(), b.X.col(0).data(), b.X.col(1).data(), b.X.col(2).data()};
+      solve_factored_cyclic_tridiagonal_4(rhs, sol, b);
       Eigen::Vector3d By = Eigen::Vector3d::Zero();
       for(std::size_t j = 0; j < n; ++j) By += b.delta[j] * b.B.row(Eigen::Index(j)).transpose();
       const Eigen::Matrix3d S = Cd - b.B.transpose() * b.X;

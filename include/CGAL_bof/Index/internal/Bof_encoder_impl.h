@@ -10,6 +10,7 @@
 #include <CGAL_bof/Index/internal/matrix_io.h>
 
 #include <cstdint>
+#include <sstream>
 
 namespace CGAL_bof {
 namespace internal {
@@ -74,9 +75,14 @@ CGAL_BOF_INLINE std::shared_ptr<const Bof_encoder> Bof_encoder::train(const std:
   o.number_of_threads = options.number_of_threads;
   o.progress = options.progress;
   o.aligner = stages.aligner;
+  o.quantizer = stages.quantizer;
   Bof_shared_work own;
   internal::Bof_curve_training t = internal::train_bof_curves(curves, cfg, o, shared && !stages.aligner ? *shared : own);
   e->m_vocabulary = std::move(t.vocabulary);
+  e->m_quantizer = std::move(t.quantizer);
+  if(e->m_quantizer && internal::raw_dimension(e->m_vocabulary) < 3)
+    throw Invalid_input(specification, "a quantiser of one's own needs the tangent embedding or a PCA (pca > 0): without "
+                                       "either the index could not check the number of samples of a curve");
   e->m_tf_idf = std::move(t.tf_idf_weights);
   // What the vocabulary keeps only for training: not needed to encode.
   e->m_vocabulary.training_features = internal::Row_matrix();
@@ -139,7 +145,13 @@ CGAL_BOF_INLINE std::vector<float> Bof_encoder::encode(const Shape_description& 
   const internal::Row_matrix features = m_vocabulary.features(d.curves, 0);
   std::vector<int> levels;
   for(const Closed_curve_3& c : d.curves) levels.push_back(c.level);
-  return assemble(bag_of_features_from_features(features, levels, m_vocabulary, m_configuration.histogram), &d.spectral());
+  if(!m_quantizer)
+    return assemble(bag_of_features_from_features(features, levels, m_vocabulary, m_configuration.histogram), &d.spectral());
+  const Eigen::VectorXd h = m_quantizer.histogram(features, levels);
+  if(static_cast<std::size_t>(h.size()) != curve_dimension() || !h.allFinite())
+    throw Invalid_input(d.name, "the quantiser of " + m_method + " gave a histogram of " + std::to_string(h.size()) + " values, not " +
+                                    std::to_string(curve_dimension()) + " finite ones");
+  return assemble(h, &d.spectral());
 }
 
 CGAL_BOF_INLINE void Bof_encoder::write(internal::Byte_writer& w) const
@@ -158,14 +170,22 @@ CGAL_BOF_INLINE void Bof_encoder::write(internal::Byte_writer& w) const
   w.put(m_curve_scale);
   w.put(m_hks_scale);
   internal::put_hks_vocabulary(w, m_hks);
+  if(m_quantizer)
+  {
+    // Only a method of one's own has it; its read function passes the quantiser to read().
+    std::ostringstream q(std::ios::binary);
+    m_quantizer.write(q);
+    w.put_string(q.str());
+  }
 }
 
 CGAL_BOF_INLINE void Bof_encoder::name(const Bof_stages& stages)
 {
   // A replaced stage under the library's name would be read back with the library's stages.
-  if(stages.aligner && (stages.method.empty() || stages.method == "bof" || stages.method == "bof-paper"))
-    throw Invalid_input(m_library_specification, "a method with a curve aligner of its own needs a name of its own (Bof_stages::method), "
-                                                 "not bof or bof-paper: an index would read it back with the library's aligner");
+  if((stages.aligner || stages.quantizer) && (stages.method.empty() || stages.method == "bof" || stages.method == "bof-paper"))
+    throw Invalid_input(m_library_specification, std::string("a method with a ") + (stages.aligner ? "curve aligner" : "quantiser") +
+                                                     " of its own needs a name of its own (Bof_stages::method), not bof or "
+                                                     "bof-paper: an index would read it back with the library's stages");
   if(stages.method.find(':') != std::string::npos)
     throw Invalid_input(stages.method, "a method name must contain no ':'");
   const std::size_t colon = m_library_specification.find(':');
@@ -215,18 +235,33 @@ CGAL_BOF_INLINE std::shared_ptr<const Bof_encoder> Bof_encoder::read(internal::B
      !internal::get_finite(r, e->m_curve_scale, "curve scale", why) || !internal::get_finite(r, e->m_hks_scale, "HKS scale", why))
     return nullptr;
   if(!internal::get_hks_vocabulary(r, e->m_hks, !e->fused(), why)) return nullptr;
+  if(stages.quantizer)
+  {
+    std::string state;
+    if(!r.get_string(state)) return (why = "truncated quantiser state"), nullptr;
+    try
+    {
+      std::istringstream q(state, std::ios::binary);
+      e->m_quantizer = stages.quantizer.read(q);
+    }
+    catch(const std::exception& x)
+    {
+      return (why = std::string("bad quantiser state: ") + x.what()), nullptr;
+    }
+  }
 
   // Consistency of the sizes (a damaged file that passed its checksum would be a bug, a file
   // written by other code a mistake: both end here rather than in an out-of-bounds read).
   const Bof_configuration& cfg = e->m_configuration;
   const Eigen::Index extra = internal::extra_coordinates(v), raw = internal::raw_dimension(v);
   const Eigen::Index shape_dim = v.pca_axes.size() ? v.pca_axes.cols() : raw;
-  if(v.centers.rows() < 1 || raw < 3 || raw % 3 != 0 || (v.pca_axes.size() && (v.pca_axes.rows() != raw || v.pca_mean.size() != raw)) ||
-     v.centers.cols() != shape_dim + extra)
+  const bool words = !e->m_quantizer; // a quantiser of one's own holds the words
+  if(raw < 3 || raw % 3 != 0 || (v.pca_axes.size() && (v.pca_axes.rows() != raw || v.pca_mean.size() != raw)) ||
+     (words && (v.centers.rows() < 1 || v.centers.cols() != shape_dim + extra)) || (!words && v.centers.size() != 0))
     return (why = "the vocabulary's dimensions do not agree"), nullptr;
-  if(!(v.soft_bandwidth > 0) || !(v.size_std > 0) || !(v.level_std > 0) || !(e->m_curve_scale > 0) || !(e->m_hks_scale >= 0))
+  if((words && !(v.soft_bandwidth > 0)) || !(v.size_std > 0) || !(v.level_std > 0) || !(e->m_curve_scale > 0) || !(e->m_hks_scale >= 0))
     return (why = "a scale of the vocabulary is not positive"), nullptr;
-  if(e->m_tf_idf.size() != 0 && e->m_tf_idf.size() != v.centers.rows() * Eigen::Index(cfg.histogram.number_of_level_bands))
+  if(e->m_tf_idf.size() != 0 && std::size_t(e->m_tf_idf.size()) != e->curve_dimension())
     return (why = "the tf-idf weights do not match the histogram size"), nullptr;
   return e;
 }

@@ -129,7 +129,10 @@ CGAL_BOF_INLINE Bof_curve_training train_bof_curves(const std::vector<const std:
   }
   first[curves.size()] = all.size();
 
-  const auto voc_np = parameters::number_of_keyshapes(cfg.keyshapes)
+  if(o.quantizer && cfg.clustering == Clustering_method::ELASTIC_KMEDOIDS)
+    throw Invalid_input("bag of closed curves", "a quantiser of one's own works on word-space coordinates, which the elastic "
+                                                "k-medoids do not have");
+  const auto voc_np = parameters::number_of_keyshapes(o.quantizer ? 0 : cfg.keyshapes)
                           .pca_dimension(cfg.pca_dimension)
                           .number_of_restarts(cfg.restarts)
                           .clustering_method(cfg.clustering)
@@ -165,14 +168,35 @@ CGAL_BOF_INLINE Bof_curve_training train_bof_curves(const std::vector<const std:
   else
     voc = build_keyshape_vocabulary(all, voc_np);
 
+  if(o.quantizer)
+  {
+    std::vector<int> levels;
+    for(const Closed_curve_3* c : all) levels.push_back(c->level);
+    Quantizer_training how;
+    how.seed = seed;
+    how.number_of_threads = threads;
+    how.number_of_words = cfg.keyshapes;
+    how.number_of_restarts = cfg.restarts;
+    how.histogram = cfg.histogram;
+    out.quantizer = o.quantizer.trained(voc.training_features, levels, how);
+  }
   std::vector<Eigen::VectorXd>& h = out.histograms;
   h.resize(curves.size());
   internal::parallel_for(curves.size(), threads, [&](std::size_t m) {
     std::vector<int> levels;
     for(std::size_t i = first[m]; i < first[m + 1]; ++i) levels.push_back(all[i]->level);
-    h[m] = bag_of_features_from_features(
-        voc.training_features.middleRows(static_cast<Eigen::Index>(first[m]), static_cast<Eigen::Index>(first[m + 1] - first[m])),
-        levels, voc, cfg.histogram);
+    const auto rows =
+        voc.training_features.middleRows(static_cast<Eigen::Index>(first[m]), static_cast<Eigen::Index>(first[m + 1] - first[m]));
+    if(out.quantizer)
+    {
+      h[m] = out.quantizer.histogram(rows, levels);
+      if(static_cast<std::size_t>(h[m].size()) != out.quantizer.dimension() || !h[m].allFinite())
+        throw Invalid_input("bag of closed curves", "the quantiser gave shape " + std::to_string(m) + " a histogram of " +
+                                                        std::to_string(h[m].size()) + " values, not " +
+                                                        std::to_string(out.quantizer.dimension()) + " finite ones");
+    }
+    else
+      h[m] = bag_of_features_from_features(rows, levels, voc, cfg.histogram);
   });
   if(cfg.tf_idf) out.tf_idf_weights = apply_tf_idf(h);
   return out;

@@ -82,7 +82,9 @@ CGAL_BOF_INLINE Keyshape_vocabulary build_keyshape_vocabulary_of_pointers(const 
   const std::size_t threads = o.number_of_threads;
   voc.size_weight = o.size_weight;
   voc.level_weight = o.level_weight;
-  if(K < 1) throw Invalid_input("vocabulary", "number_of_keyshapes must be at least 1");
+  if(K < 0 || (K == 0 && o.method == Clustering_method::ELASTIC_KMEDOIDS))
+    throw Invalid_input("vocabulary", K < 0 ? "number_of_keyshapes must not be negative"
+                                            : "number_of_keyshapes = 0 (no words) is for the k-means methods");
   voc.embedding.mean = embedding.mean;
   voc.embedding.distance = embedding.distance;
   voc.embedding.aligner = embedding.aligner;
@@ -232,6 +234,7 @@ CGAL_BOF_INLINE Keyshape_vocabulary build_keyshape_vocabulary_of_pointers(const 
   voc.training_features = voc.project_rows(raw, cs);
   // k-means assigns a NaN row to word 0 without a trace.
   internal::check_finite(voc.training_features, "vocabulary", "a word-space coordinate of the training curves (curve, coordinate)");
+  if(K == 0) return voc; // the embedding and the coordinates only: a quantiser of one's own learns the words
   internal::Kmeans_result km = internal::kmeans(voc.training_features, K, restarts, iterations, seed, threads);
   voc.centers = std::move(km.centers);
   voc.training_words = std::move(km.labels);

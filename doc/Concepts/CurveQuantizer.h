@@ -1,0 +1,49 @@
+// Documentation only: this file is read by Doxygen, never compiled.
+
+/*!
+\ingroup PkgCGAL_bofConcepts
+\brief Stages 6–7 inside a trained method: the curves of one model, as word-space coordinates,
+to its fixed-length curve histogram.
+
+\cgalConcept
+
+The concept `CurveQuantizer` is the stage of `CGAL_bof::Bof_encoder` between the embedding of the
+curves (tangent vectors at the mean shape, projected on the principal axes, plus the size and level
+coordinates: `CGAL_bof::Keyshape_vocabulary::features()`) and the tf-idf weights, the scaling and
+the HKS fusion. It is trained once on the rows of every training curve, then maps the rows of one
+model's curves and their levels (1 … L) to `dimension()` finite values, compared by the index
+with the L1 distance. Its trained state is written into the index file by `write()` and restored
+by `read()`, which throws on bad data (the index then refuses the file, naming the reason).
+`histogram()` is `const` and called from several threads at once; the model is copyable
+(`CGAL_bof::Curve_quantizer` trains and reads copies of a prototype).
+
+Unlike `Quantizer` (the vocabulary as seen curve by curve), a `CurveQuantizer` sees all the curves
+of a model at once, so encodings that are not histograms of words fit it too: VLAD
+(`examples/user_curve_quantizer.cpp`), Fisher vectors, per-band vocabularies.
+
+\cgalHasModelsBegin
+\cgalHasModels{CGAL_bof::Keyshape_quantizer (default: k-means words, soft or hard votes per level band)}
+\cgalHasModels{CGAL_bof::Curve_quantizer (type-erased: any model, chosen at run time)}
+\cgalHasModelsEnd
+
+\sa \ref bof_index, \ref bof_bag_of_features
+*/
+class CurveQuantizer
+{
+public:
+  /// Learns from the word-space coordinates of every training curve (one row each) and their levels.
+  void train(const CGAL_bof::Curve_coordinates& training, const std::vector<int>& levels,
+             const CGAL_bof::Quantizer_training& how);
+
+  /// The length of the histogram.
+  std::size_t dimension() const;
+
+  /// The histogram of one model's curves: `dimension()` finite values.
+  Eigen::VectorXd histogram(const CGAL_bof::Curve_coordinates& curves, const std::vector<int>& levels) const;
+
+  /// Writes the trained state.
+  void write(std::ostream& out) const;
+
+  /// Restores what `write()` wrote; throws a `std::exception` on bad data.
+  void read(std::istream& in);
+};
