@@ -11,6 +11,34 @@
 namespace CGAL_bof {
 namespace internal {
 
+// The candidates of one step for the nodes j0..jhi of a row: v_j = E_k[j] + Σ_p w_p rows_p[j] (the
+// step value summed in piece order from 0, as a cell-by-cell loop would), kept in (Ei, arg) where
+// strictly greater. Written so that it compiles to packed adds, compares and blends: Ei and arg
+// are the current row and its step buffer, which no other pointer reaches.
+constexpr int dp_fused_pieces = 6;
+template <int NP>
+inline void dp_relax(const double* const* rows, const double* w, const double* Ek, double* __restrict Ei,
+                     double* __restrict arg, double sd, int j0, int jhi)
+{
+  const double* r[NP];
+  double wp[NP];
+  for(int p = 0; p < NP; ++p)
+  {
+    r[p] = rows[p];
+    wp[p] = w[p];
+  }
+  for(int j = j0; j <= jhi; ++j)
+  {
+    double c = 0;
+    for(int p = 0; p < NP; ++p) c += wp[p] * r[p][j];
+    const double v = Ek[j] + c, current = Ei[j], a = arg[j];
+    const double best = v > current ? v : current;
+    const double best_arg = v > current ? sd : a;
+    Ei[j] = best;
+    arg[j] = best_arg;
+  }
+}
+
 CGAL_BOF_INLINE double dp_reparametrization(const double* P, int T, const Dp_steps& steps, int band, Dp_buffers& buf,
                                    std::vector<double>& gamma)
 {
@@ -47,22 +75,44 @@ CGAL_BOF_INLINE double dp_reparametrization(const double* P, int T, const Dp_ste
       const int j0 = std::max(jlo, step.b);
       if(j0 > jhi) continue;
       const int b = step.b;
-      // cross[j] = Σ_p w_p P[(k + dx_p) T + (j − b) + dy_p]
+      const int np = step.last - step.first;
+      const double* Ek = E + std::ptrdiff_t(k) * n - b; // row k < i: no overlap with row i
+      const double sd = double(s);
+      const double* rows[dp_fused_pieces];
+      double w[dp_fused_pieces];
+      if(np <= dp_fused_pieces)
+      {
+        for(int p = 0; p < np; ++p)
+        {
+          rows[p] = P + std::ptrdiff_t(k + pc[step.first + p].dx) * T + pc[step.first + p].dy - b;
+          w[p] = pc[step.first + p].weight;
+        }
+        switch(np)
+        {
+        case 1: dp_relax<1>(rows, w, Ek, Ei, arg, sd, j0, jhi); break;
+        case 2: dp_relax<2>(rows, w, Ek, Ei, arg, sd, j0, jhi); break;
+        case 3: dp_relax<3>(rows, w, Ek, Ei, arg, sd, j0, jhi); break;
+        case 4: dp_relax<4>(rows, w, Ek, Ei, arg, sd, j0, jhi); break;
+        case 5: dp_relax<5>(rows, w, Ek, Ei, arg, sd, j0, jhi); break;
+        default: dp_relax<6>(rows, w, Ek, Ei, arg, sd, j0, jhi); break;
+        }
+        continue;
+      }
+      // Steps of many pieces (large neighbourhoods): the step values through a buffer.
       for(int j = j0; j <= jhi; ++j) cross[j] = 0;
       for(int p = step.first; p < step.last; ++p)
       {
-        const double w = pc[p].weight;
+        const double wp = pc[p].weight;
         const double* row = P + std::ptrdiff_t(k + pc[p].dx) * T + pc[p].dy - b;
-        for(int j = j0; j <= jhi; ++j) cross[j] += w * row[j];
+        for(int j = j0; j <= jhi; ++j) cross[j] += wp * row[j];
       }
-      const double* Ek = E + std::ptrdiff_t(k) * n - b;
-      const double sd = double(s); // the step index as a double: the loop compiles to packed compares and blends
       for(int j = j0; j <= jhi; ++j)
       {
-        const double v = Ek[j] + cross[j], current = Ei[j];
-        const bool better = v > current;
-        Ei[j] = better ? v : current;
-        arg[j] = better ? sd : arg[j];
+        const double v = Ek[j] + cross[j], current = Ei[j], a = arg[j];
+        const double best = v > current ? v : current;
+        const double best_arg = v > current ? sd : a;
+        Ei[j] = best;
+        arg[j] = best_arg;
       }
     }
     for(int j = jlo; j <= jhi; ++j) Si[j] = std::int16_t(arg[j]);

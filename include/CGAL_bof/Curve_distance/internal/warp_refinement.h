@@ -34,7 +34,7 @@ namespace internal {
 
 struct Warp_refinement_buffers
 {
-  Eigen::Matrix<double, 3, Eigen::Dynamic> y, q, q_trial, target, target_trial;
+  Eigen::Matrix<double, 3, Eigen::Dynamic> y, q, q_trial, target, target_trial, edges;
   Eigen::Matrix<double, Eigen::Dynamic, 3> B, X;
   std::vector<double> g_trial, diag, off, grad, delta, damped, rhs, col, sol, D, lsub, last, z;
 };

@@ -141,14 +141,16 @@ CGAL_BOF_INLINE double refine_warp(const Eigen::Matrix<double, 3, Eigen::Dynamic
     b.B.setZero();
     Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
     Eigen::Vector3d grad_w = Eigen::Vector3d::Zero();
+    b.edges.resize(3, T + 1); // c'(g_j), each node shared by two residuals
+    for(Eigen::Index j = 0; j <= T; ++j) b.edges.col(j) = c.edge(g[std::size_t(j)]);
     for(Eigen::Index j = 0; j < T; ++j)
     {
       const Eigen::Vector3d v = t * (b.y.col(j + 1) - b.y.col(j));
       const double nv = std::max(v.norm(), 1e-300);
       const Eigen::Vector3d u = v / nv;
       const double s = 1.0 / std::sqrt(nv);
-      const Eigen::Vector3d e0 = c.edge(g[std::size_t(j)]);
-      const Eigen::Vector3d e1 = c.edge(g[std::size_t(j) + 1]);
+      const Eigen::Vector3d e0 = b.edges.col(j);
+      const Eigen::Vector3d e1 = b.edges.col(j + 1);
       // DQ(v) h = (h − ½ u (u·h)) / √|v|
       const Eigen::Vector3d jm = -t * s * (e0 - 0.5 * u.dot(e0) * u);
       const Eigen::Vector3d jp = t * s * (e1 - 0.5 * u.dot(e1) * u);
