@@ -17,6 +17,7 @@
 #include "test_errors.h"
 #include "test_meshes.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -326,6 +327,76 @@ TEST(BagOfClosedCurves, RegressionFloorsOnTheSubsetOfTwentyFiveModels)
   // A regression floor for the reproduction (measured 0.84 / 0.728 / 0.856 with seed 0).
   EXPECT_GE(sp.nn, 0.75);
   EXPECT_GE(sp.ft, 0.6);
+}
+
+// The plain Lloyd iteration after the k-means++ seeding of internal::kmeans_single() (its
+// previous body, every distance computed at every iteration): the reference of its bounds.
+static CGAL_bof::internal::Kmeans_result plain_lloyd(const CGAL_bof::internal::Row_matrix& X,
+                                                     CGAL_bof::internal::Row_matrix centers, int max_iterations)
+{
+  namespace bi = CGAL_bof::internal;
+  const Eigen::Index n = X.rows(), d = X.cols(), k = centers.rows();
+  bi::Kmeans_result r;
+  r.centers = std::move(centers);
+  r.labels.assign(std::size_t(n), -1);
+  std::vector<double> sq(std::size_t(n), 0);
+  for(int it = 0; it < max_iterations; ++it)
+  {
+    bool changed = false;
+    for(Eigen::Index i = 0; i < n; ++i)
+    {
+      const int c = bi::nearest_center(r.centers, X.data() + i * d, d, &sq[std::size_t(i)]);
+      if(c != r.labels[std::size_t(i)]) { changed = true; r.labels[std::size_t(i)] = c; }
+    }
+    r.iterations = it + 1;
+    if(!changed && it > 0) break;
+    bi::Row_matrix sums = bi::Row_matrix::Zero(k, d);
+    std::vector<int> counts(std::size_t(k), 0);
+    for(Eigen::Index i = 0; i < n; ++i)
+    {
+      sums.row(r.labels[std::size_t(i)]) += X.row(i);
+      ++counts[std::size_t(r.labels[std::size_t(i)])];
+    }
+    for(Eigen::Index c = 0; c < k; ++c)
+      if(counts[std::size_t(c)] > 0)
+        r.centers.row(c) = sums.row(c) / double(counts[std::size_t(c)]);
+      else
+      {
+        const auto worst = std::max_element(sq.begin(), sq.end()) - sq.begin();
+        r.centers.row(c) = X.row(worst);
+        sq[std::size_t(worst)] = 0;
+      }
+  }
+  for(Eigen::Index i = 0; i < n; ++i) r.labels[std::size_t(i)] = bi::nearest_center(r.centers, X.data() + i * d, d, &sq[std::size_t(i)]);
+  for(double v : sq) r.inertia += v;
+  return r;
+}
+
+TEST(Kmeans, KmeansBoundsGiveTheLloydResult)
+{
+  // Overlapping Gaussian-like blobs (many points near the boundaries, where the bounds cannot
+  // skip), more words than blobs, and a copy of some points (coincident centres, empty clusters).
+  namespace bi = CGAL_bof::internal;
+  for(int trial = 0; trial < 3; ++trial)
+  {
+    bi::Random rng(40 + std::uint64_t(trial));
+    const int n = 6000, d = trial == 2 ? 31 : 8, k = trial == 0 ? 12 : 40;
+    bi::Row_matrix X(n, d);
+    for(int i = 0; i < n; ++i)
+      for(int j = 0; j < d; ++j)
+        X(i, j) = (i < 200 ? 0.0 : double((i * 7 + j) % 5)) + (i < 200 ? 0.0 : rng.uniform() + rng.uniform() - 1.0);
+    for(std::uint64_t seed : {1u, 2u})
+    {
+      const bi::Kmeans_result fast = bi::kmeans_single(X, k, 100, seed, 2);
+      bi::Kmeans_result seeding = bi::kmeans_single(X, k, 0, seed, 1); // the k-means++ centres only
+      const bi::Kmeans_result reference = plain_lloyd(X, seeding.centers, 100);
+      EXPECT_EQ(fast.labels, reference.labels) << "trial " << trial << ", seed " << seed;
+      EXPECT_EQ(fast.centers, reference.centers) << "trial " << trial << ", seed " << seed;
+      EXPECT_EQ(fast.inertia, reference.inertia) << "trial " << trial << ", seed " << seed;
+      EXPECT_EQ(fast.iterations, reference.iterations) << "trial " << trial << ", seed " << seed;
+      EXPECT_GT(fast.iterations, 3) << "a test of the bounds needs iterations after the first";
+    }
+  }
 }
 
 TEST(Kmeans, SameClustersWhateverTheNumberOfThreadsAndTheBlobsAreFound)

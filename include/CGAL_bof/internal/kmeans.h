@@ -33,10 +33,13 @@ struct Kmeans_result
   int iterations = 0;       // Lloyd iterations of the winning restart
 };
 
-inline int nearest_center(const Row_matrix& centers, const double* x, Eigen::Index d, double* best_sq = nullptr)
+// The nearest centre of x (the first of equal distances), its squared distance in *best_sq and
+// the second smallest squared distance in *second_sq (infinite for one centre).
+inline int nearest_center(const Row_matrix& centers, const double* x, Eigen::Index d, double* best_sq = nullptr,
+                          double* second_sq = nullptr)
 {
   int best = 0;
-  double bd = std::numeric_limits<double>::infinity();
+  double bd = std::numeric_limits<double>::infinity(), second = bd;
   for(Eigen::Index c = 0; c < centers.rows(); ++c)
   {
     const double* p = centers.data() + c * d;
@@ -46,9 +49,17 @@ inline int nearest_center(const Row_matrix& centers, const double* x, Eigen::Ind
       const double t = x[j] - p[j];
       s += t * t;
     }
-    if(s < bd) { bd = s; best = static_cast<int>(c); }
+    if(s < bd)
+    {
+      second = bd;
+      bd = s;
+      best = static_cast<int>(c);
+    }
+    else if(s < second)
+      second = s;
   }
   if(best_sq) *best_sq = bd;
+  if(second_sq) *second_sq = second;
   return best;
 }
 

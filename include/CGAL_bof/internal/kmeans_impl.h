@@ -71,21 +71,61 @@ CGAL_BOF_INLINE Kmeans_result kmeans_single(const Row_matrix& X, int k, int max_
       pick = static_cast<Eigen::Index>(rng.below(static_cast<std::uint64_t>(n)));
     r.centers.row(c) = X.row(pick);
   }
-  // Lloyd
+  // Lloyd, with Hamerly's bounds (J. Drake's and G. Hamerly's "Making k-means even faster", SDM
+  // 2010): a point whose upper bound u on the distance to its centre is below both its lower
+  // bound l on the distance to any other centre and half the distance from its centre to the
+  // nearest other one cannot change centre, and is skipped. The bounds are kept with a relative
+  // slack of 1e-9, far above the rounding of the distances, so a point is skipped only if the
+  // exact comparison of nearest_center() would keep its centre too: the labels, hence the centres,
+  // are those of the plain Lloyd iteration, bit for bit (test `KmeansBoundsGiveTheLloydResult`).
   r.labels.assign(static_cast<std::size_t>(n), -1);
   std::vector<double> sq(static_cast<std::size_t>(n), 0);
-  Row_matrix sums(k, d);
+  std::vector<double> upper(static_cast<std::size_t>(n), 0), lower(static_cast<std::size_t>(n), 0);
+  std::vector<double> half_gap(static_cast<std::size_t>(k), 0), drift(static_cast<std::size_t>(k), 0);
+  Row_matrix sums(k, d), previous(k, d);
   std::vector<int> counts(static_cast<std::size_t>(k));
   std::vector<char> block_changed;
+  const double slack = 1e-9;
+  const auto squared_distance = [&](const double* x, int c) {
+    const double* p = r.centers.data() + c * d;
+    double s = 0;
+    for(Eigen::Index j = 0; j < d; ++j)
+    {
+      const double t = x[j] - p[j];
+      s += t * t;
+    }
+    return s;
+  };
   for(int it = 0; it < max_iterations; ++it)
   {
+    // Half the distance from each centre to its nearest other centre.
+    for(int c = 0; c < k; ++c)
+    {
+      double m = std::numeric_limits<double>::infinity();
+      for(int e = 0; e < k; ++e)
+        if(e != c) m = std::min(m, (r.centers.row(c) - r.centers.row(e)).squaredNorm());
+      half_gap[static_cast<std::size_t>(c)] = 0.5 * std::sqrt(m);
+    }
     block_changed.assign(static_cast<std::size_t>(n / 2048 + 1), 0);
     parallel_blocks(n, threads, [&](Eigen::Index begin, Eigen::Index end) {
       char& ch = block_changed[static_cast<std::size_t>(begin / 2048)];
       for(Eigen::Index i = begin; i < end; ++i)
       {
-        const int c = nearest_center(r.centers, X.data() + i * d, d, &sq[static_cast<std::size_t>(i)]);
-        if(c != r.labels[static_cast<std::size_t>(i)]) { ch = 1; r.labels[static_cast<std::size_t>(i)] = c; }
+        const std::size_t ui = static_cast<std::size_t>(i);
+        const double* x = X.data() + i * d;
+        const int a = r.labels[ui];
+        if(a >= 0)
+        {
+          const double bound = std::max(half_gap[static_cast<std::size_t>(a)], lower[ui]) * (1 - slack);
+          if(upper[ui] * (1 + slack) < bound) continue;
+          upper[ui] = std::sqrt(squared_distance(x, a)); // tightened
+          if(upper[ui] * (1 + slack) < bound) continue;
+        }
+        double second = std::numeric_limits<double>::infinity();
+        const int c = nearest_center(r.centers, x, d, &sq[ui], &second);
+        upper[ui] = std::sqrt(sq[ui]);
+        lower[ui] = std::sqrt(second);
+        if(c != a) { ch = 1; r.labels[ui] = c; }
       }
     });
     const bool changed = std::find(block_changed.begin(), block_changed.end(), char(1)) != block_changed.end();
@@ -99,6 +139,14 @@ CGAL_BOF_INLINE Kmeans_result kmeans_single(const Row_matrix& X, int k, int max_
       sums.row(c) += X.row(i);
       ++counts[static_cast<std::size_t>(c)];
     }
+    if(std::find(counts.begin(), counts.end(), 0) != counts.end())
+      // The empty-cluster rule needs every point's squared distance to its centre, which the
+      // skipped points did not recompute: computed here as the plain iteration had it.
+      parallel_blocks(n, threads, [&](Eigen::Index begin, Eigen::Index end) {
+        for(Eigen::Index i = begin; i < end; ++i)
+          sq[static_cast<std::size_t>(i)] = squared_distance(X.data() + i * d, r.labels[static_cast<std::size_t>(i)]);
+      });
+    previous = r.centers;
     for(int c = 0; c < k; ++c)
     {
       if(counts[static_cast<std::size_t>(c)] > 0)
@@ -111,6 +159,21 @@ CGAL_BOF_INLINE Kmeans_result kmeans_single(const Row_matrix& X, int k, int max_
         sq[static_cast<std::size_t>(worst)] = 0;
       }
     }
+    // The bounds follow the centres: u grows by its centre's move, l shrinks by the largest move.
+    double largest = 0;
+    for(int c = 0; c < k; ++c)
+    {
+      drift[static_cast<std::size_t>(c)] = std::sqrt((r.centers.row(c) - previous.row(c)).squaredNorm());
+      largest = std::max(largest, drift[static_cast<std::size_t>(c)]);
+    }
+    parallel_blocks(n, threads, [&](Eigen::Index begin, Eigen::Index end) {
+      for(Eigen::Index i = begin; i < end; ++i)
+      {
+        const std::size_t ui = static_cast<std::size_t>(i);
+        upper[ui] += drift[static_cast<std::size_t>(r.labels[ui])];
+        lower[ui] = std::max(0.0, lower[ui] - largest);
+      }
+    });
   }
   parallel_blocks(n, threads, [&](Eigen::Index begin, Eigen::Index end) {
     for(Eigen::Index i = begin; i < end; ++i)
