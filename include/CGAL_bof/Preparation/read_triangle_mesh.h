@@ -89,52 +89,24 @@ struct Orientation_counter : CGAL::Polygon_mesh_processing::Default_orientation_
 } // namespace internal
 
 /// \ingroup PkgCGAL_bofPreparation
-/// Reads `file` into `tm` (cleared first), repairs the polygon soup, and prepares the mesh with
-/// `prepare_triangle_mesh()` (same named parameters; `vertex_point_map` is not used for reading:
-/// the mesh's internal point map receives the points). See the file documentation for the outcome
-/// of every kind of bad input.
-///
-/// \tparam TriangleMesh a model of `MutableFaceGraph` and `FaceListGraph` with an internal
-///         `CGAL::vertex_point_t` property map
-/// \returns what was found and changed
-/// \throws Invalid_input with the file name and the reason when the file cannot give a usable mesh
-template <class TriangleMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
-Mesh_preparation_report read_triangle_mesh(const std::string& file, TriangleMesh& tm,
-                                           const NamedParameters& np = CGAL::parameters::default_values())
+/// Builds `tm` (cleared first) from a polygon soup — `points` and `polygons` (indices into
+/// `points`, any number ≥ 3 of them per polygon) — with the checks and repairs of
+/// `read_triangle_mesh()` (an index out of range or a non-finite used point is an error; unused
+/// points are dropped; duplicate points merged, degenerate polygons removed, polygons
+/// triangulated, orientations made consistent, non-manifold points duplicated), then prepares it
+/// with `prepare_triangle_mesh()` (same named parameters). `name` names the input in errors and
+/// in the report. This is `read_triangle_mesh()` without the reading, for meshes held in memory
+/// (e.g. numpy arrays).
+/// \throws Invalid_input naming `name` and the reason when the soup cannot give a usable mesh
+template <class Point, class TriangleMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
+Mesh_preparation_report triangle_mesh_from_soup(std::vector<Point> points, std::vector<std::vector<std::size_t>> polygons,
+                                                const std::string& name, TriangleMesh& tm,
+                                                const NamedParameters& np = CGAL::parameters::default_values())
 {
   namespace PMP = CGAL::Polygon_mesh_processing;
-  typedef typename boost::property_traits<
-      typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::type>::value_type Point;
-
-  const std::string ext = internal::check_mesh_file(file);
-
-  std::vector<Point> points;
-  std::vector<std::vector<std::size_t>> polygons;
-  bool ok = false;
-  if(ext == "off")
-  {
-    internal::read_off_polygon_soup(file, points, polygons); // throws Invalid_input with the reason
-    ok = true;
-  }
-  else
-  {
-    try
-    {
-      ok = CGAL::IO::read_polygon_soup(file, points, polygons);
-    }
-    catch(const std::exception& e)
-    {
-      throw Invalid_input(file, std::string("the reader failed: ") + e.what());
-    }
-  }
-  if(!ok)
-  {
-    if(internal::text_has_non_finite_number(file))
-      throw Invalid_input(file, "a vertex has a non-finite coordinate (nan or inf in the file)");
-    throw Invalid_input(file, "cannot be parsed as a ." + ext + " file (malformed or truncated)");
-  }
-  if(points.empty()) throw Invalid_input(file, "the file has no vertices");
-  if(polygons.empty()) throw Invalid_input(file, "the file has no faces");
+  const std::string& file = name;
+  if(points.empty()) throw Invalid_input(file, "no vertices");
+  if(polygons.empty()) throw Invalid_input(file, "no faces");
 
   Mesh_preparation_report report;
   report.input_vertices = points.size();
@@ -146,7 +118,7 @@ Mesh_preparation_report read_triangle_mesh(const std::string& file, TriangleMesh
     {
       if(i >= points.size())
         throw Invalid_input(file, "face " + std::to_string(f) + " refers to vertex " + std::to_string(i) +
-                                      " but the file has only " + std::to_string(points.size()) + " vertices");
+                                      " but there are only " + std::to_string(points.size()) + " vertices");
       used[i] = 1;
     }
   for(std::size_t i = 0; i < points.size(); ++i)
@@ -193,8 +165,58 @@ Mesh_preparation_report read_triangle_mesh(const std::string& file, TriangleMesh
 
   clear(tm);
   PMP::polygon_soup_to_polygon_mesh(points, polygons, tm);
-  if(faces(tm).empty()) throw Invalid_input(file, "no face could be built from the file");
+  if(faces(tm).empty()) throw Invalid_input(file, "no face could be built");
   return internal::prepare_triangle_mesh_impl(tm, file, report, np);
+}
+
+/// \ingroup PkgCGAL_bofPreparation
+/// Reads `file` into `tm` (cleared first), repairs the polygon soup, and prepares the mesh with
+/// `prepare_triangle_mesh()` (same named parameters; `vertex_point_map` is not used for reading:
+/// the mesh's internal point map receives the points). See the file documentation for the outcome
+/// of every kind of bad input.
+///
+/// \tparam TriangleMesh a model of `MutableFaceGraph` and `FaceListGraph` with an internal
+///         `CGAL::vertex_point_t` property map
+/// \returns what was found and changed
+/// \throws Invalid_input with the file name and the reason when the file cannot give a usable mesh
+template <class TriangleMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
+Mesh_preparation_report read_triangle_mesh(const std::string& file, TriangleMesh& tm,
+                                           const NamedParameters& np = CGAL::parameters::default_values())
+{
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  typedef typename boost::property_traits<
+      typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::type>::value_type Point;
+
+  const std::string ext = internal::check_mesh_file(file);
+
+  std::vector<Point> points;
+  std::vector<std::vector<std::size_t>> polygons;
+  bool ok = false;
+  if(ext == "off")
+  {
+    internal::read_off_polygon_soup(file, points, polygons); // throws Invalid_input with the reason
+    ok = true;
+  }
+  else
+  {
+    try
+    {
+      ok = CGAL::IO::read_polygon_soup(file, points, polygons);
+    }
+    catch(const std::exception& e)
+    {
+      throw Invalid_input(file, std::string("the reader failed: ") + e.what());
+    }
+  }
+  if(!ok)
+  {
+    if(internal::text_has_non_finite_number(file))
+      throw Invalid_input(file, "a vertex has a non-finite coordinate (nan or inf in the file)");
+    throw Invalid_input(file, "cannot be parsed as a ." + ext + " file (malformed or truncated)");
+  }
+  if(points.empty()) throw Invalid_input(file, "the file has no vertices");
+  if(polygons.empty()) throw Invalid_input(file, "the file has no faces");
+  return triangle_mesh_from_soup(std::move(points), std::move(polygons), file, tm, np);
 }
 
 } // namespace CGAL_bof

@@ -1,0 +1,312 @@
+// Copyright (c) 2026 CGAL_bof contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// The Python module cgal_bof: the library on numpy arrays (vertices V: float64 n × 3, faces F:
+// integer m × 3). Conventions are the library's (manual): the eigenpairs of S φ = λ M φ with S the
+// positive semi-definite cotangent matrix and M the lumped (Voronoi-mixed) mass, M-orthonormal
+// eigenvectors, ascending eigenvalues; curves are T × 3 arrays (T = 100 samples, unit length,
+// centred). Errors are Python exceptions: ValueError for bad input (naming the argument and the
+// reason), RuntimeError otherwise; long work runs without the GIL.
+#include <CGAL_bof/Curve_distance/Elastic_closed_curve_distance.h>
+#include <CGAL_bof/Curve_distance/closed_curve_from_polyline.h>
+#include <CGAL_bof/Index/Shape_index.h>
+#include <CGAL_bof/Index/describe_shape.h>
+#include <CGAL_bof/Level_curves/extract_shape_curves.h>
+#include <CGAL_bof/Preparation/read_triangle_mesh.h>
+#include <CGAL_bof/Retrieval/evaluate_retrieval.h>
+#include <CGAL_bof/Spectral/compute_laplace_beltrami_eigenbasis.h>
+#include <CGAL_bof/internal/parallel_for.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <pybind11/eigen.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace py = pybind11;
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef K::Point_3 Point;
+typedef CGAL::Surface_mesh<Point> Mesh;
+typedef Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> Vertex_array;
+typedef Eigen::Matrix<long long, Eigen::Dynamic, 3, Eigen::RowMajor> Face_array;
+
+namespace {
+
+[[noreturn]] void bad(const std::string& argument, const std::string& reason) { throw py::value_error(argument + ": " + reason); }
+
+// V as n × 3 float64 (no silent conversion from another dtype), finite.
+Vertex_array vertices_of(const py::array& V, const char* name = "V")
+{
+  if(V.ndim() != 2 || V.shape(1) != 3)
+    bad(name, "must be an n x 3 array, got shape (" + [&] {
+      std::string s;
+      for(py::ssize_t i = 0; i < V.ndim(); ++i) s += (i ? ", " : "") + std::to_string(V.shape(i));
+      return s;
+    }() + ")");
+  if(!py::dtype::of<double>().is(V.dtype())) bad(name, "must be float64, got " + std::string(py::str(V.dtype())));
+  if(V.shape(0) < 3) bad(name, "needs at least 3 vertices");
+  const auto a = V.cast<py::array_t<double, py::array::c_style | py::array::forcecast>>();
+  Vertex_array out = Eigen::Map<const Vertex_array>(a.data(), a.shape(0), 3);
+  for(Eigen::Index i = 0; i < out.rows(); ++i)
+    if(!out.row(i).allFinite()) bad(name, "vertex " + std::to_string(i) + " has a non-finite coordinate");
+  return out;
+}
+
+// F as m × 3 integers in [0, n).
+Face_array faces_of(const py::array& F, Eigen::Index n, const char* name = "F")
+{
+  if(F.ndim() != 2 || F.shape(1) != 3) bad(name, "must be an m x 3 array of vertex indices");
+  if(py::dtype(F.dtype()).kind() != 'i' && py::dtype(F.dtype()).kind() != 'u')
+    bad(name, "must be an integer array, got " + std::string(py::str(F.dtype())));
+  if(F.shape(0) < 1) bad(name, "needs at least one face");
+  const auto a = F.cast<py::array_t<long long, py::array::c_style | py::array::forcecast>>();
+  Face_array out = Eigen::Map<const Face_array>(a.data(), a.shape(0), 3);
+  for(Eigen::Index f = 0; f < out.rows(); ++f)
+    for(int c = 0; c < 3; ++c)
+      if(out(f, c) < 0 || out(f, c) >= n)
+        bad(name, "face " + std::to_string(f) + " refers to vertex " + std::to_string(out(f, c)) + ", V has " +
+                      std::to_string(n) + " vertices");
+  return out;
+}
+
+// The mesh of (V, F) as given: vertex i of the mesh is row i of V (for per-vertex outputs).
+Mesh mesh_as_given(const py::array& Va, const py::array& Fa)
+{
+  const Vertex_array V = vertices_of(Va);
+  const Face_array F = faces_of(Fa, V.rows());
+  std::vector<Point> points;
+  for(Eigen::Index i = 0; i < V.rows(); ++i) points.emplace_back(V(i, 0), V(i, 1), V(i, 2));
+  std::vector<std::vector<std::size_t>> faces;
+  for(Eigen::Index f = 0; f < F.rows(); ++f) faces.push_back({std::size_t(F(f, 0)), std::size_t(F(f, 1)), std::size_t(F(f, 2))});
+  if(!CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(faces))
+    bad("F", "is not an oriented manifold triangle mesh as given; call cgal_bof.prepare(V, F) first");
+  Mesh tm;
+  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, faces, tm);
+  return tm;
+}
+
+// The prepared mesh of (V, F) (repairs, largest components, unit area: the pipeline's input).
+Mesh prepared_mesh(const py::array& Va, const py::array& Fa, CGAL_bof::Mesh_preparation_report* report = nullptr)
+{
+  const Vertex_array V = vertices_of(Va);
+  const Face_array F = faces_of(Fa, V.rows());
+  std::vector<Point> points;
+  for(Eigen::Index i = 0; i < V.rows(); ++i) points.emplace_back(V(i, 0), V(i, 1), V(i, 2));
+  std::vector<std::vector<std::size_t>> faces;
+  for(Eigen::Index f = 0; f < F.rows(); ++f) faces.push_back({std::size_t(F(f, 0)), std::size_t(F(f, 1)), std::size_t(F(f, 2))});
+  Mesh tm;
+  CGAL_bof::Mesh_preparation_report r;
+  {
+    py::gil_scoped_release release;
+    r = CGAL_bof::triangle_mesh_from_soup(std::move(points), std::move(faces), "(V, F)", tm);
+  }
+  if(report) *report = r;
+  return tm;
+}
+
+std::pair<Vertex_array, Face_array> arrays_of(const Mesh& tm)
+{
+  Vertex_array V(Eigen::Index(tm.number_of_vertices()), 3);
+  std::vector<Eigen::Index> id(tm.num_vertices());
+  Eigen::Index i = 0;
+  for(Mesh::Vertex_index v : tm.vertices())
+  {
+    const Point& p = tm.point(v);
+    V.row(i) << p.x(), p.y(), p.z();
+    id[std::size_t(v)] = i++;
+  }
+  Face_array F(Eigen::Index(tm.number_of_faces()), 3);
+  Eigen::Index f = 0;
+  for(Mesh::Face_index fi : tm.faces())
+  {
+    int c = 0;
+    for(Mesh::Vertex_index v : CGAL::vertices_around_face(tm.halfedge(fi), tm)) F(f, c++) = id[std::size_t(v)];
+    ++f;
+  }
+  return {V, F};
+}
+
+py::dict report_dict(const CGAL_bof::Mesh_preparation_report& r)
+{
+  py::dict d;
+  d["input_vertices"] = r.input_vertices;
+  d["input_faces"] = r.input_faces;
+  d["duplicate_points_merged"] = r.duplicate_points_merged;
+  d["invalid_polygons_removed"] = r.invalid_polygons_removed;
+  d["polygons_reoriented"] = r.polygons_reoriented;
+  d["non_manifold_points_duplicated"] = r.non_manifold_points_duplicated;
+  d["isolated_vertices_removed"] = r.isolated_vertices_removed;
+  d["components"] = r.components;
+  d["components_dropped"] = r.components_dropped;
+  d["faces_dropped"] = r.faces_dropped;
+  d["degenerate_faces"] = r.degenerate_faces;
+  return d;
+}
+
+CGAL_bof::Closed_curve_3 curve_of(const py::array& c, const char* name)
+{
+  if(c.ndim() != 2 || c.shape(1) != 3) bad(name, "must be a T x 3 array (a closed polyline, the closing edge implicit)");
+  if(!py::dtype::of<double>().is(c.dtype())) bad(name, "must be float64, got " + std::string(py::str(c.dtype())));
+  const auto a = c.cast<py::array_t<double, py::array::c_style | py::array::forcecast>>();
+  std::vector<Eigen::Vector3d> points;
+  for(py::ssize_t i = 0; i < a.shape(0); ++i) points.emplace_back(a.at(i, 0), a.at(i, 1), a.at(i, 2));
+  return CGAL_bof::closed_curve_from_polyline(points, 100, name);
+}
+
+struct Index
+{
+  CGAL_bof::Shape_index index;
+};
+
+} // namespace
+
+PYBIND11_MODULE(cgal_bof, m)
+{
+  m.doc() = "3D-model retrieval by bags of closed curves (CGAL_bof) on numpy arrays: V float64 n x 3, F integer m x 3";
+  py::register_exception<CGAL_bof::Invalid_input>(m, "InvalidInput", PyExc_ValueError);
+
+  m.def(
+      "prepare",
+      [](const py::array& V, const py::array& F) {
+        CGAL_bof::Mesh_preparation_report r;
+        const Mesh tm = prepared_mesh(V, F, &r);
+        const auto a = arrays_of(tm);
+        return py::make_tuple(a.first, a.second, report_dict(r));
+      },
+      py::arg("V"), py::arg("F"),
+      "The pipeline's input mesh of (V, F): the soup repaired (duplicates merged, degenerate faces removed, "
+      "orientations made consistent, non-manifold vertices split), small components dropped, scaled to unit area. "
+      "Returns (V, F, report).");
+
+  m.def(
+      "eigenbasis",
+      [](const py::array& V, const py::array& F, std::size_t k, bool normalize_area, std::size_t threads) {
+        const Mesh tm = mesh_as_given(V, F);
+        if(k < 1 || k >= tm.number_of_vertices())
+          bad("k", std::to_string(k) + " eigenpairs of a mesh of " + std::to_string(tm.number_of_vertices()) +
+                       " vertices (need 1 <= k < n)");
+        CGAL_bof::Laplace_beltrami_eigenbasis basis;
+        {
+          py::gil_scoped_release release;
+          basis = CGAL_bof::compute_laplace_beltrami_eigenbasis(
+              tm, CGAL_bof::parameters::number_of_eigenpairs(k).normalize_area(normalize_area).number_of_threads(threads));
+        }
+        return py::make_tuple(basis.eigenvalues(), basis.eigenvectors(), basis.mass());
+      },
+      py::arg("V"), py::arg("F"), py::arg("k") = 100, py::arg("normalize_area") = true, py::arg("threads") = 0,
+      "The k smallest eigenpairs of the cotangent Laplace-Beltrami operator of (V, F) as given (S phi = lambda M phi, "
+      "S positive semi-definite, M the lumped mass): (eigenvalues (k,), eigenvectors (n, k) M-orthonormal, mass (n,)). "
+      "With normalize_area (the library's default) the mesh is rescaled to unit area first: the eigenvalues are "
+      "multiplied by the area and the mass sums to 1.");
+
+  m.def(
+      "closed_curves",
+      [](const py::array& V, const py::array& F, std::size_t threads) {
+        const Mesh tm = prepared_mesh(V, F);
+        std::vector<CGAL_bof::Closed_curve_3> curves;
+        {
+          py::gil_scoped_release release;
+          const CGAL_bof::Laplace_beltrami_eigenbasis basis =
+              CGAL_bof::compute_laplace_beltrami_eigenbasis(tm, CGAL_bof::parameters::number_of_threads(threads));
+          CGAL_bof::extract_shape_curves(tm, basis, std::back_inserter(curves));
+        }
+        py::list out;
+        for(const CGAL_bof::Closed_curve_3& c : curves)
+        {
+          const Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> x = c.samples().transpose();
+          out.append(py::make_tuple(c.level, x));
+        }
+        return out;
+      },
+      py::arg("V"), py::arg("F"), py::arg("threads") = 0,
+      "The closed level curves of the prepared (V, F) (25 levels of the commute-time mapping function): a list of "
+      "(level, T x 3 array), T = 100 samples, unit length, centred.");
+
+  m.def(
+      "elastic_distance",
+      [](const py::array& c1, const py::array& c2) {
+        const CGAL_bof::Closed_curve_3 a = curve_of(c1, "c1"), b = curve_of(c2, "c2");
+        py::gil_scoped_release release;
+        return CGAL_bof::Elastic_closed_curve_distance()(a, b);
+      },
+      py::arg("c1"), py::arg("c2"),
+      "The elastic shape distance (radians, in [0, pi]) of two closed polylines (T x 3 arrays, resampled to 100 "
+      "points by arc length): invariant to translation, scale, rotation, start point and reparametrisation.");
+
+  m.def(
+      "evaluate",
+      [](const Eigen::MatrixXd& D, const std::vector<std::string>& labels) {
+        if(D.rows() != D.cols()) bad("D", "must be a square distance matrix");
+        if(std::size_t(D.rows()) != labels.size())
+          bad("labels", "has " + std::to_string(labels.size()) + " entries for a " + std::to_string(D.rows()) + " x " +
+                            std::to_string(D.rows()) + " matrix");
+        if(!D.allFinite()) bad("D", "has a non-finite entry");
+        const CGAL_bof::Retrieval_scores s = CGAL_bof::evaluate_retrieval(D, labels);
+        py::dict d;
+        d["nn"] = s.nn;
+        d["ft"] = s.ft;
+        d["st"] = s.st;
+        d["e"] = s.e;
+        d["dcg"] = s.dcg;
+        return d;
+      },
+      py::arg("D"), py::arg("labels"),
+      "The PSB scores (psbTable convention: the query excluded, E over the first 32) of a distance matrix and the "
+      "class of each model: a dict with nn, ft, st, e, dcg.");
+
+  py::class_<Index>(m, "Index",
+                    "A retrieval index (CGAL_bof::Shape_index): trained methods, the names, optional labels and vectors "
+                    "of its models; saved to and loaded from one checksummed file.")
+      .def_static(
+          "build",
+          [](const std::vector<std::string>& paths, const std::vector<std::string>& methods,
+             const std::vector<std::string>& labels, std::size_t threads) {
+            if(paths.empty()) bad("paths", "is empty");
+            if(!labels.empty() && labels.size() != paths.size())
+              bad("labels", "has " + std::to_string(labels.size()) + " entries for " + std::to_string(paths.size()) + " paths");
+            Index out;
+            py::gil_scoped_release release;
+            std::vector<CGAL_bof::Shape_description> d(paths.size());
+            CGAL_bof::internal::parallel_for(paths.size(), threads,
+                                             [&](std::size_t i) { d[i] = CGAL_bof::describe_shape_file(paths[i]); });
+            CGAL_bof::Training_options o;
+            o.number_of_threads = threads;
+            out.index = CGAL_bof::Shape_index::build(d, methods, labels, o);
+            return out;
+          },
+          py::arg("paths"), py::arg("methods") = std::vector<std::string>{"bof"}, py::arg("labels") = std::vector<std::string>{},
+          py::arg("threads") = 0, "Describes the mesh files, trains the methods on them, encodes them.")
+      .def_static("load", [](const std::string& file) { return Index{CGAL_bof::Shape_index::load(file)}; }, py::arg("file"))
+      .def("save", [](const Index& i, const std::string& file) { i.index.save(file); }, py::arg("file"))
+      .def("__len__", [](const Index& i) { return i.index.size(); })
+      .def_property_readonly("methods",
+                             [](const Index& i) {
+                               std::vector<std::string> s;
+                               for(std::size_t m = 0; m < i.index.number_of_methods(); ++m) s.push_back(i.index.encoder(m).specification());
+                               return s;
+                             })
+      .def(
+          "query",
+          [](const Index& i, const py::array& V, const py::array& F, std::size_t k, std::size_t method, std::size_t threads) {
+            if(method >= i.index.number_of_methods())
+              bad("method", std::to_string(method) + " but the index has " + std::to_string(i.index.number_of_methods()) + " methods");
+            const Mesh tm = prepared_mesh(V, F);
+            std::vector<CGAL_bof::Index_match> r;
+            {
+              py::gil_scoped_release release;
+              r = i.index.query(CGAL_bof::describe_shape(tm, "(V, F)"), k, method, threads);
+            }
+            py::list out;
+            for(const CGAL_bof::Index_match& a : r) out.append(py::make_tuple(a.name, a.distance));
+            return out;
+          },
+          py::arg("V"), py::arg("F"), py::arg("k") = 10, py::arg("method") = 0, py::arg("threads") = 0,
+          "The k nearest models of the mesh (V, F), nearest first: a list of (name, distance).");
+}
