@@ -9,12 +9,15 @@
 // reason), RuntimeError otherwise; long work runs without the GIL.
 #include <CGAL_bof/Curve_distance/Elastic_closed_curve_distance.h>
 #include <CGAL_bof/Curve_distance/closed_curve_from_polyline.h>
+#include <CGAL_bof/Feature_points/detect_feature_points.h>
 #include <CGAL_bof/Index/Shape_index.h>
 #include <CGAL_bof/Index/describe_shape.h>
 #include <CGAL_bof/Level_curves/extract_shape_curves.h>
+#include <CGAL_bof/Mapping_function/compute_mapping_function.h>
 #include <CGAL_bof/Preparation/read_triangle_mesh.h>
 #include <CGAL_bof/Retrieval/evaluate_retrieval.h>
 #include <CGAL_bof/Spectral/compute_laplace_beltrami_eigenbasis.h>
+#include <CGAL_bof/Spectral/spectral_distances.h>
 #include <CGAL_bof/internal/parallel_for.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -160,6 +163,26 @@ CGAL_bof::Closed_curve_3 curve_of(const py::array& c, const char* name)
   return CGAL_bof::closed_curve_from_polyline(points, 100, name);
 }
 
+// A basis from the arrays eigenbasis() returned.
+CGAL_bof::Laplace_beltrami_eigenbasis basis_of(const Eigen::VectorXd& evals, const Eigen::MatrixXd& evecs, const Eigen::VectorXd& mass)
+{
+  if(evals.size() < 2) bad("evals", "needs at least 2 eigenvalues");
+  if(evecs.cols() != evals.size()) bad("evecs", "must have one column per eigenvalue");
+  if(mass.size() != evecs.rows()) bad("mass", "must have one entry per row of evecs");
+  if(!evals.allFinite() || !evecs.allFinite() || !mass.allFinite()) bad("evals, evecs, mass", "have a non-finite entry");
+  for(Eigen::Index i = 1; i < evals.size(); ++i)
+    if(evals[i] < evals[i - 1]) bad("evals", "must be ascending (as eigenbasis() returns them)");
+  if((mass.array() <= 0).any()) bad("mass", "must be positive");
+  return CGAL_bof::Laplace_beltrami_eigenbasis(evals, evecs, mass);
+}
+
+// The basis of the mesh as given, on the library's defaults (k = 100, unit area).
+CGAL_bof::Laplace_beltrami_eigenbasis default_basis(const Mesh& tm, std::size_t threads)
+{
+  py::gil_scoped_release release;
+  return CGAL_bof::compute_laplace_beltrami_eigenbasis(tm, CGAL_bof::parameters::number_of_threads(threads));
+}
+
 struct Index
 {
   CGAL_bof::Shape_index index;
@@ -186,6 +209,22 @@ PYBIND11_MODULE(cgal_bof, m)
       "Returns (V, F, report).");
 
   m.def(
+      "read_mesh",
+      [](const std::string& file) {
+        Mesh tm;
+        CGAL_bof::Mesh_preparation_report r;
+        {
+          py::gil_scoped_release release;
+          r = CGAL_bof::read_triangle_mesh(file, tm);
+        }
+        const auto a = arrays_of(tm);
+        return py::make_tuple(a.first, a.second, report_dict(r));
+      },
+      py::arg("file"),
+      "Reads an OFF, PLY, OBJ or STL file and prepares it like prepare(): (V, F, report). ValueError naming the file "
+      "and the reason when it cannot give a usable mesh.");
+
+  m.def(
       "eigenbasis",
       [](const py::array& V, const py::array& F, std::size_t k, bool normalize_area, std::size_t threads) {
         const Mesh tm = mesh_as_given(V, F);
@@ -205,6 +244,76 @@ PYBIND11_MODULE(cgal_bof, m)
       "S positive semi-definite, M the lumped mass): (eigenvalues (k,), eigenvectors (n, k) M-orthonormal, mass (n,)). "
       "With normalize_area (the library's default) the mesh is rescaled to unit area first: the eigenvalues are "
       "multiplied by the area and the mass sums to 1.");
+
+  m.def(
+      "heat_kernel_signature",
+      [](const Eigen::VectorXd& evals, const Eigen::MatrixXd& evecs, const Eigen::VectorXd& mass, std::vector<double> times,
+         std::size_t m, bool normalize) {
+        const CGAL_bof::Laplace_beltrami_eigenbasis basis = basis_of(evals, evecs, mass);
+        if(times.empty())
+        {
+          if(m < 2) bad("m", "needs at least 2 times");
+          const auto range = CGAL_bof::heat_kernel_signature_time_range(basis);
+          times = CGAL_bof::logarithmic_times(range.first, range.second, m);
+        }
+        for(double t : times)
+          if(!(t > 0) || !std::isfinite(t)) bad("times", "must be positive and finite");
+        return py::make_tuple(CGAL_bof::heat_kernel_signatures(basis, times, normalize), times);
+      },
+      py::arg("evals"), py::arg("evecs"), py::arg("mass"), py::arg("times") = std::vector<double>{}, py::arg("m") = 16,
+      py::arg("normalize") = true,
+      "Heat kernel signatures K(t, x, x) of every vertex (Sun, Ovsjanikov & Guibas 2009) from the arrays of eigenbasis(): "
+      "(n x len(times) array, times). Without times: m times spaced logarithmically over [4 ln 10 / lambda_k, "
+      "4 ln 10 / lambda_2]. normalize divides by the heat trace (the scale-normalised HKS).");
+
+  m.def(
+      "commute_time",
+      [](const Eigen::VectorXd& evals, const Eigen::MatrixXd& evecs, const Eigen::VectorXd& mass, const std::vector<long long>& sources) {
+        const CGAL_bof::Laplace_beltrami_eigenbasis basis = basis_of(evals, evecs, mass);
+        std::vector<std::size_t> s;
+        for(long long v : sources)
+        {
+          if(v < 0 || v >= evecs.rows()) bad("sources", "vertex " + std::to_string(v) + " is not a row of evecs");
+          s.push_back(std::size_t(v));
+        }
+        return CGAL_bof::distances_from_sources(basis, CGAL_bof::Commute_time_distance(), s);
+      },
+      py::arg("evals"), py::arg("evecs"), py::arg("mass"), py::arg("sources"),
+      "Commute-time distances (the paper's eq. 2, sqrt of sum (phi_i(x) - phi_i(y))^2 / lambda_i over the non-zero "
+      "eigenvalues) from each source vertex to every vertex: an n x len(sources) array.");
+
+  m.def(
+      "feature_points",
+      [](const py::array& V, const py::array& F, std::size_t threads) {
+        const Mesh tm = mesh_as_given(V, F);
+        const CGAL_bof::Laplace_beltrami_eigenbasis basis = default_basis(tm, threads);
+        std::vector<Mesh::Vertex_index> fp;
+        CGAL_bof::detect_feature_points(tm, basis, std::back_inserter(fp));
+        std::vector<long long> out;
+        for(Mesh::Vertex_index v : fp) out.push_back((long long)(std::size_t(v)));
+        return out;
+      },
+      py::arg("V"), py::arg("F"), py::arg("threads") = 0,
+      "The feature points of (V, F) as given (extremities by diffusion distance, the two farthest first): vertex "
+      "indices into V.");
+
+  m.def(
+      "mapping_function",
+      [](const py::array& V, const py::array& F, std::size_t threads) {
+        Mesh tm = mesh_as_given(V, F);
+        const CGAL_bof::Laplace_beltrami_eigenbasis basis = default_basis(tm, threads);
+        std::vector<Mesh::Vertex_index> fp;
+        CGAL_bof::detect_feature_points(tm, basis, std::back_inserter(fp));
+        auto values = tm.add_property_map<Mesh::Vertex_index, double>("v:bof_mapping", 0.0).first;
+        const Mesh::Vertex_index source = CGAL_bof::compute_mapping_function(tm, basis, fp, values);
+        Eigen::VectorXd f(Eigen::Index(tm.number_of_vertices()));
+        for(Mesh::Vertex_index v : tm.vertices()) f[Eigen::Index(std::size_t(v))] = values[v];
+        return py::make_tuple(f, (long long)(std::size_t(source)));
+      },
+      py::arg("V"), py::arg("F"), py::arg("threads") = 0,
+      "The mapping function of (V, F) as given: the commute-time distance to the nearest feature point divided by "
+      "its maximum, in [0, 1], 0 at the feature points and 1 at the source (the vertex farthest from all of them, "
+      "the centre of the shape): (values (n,), source vertex index).");
 
   m.def(
       "closed_curves",

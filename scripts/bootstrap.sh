@@ -12,7 +12,8 @@ for arg in "$@"; do
     # libFuzzer's runtime is in libclang-rt-14-dev, which clang only recommends; llvm provides
     # llvm-symbolizer for readable sanitizer stack traces.
     --with-fuzz) packages+=(clang libclang-rt-14-dev llvm) ;;
-    --with-python) packages+=(python3-scipy python3-numpy) ;;
+    # the Python module (pybind11), its tests and examples, and the scipy comparison of the eigensolver
+    --with-python) packages+=(pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib python3-scipy) ;;
     *) echo "bootstrap.sh: unknown option '$arg'" >&2; exit 2 ;;
   esac
 done

@@ -165,3 +165,33 @@ def test_index_round_trip_and_closed_curves_on_real_meshes():
     for _, c in curves:
         assert c.shape == (100, 3)
         assert abs(np.linalg.norm(np.diff(np.vstack([c, c[:1]]), axis=0), axis=1).sum() - 1) < 1e-6
+
+
+def test_hks_and_commute_time_on_the_sphere():
+    V, F = icosphere(2)
+    evals, evecs, mass = cgal_bof.eigenbasis(V, F, k=20)
+    hks, times = cgal_bof.heat_kernel_signature(evals, evecs, mass, m=5)
+    assert hks.shape == (len(V), 5) and len(times) == 5 and all(a < b for a, b in zip(times, times[1:]))
+    # every point of a round sphere is alike: the signature is nearly constant over the vertices
+    assert np.all(hks.std(axis=0) < 0.05 * hks.mean(axis=0))
+    D = cgal_bof.commute_time(evals, evecs, mass, [0, 5])
+    assert D.shape == (len(V), 2) and D[0, 0] == pytest.approx(0, abs=1e-9) and D[5, 1] == pytest.approx(0, abs=1e-9)
+    # symmetric, and largest near the antipode of the source
+    assert D[5, 0] == pytest.approx(D[0, 1], rel=1e-9)
+    far = np.argmax(D[:, 0])
+    assert np.dot(V[far], V[0]) < -0.9
+    with pytest.raises(ValueError, match="sources"):
+        cgal_bof.commute_time(evals, evecs, mass, [len(V)])
+    with pytest.raises(ValueError, match="ascending"):
+        cgal_bof.heat_kernel_signature(evals[::-1].copy(), evecs, mass)
+
+
+@pytest.mark.skipif(not SUBSET.exists(), reason="shrec10_subset25 not found")
+def test_feature_points_and_mapping_function_of_a_real_mesh():
+    V, F = read_off(str(SUBSET / "meshes" / "T16.off"))
+    P, Q, _ = cgal_bof.prepare(V, F)
+    fp = cgal_bof.feature_points(P, Q)
+    assert len(fp) >= 2 and len(set(fp)) == len(fp) and all(0 <= v < len(P) for v in fp)
+    f, source = cgal_bof.mapping_function(P, Q)
+    assert f.shape == (len(P),) and f.min() >= 0 and f.max() == pytest.approx(1)
+    assert f[source] == pytest.approx(1) and all(f[v] == pytest.approx(0, abs=1e-12) for v in fp)
