@@ -3,7 +3,7 @@
 //
 // The Python module cgal_bof: the library on numpy arrays (vertices V: float64 n × 3, faces F:
 // integer m × 3). Conventions are the library's (manual): the eigenpairs of S φ = λ M φ with S the
-// positive semi-definite cotangent matrix and M the lumped (Voronoi-mixed) mass, M-orthonormal
+// positive semi-definite cotangent matrix and M the lumped (barycentric) mass, M-orthonormal
 // eigenvectors, ascending eigenvalues; curves are T × 3 arrays (T = 100 samples, unit length,
 // centred). Errors are Python exceptions: ValueError for bad input (naming the argument and the
 // reason), RuntimeError otherwise; long work runs without the GIL.
@@ -17,6 +17,7 @@
 #include <CGAL_bof/Preparation/read_triangle_mesh.h>
 #include <CGAL_bof/Retrieval/evaluate_retrieval.h>
 #include <CGAL_bof/Spectral/compute_laplace_beltrami_eigenbasis.h>
+#include <CGAL_bof/Spectral/cotangent_laplacian.h>
 #include <CGAL_bof/Spectral/spectral_distances.h>
 #include <CGAL_bof/internal/parallel_for.h>
 
@@ -79,15 +80,28 @@ Face_array faces_of(const py::array& F, Eigen::Index n, const char* name = "F")
   return out;
 }
 
-// The mesh of (V, F) as given: vertex i of the mesh is row i of V (for per-vertex outputs).
-Mesh mesh_as_given(const py::array& Va, const py::array& Fa)
+// (V, F), checked, as a polygon soup.
+struct Soup
+{
+  std::vector<Point> points;
+  std::vector<std::vector<std::size_t>> faces;
+};
+Soup soup_of(const py::array& Va, const py::array& Fa)
 {
   const Vertex_array V = vertices_of(Va);
   const Face_array F = faces_of(Fa, V.rows());
-  std::vector<Point> points;
-  for(Eigen::Index i = 0; i < V.rows(); ++i) points.emplace_back(V(i, 0), V(i, 1), V(i, 2));
-  std::vector<std::vector<std::size_t>> faces;
-  for(Eigen::Index f = 0; f < F.rows(); ++f) faces.push_back({std::size_t(F(f, 0)), std::size_t(F(f, 1)), std::size_t(F(f, 2))});
+  Soup s;
+  for(Eigen::Index i = 0; i < V.rows(); ++i) s.points.emplace_back(V(i, 0), V(i, 1), V(i, 2));
+  for(Eigen::Index f = 0; f < F.rows(); ++f) s.faces.push_back({std::size_t(F(f, 0)), std::size_t(F(f, 1)), std::size_t(F(f, 2))});
+  return s;
+}
+
+// The mesh of (V, F) as given: vertex i of the mesh is row i of V (for per-vertex outputs).
+Mesh mesh_as_given(const py::array& Va, const py::array& Fa)
+{
+  Soup soup = soup_of(Va, Fa);
+  std::vector<Point>& points = soup.points;
+  std::vector<std::vector<std::size_t>>& faces = soup.faces;
   if(!CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(faces))
     bad("F", "is not an oriented manifold triangle mesh as given; call cgal_bof.prepare(V, F) first");
   Mesh tm;
@@ -96,19 +110,15 @@ Mesh mesh_as_given(const py::array& Va, const py::array& Fa)
 }
 
 // The prepared mesh of (V, F) (repairs, largest components, unit area: the pipeline's input).
-Mesh prepared_mesh(const py::array& Va, const py::array& Fa, CGAL_bof::Mesh_preparation_report* report = nullptr)
+Mesh prepared_mesh(const py::array& Va, const py::array& Fa, CGAL_bof::Mesh_preparation_report* report = nullptr,
+                   const std::string& name = "(V, F)")
 {
-  const Vertex_array V = vertices_of(Va);
-  const Face_array F = faces_of(Fa, V.rows());
-  std::vector<Point> points;
-  for(Eigen::Index i = 0; i < V.rows(); ++i) points.emplace_back(V(i, 0), V(i, 1), V(i, 2));
-  std::vector<std::vector<std::size_t>> faces;
-  for(Eigen::Index f = 0; f < F.rows(); ++f) faces.push_back({std::size_t(F(f, 0)), std::size_t(F(f, 1)), std::size_t(F(f, 2))});
+  Soup soup = soup_of(Va, Fa);
   Mesh tm;
   CGAL_bof::Mesh_preparation_report r;
   {
     py::gil_scoped_release release;
-    r = CGAL_bof::triangle_mesh_from_soup(std::move(points), std::move(faces), "(V, F)", tm);
+    r = CGAL_bof::triangle_mesh_from_soup(std::move(soup.points), std::move(soup.faces), name, tm);
   }
   if(report) *report = r;
   return tm;
@@ -246,6 +256,19 @@ PYBIND11_MODULE(cgal_bof, m)
       "multiplied by the area and the mass sums to 1.");
 
   m.def(
+      "laplacian",
+      [](const py::array& V, const py::array& F) {
+        const Mesh tm = mesh_as_given(V, F);
+        Eigen::SparseMatrix<double> S, M;
+        CGAL_bof::cotangent_laplacian(tm, S, M);
+        return py::make_tuple(S, M);
+      },
+      py::arg("V"), py::arg("F"),
+      "The cotangent stiffness S (positive semi-definite) and the lumped mass M of (V, F) as given, as "
+      "scipy.sparse matrices (needs scipy): the matrices eigenbasis() solves S phi = lambda M phi with "
+      "(without normalize_area).");
+
+  m.def(
       "heat_kernel_signature",
       [](const Eigen::VectorXd& evals, const Eigen::MatrixXd& evecs, const Eigen::VectorXd& mass, std::vector<double> times,
          std::size_t m, bool normalize) {
@@ -375,23 +398,48 @@ PYBIND11_MODULE(cgal_bof, m)
                     "of its models; saved to and loaded from one checksummed file.")
       .def_static(
           "build",
-          [](const std::vector<std::string>& paths, const std::vector<std::string>& methods,
-             const std::vector<std::string>& labels, std::size_t threads) {
-            if(paths.empty()) bad("paths", "is empty");
-            if(!labels.empty() && labels.size() != paths.size())
-              bad("labels", "has " + std::to_string(labels.size()) + " entries for " + std::to_string(paths.size()) + " paths");
+          [](const py::sequence& models, const std::vector<std::string>& methods, const std::vector<std::string>& labels,
+             const std::vector<std::string>& names, std::size_t threads) {
+            const std::size_t n = std::size_t(py::len(models));
+            if(n == 0) bad("models", "is empty");
+            if(!labels.empty() && labels.size() != n)
+              bad("labels", "has " + std::to_string(labels.size()) + " entries for " + std::to_string(n) + " models");
+            if(!names.empty() && names.size() != n)
+              bad("names", "has " + std::to_string(names.size()) + " entries for " + std::to_string(n) + " models");
+            // Mesh files are described in parallel without the GIL; (V, F) pairs are prepared here.
+            std::vector<CGAL_bof::Shape_description> d(n);
+            std::vector<std::string> paths(n);
+            std::vector<Mesh> meshes(n);
+            std::vector<std::string> model_names(n);
+            for(std::size_t i = 0; i < n; ++i)
+            {
+              const py::handle item = models[i];
+              if(py::isinstance<py::str>(item))
+                paths[i] = item.cast<std::string>();
+              else if(py::isinstance<py::sequence>(item) && py::len(item) == 2)
+              {
+                model_names[i] = names.empty() ? "model " + std::to_string(i) : names[i];
+                const py::sequence vf = item.cast<py::sequence>();
+                meshes[i] = prepared_mesh(vf[0].cast<py::array>(), vf[1].cast<py::array>(), nullptr, model_names[i]);
+              }
+              else
+                bad("models", "entry " + std::to_string(i) + " is neither a mesh file path nor a (V, F) pair");
+            }
             Index out;
             py::gil_scoped_release release;
-            std::vector<CGAL_bof::Shape_description> d(paths.size());
-            CGAL_bof::internal::parallel_for(paths.size(), threads,
-                                             [&](std::size_t i) { d[i] = CGAL_bof::describe_shape_file(paths[i]); });
+            CGAL_bof::internal::parallel_for(n, threads, [&](std::size_t i) {
+              d[i] = paths[i].empty() ? CGAL_bof::describe_shape(meshes[i], model_names[i]) : CGAL_bof::describe_shape_file(paths[i]);
+              if(!names.empty()) d[i].name = names[i];
+            });
             CGAL_bof::Training_options o;
             o.number_of_threads = threads;
             out.index = CGAL_bof::Shape_index::build(d, methods, labels, o);
             return out;
           },
-          py::arg("paths"), py::arg("methods") = std::vector<std::string>{"bof"}, py::arg("labels") = std::vector<std::string>{},
-          py::arg("threads") = 0, "Describes the mesh files, trains the methods on them, encodes them.")
+          py::arg("models"), py::arg("methods") = std::vector<std::string>{"bof"}, py::arg("labels") = std::vector<std::string>{},
+          py::arg("names") = std::vector<std::string>{}, py::arg("threads") = 0,
+          "Describes the models (mesh file paths, or (V, F) pairs), trains the methods on them, encodes them. A model "
+          "is named by names[i], else by its file's stem, else 'model i'.")
       .def_static("load", [](const std::string& file) { return Index{CGAL_bof::Shape_index::load(file)}; }, py::arg("file"))
       .def("save", [](const Index& i, const std::string& file) { i.index.save(file); }, py::arg("file"))
       .def("__len__", [](const Index& i) { return i.index.size(); })

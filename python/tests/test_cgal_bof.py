@@ -195,3 +195,31 @@ def test_feature_points_and_mapping_function_of_a_real_mesh():
     f, source = cgal_bof.mapping_function(P, Q)
     assert f.shape == (len(P),) and f.min() >= 0 and f.max() == pytest.approx(1)
     assert f[source] == pytest.approx(1) and all(f[v] == pytest.approx(0, abs=1e-12) for v in fp)
+
+
+@pytest.mark.skipif(not SUBSET.exists(), reason="shrec10_subset25 not found")
+def test_eigenvalues_agree_with_scipy_eigsh_on_the_same_matrices():
+    sparse_linalg = pytest.importorskip("scipy.sparse.linalg")
+    V, F, _ = cgal_bof.read_mesh(str(SUBSET / "meshes" / "T16.off"))
+    S, M = cgal_bof.laplacian(V, F)
+    assert S.shape == (len(V), len(V)) and abs(M.diagonal().sum() - 1) < 1e-9  # read_mesh scales to unit area
+    ours, _, mass = cgal_bof.eigenbasis(V, F, k=30, normalize_area=False)
+    assert np.allclose(mass, M.diagonal(), rtol=1e-12)
+    theirs = np.sort(sparse_linalg.eigsh(S.tocsc(), k=30, M=M.tocsc(), sigma=-1e-3, which="LM", tol=1e-12)[0])
+    assert abs(ours[0]) < 1e-8 and abs(theirs[0]) < 1e-8
+    assert np.allclose(ours[1:], theirs[1:], rtol=1e-8, atol=0), np.max(np.abs(ours[1:] / theirs[1:] - 1))
+
+
+@pytest.mark.skipif(not SUBSET.exists(), reason="shrec10_subset25 not found")
+def test_an_index_of_arrays_equals_an_index_of_the_same_files():
+    paths = sorted((SUBSET / "meshes").glob("*.off"))[:6]
+    from_files = cgal_bof.Index.build([str(p) for p in paths], methods=["hks-bof", "shapedna"])
+    arrays = [cgal_bof.read_mesh(str(p))[:2] for p in paths]
+    from_arrays = cgal_bof.Index.build(arrays, methods=["hks-bof", "shapedna"], names=[p.stem for p in paths])
+    V, F = arrays[2]
+    for method in (0, 1):
+        assert from_arrays.query(V, F, k=6, method=method) == from_files.query(V, F, k=6, method=method)
+    unnamed = cgal_bof.Index.build(arrays[:3], methods=["shapedna"])
+    assert [name for name, _ in unnamed.query(V, F, k=1)] == ["model 2"]
+    with pytest.raises(ValueError, match="entry 1"):
+        cgal_bof.Index.build([str(paths[0]), 42], methods=["shapedna"])
