@@ -442,6 +442,36 @@ PYBIND11_MODULE(cgal_bof, m)
           "is named by names[i], else by its file's stem, else 'model i'.")
       .def_static("load", [](const std::string& file) { return Index{CGAL_bof::Shape_index::load(file)}; }, py::arg("file"))
       .def("save", [](const Index& i, const std::string& file) { i.index.save(file); }, py::arg("file"))
+      .def(
+          "add",
+          [](Index& i, const py::object& model, const std::string& name, const std::string& label) {
+            CGAL_bof::Shape_description d;
+            if(py::isinstance<py::str>(model))
+            {
+              const std::string path = model.cast<std::string>();
+              py::gil_scoped_release release;
+              d = CGAL_bof::describe_shape_file(path);
+            }
+            else if(py::isinstance<py::sequence>(model) && py::len(model) == 2)
+            {
+              if(name.empty()) bad("name", "is needed for a (V, F) model");
+              const py::sequence vf = model.cast<py::sequence>();
+              const Mesh tm = prepared_mesh(vf[0].cast<py::array>(), vf[1].cast<py::array>(), nullptr, name);
+              py::gil_scoped_release release;
+              d = CGAL_bof::describe_shape(tm, name);
+            }
+            else
+              bad("model", "is neither a mesh file path nor a (V, F) pair");
+            if(!name.empty()) d.name = name;
+            for(const std::string& n : i.index.names())
+              if(n == d.name) bad("name", "'" + d.name + "' is already in the index");
+            i.index.add(d, label);
+          },
+          py::arg("model"), py::arg("name") = std::string(), py::arg("label") = std::string(),
+          "Encodes a model (a mesh file path or a (V, F) pair) with the trained methods and appends it (the "
+          "trained state is unchanged). A name already in the index is refused.")
+      .def_property_readonly("names", [](const Index& i) { return i.index.names(); })
+      .def_property_readonly("labels", [](const Index& i) { return i.index.labels(); })
       .def("__len__", [](const Index& i) { return i.index.size(); })
       .def_property_readonly("methods",
                              [](const Index& i) {

@@ -219,6 +219,13 @@ def test_an_index_of_arrays_equals_an_index_of_the_same_files():
     V, F = arrays[2]
     for method in (0, 1):
         assert from_arrays.query(V, F, k=6, method=method) == from_files.query(V, F, k=6, method=method)
+    # add: a model never trained on, then found first by itself; its name only once
+    V5, F5 = cgal_bof.read_mesh(str(sorted((SUBSET / "meshes").glob("*.off"))[7]))[:2]
+    from_arrays.add((V5, F5), name="added", label="x")
+    assert len(from_arrays) == 7 and from_arrays.names[-1] == "added" and from_arrays.labels[-1] == "x"
+    assert from_arrays.query(V5, F5, k=1)[0][0] == "added"
+    with pytest.raises(ValueError, match="already"):
+        from_arrays.add((V5, F5), name="added")
     unnamed = cgal_bof.Index.build(arrays[:3], methods=["shapedna"])
     assert [name for name, _ in unnamed.query(V, F, k=1)] == ["model 2"]
     with pytest.raises(ValueError, match="entry 1"):
