@@ -31,6 +31,7 @@
 #include <pybind11/stl.h>
 
 #include <cmath>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -45,8 +46,15 @@ namespace {
 
 [[noreturn]] void bad(const std::string& argument, const std::string& reason) { throw py::value_error(argument + ": " + reason); }
 
-// V as n × 3 float64 (no silent conversion from another dtype), finite.
-Vertex_array vertices_of(const py::array& V, const char* name = "V")
+// V as n × 3 float64 (no silent conversion from another dtype), finite: a view of the caller's
+// buffer when it is C-contiguous (numpy's default), else a contiguous copy held by the result.
+struct Vertex_view
+{
+  py::array_t<double, py::array::c_style | py::array::forcecast> array;
+  Eigen::Map<const Vertex_array> rows{nullptr, 0, 3};
+  Eigen::Index size() const { return rows.rows(); }
+};
+Vertex_view vertices_of(const py::array& V, const char* name = "V")
 {
   if(V.ndim() != 2 || V.shape(1) != 3)
     bad(name, "must be an n x 3 array, got shape (" + [&] {
@@ -56,10 +64,11 @@ Vertex_array vertices_of(const py::array& V, const char* name = "V")
     }() + ")");
   if(!py::dtype::of<double>().is(V.dtype())) bad(name, "must be float64, got " + std::string(py::str(V.dtype())));
   if(V.shape(0) < 3) bad(name, "needs at least 3 vertices");
-  const auto a = V.cast<py::array_t<double, py::array::c_style | py::array::forcecast>>();
-  Vertex_array out = Eigen::Map<const Vertex_array>(a.data(), a.shape(0), 3);
-  for(Eigen::Index i = 0; i < out.rows(); ++i)
-    if(!out.row(i).allFinite()) bad(name, "vertex " + std::to_string(i) + " has a non-finite coordinate");
+  Vertex_view out;
+  out.array = V.cast<py::array_t<double, py::array::c_style | py::array::forcecast>>();
+  new(&out.rows) Eigen::Map<const Vertex_array>(out.array.data(), out.array.shape(0), 3);
+  for(Eigen::Index i = 0; i < out.rows.rows(); ++i)
+    if(!out.rows.row(i).allFinite()) bad(name, "vertex " + std::to_string(i) + " has a non-finite coordinate");
   return out;
 }
 
@@ -88,7 +97,8 @@ struct Soup
 };
 Soup soup_of(const py::array& Va, const py::array& Fa)
 {
-  const Vertex_array V = vertices_of(Va);
+  const Vertex_view view = vertices_of(Va);
+  const auto& V = view.rows;
   const Face_array F = faces_of(Fa, V.rows());
   Soup s;
   for(Eigen::Index i = 0; i < V.rows(); ++i) s.points.emplace_back(V(i, 0), V(i, 1), V(i, 2));
@@ -247,13 +257,21 @@ PYBIND11_MODULE(cgal_bof, m)
           basis = CGAL_bof::compute_laplace_beltrami_eigenbasis(
               tm, CGAL_bof::parameters::number_of_eigenpairs(k).normalize_area(normalize_area).number_of_threads(threads));
         }
-        return py::make_tuple(basis.eigenvalues(), basis.eigenvectors(), basis.mass());
+        // Zero-copy: the three arrays are views of the library's basis, which they keep alive.
+        auto* b = new CGAL_bof::Laplace_beltrami_eigenbasis(std::move(basis));
+        const py::capsule owner(b, [](void* p) { delete static_cast<CGAL_bof::Laplace_beltrami_eigenbasis*>(p); });
+        const py::ssize_t n = py::ssize_t(b->number_of_vertices()), kk = py::ssize_t(b->size()), d = sizeof(double);
+        const py::array values({kk}, {d}, b->eigenvalues().data(), owner);
+        const py::array vectors({n, kk}, {d, d * n}, b->eigenvectors().data(), owner); // column-major (Fortran order)
+        const py::array mass({n}, {d}, b->mass().data(), owner);
+        return py::make_tuple(values, vectors, mass);
       },
       py::arg("V"), py::arg("F"), py::arg("k") = 100, py::arg("normalize_area") = true, py::arg("threads") = 0,
       "The k smallest eigenpairs of the cotangent Laplace-Beltrami operator of (V, F) as given (S phi = lambda M phi, "
       "S positive semi-definite, M the lumped mass): (eigenvalues (k,), eigenvectors (n, k) M-orthonormal, mass (n,)). "
       "With normalize_area (the library's default) the mesh is rescaled to unit area first: the eigenvalues are "
-      "multiplied by the area and the mass sums to 1.");
+      "multiplied by the area and the mass sums to 1. The arrays are views of the library's result (no copy; "
+      "evecs in Fortran order).");
 
   m.def(
       "laplacian",
@@ -331,7 +349,7 @@ PYBIND11_MODULE(cgal_bof, m)
         const Mesh::Vertex_index source = CGAL_bof::compute_mapping_function(tm, basis, fp, values);
         Eigen::VectorXd f(Eigen::Index(tm.number_of_vertices()));
         for(Mesh::Vertex_index v : tm.vertices()) f[Eigen::Index(std::size_t(v))] = values[v];
-        return py::make_tuple(f, (long long)(std::size_t(source)));
+        return py::make_tuple(std::move(f), (long long)(std::size_t(source)));
       },
       py::arg("V"), py::arg("F"), py::arg("threads") = 0,
       "The mapping function of (V, F) as given: the commute-time distance to the nearest feature point divided by "
@@ -340,14 +358,15 @@ PYBIND11_MODULE(cgal_bof, m)
 
   m.def(
       "closed_curves",
-      [](const py::array& V, const py::array& F, std::size_t threads) {
+      [](const py::array& V, const py::array& F, std::size_t levels, std::size_t threads) {
+        if(levels < 1 || levels > 1000) bad("levels", "must be in 1..1000, got " + std::to_string(levels));
         const Mesh tm = prepared_mesh(V, F);
         std::vector<CGAL_bof::Closed_curve_3> curves;
         {
           py::gil_scoped_release release;
           const CGAL_bof::Laplace_beltrami_eigenbasis basis =
               CGAL_bof::compute_laplace_beltrami_eigenbasis(tm, CGAL_bof::parameters::number_of_threads(threads));
-          CGAL_bof::extract_shape_curves(tm, basis, std::back_inserter(curves));
+          CGAL_bof::extract_shape_curves(tm, basis, std::back_inserter(curves), CGAL_bof::parameters::number_of_levels(levels));
         }
         py::list out;
         for(const CGAL_bof::Closed_curve_3& c : curves)
@@ -357,8 +376,8 @@ PYBIND11_MODULE(cgal_bof, m)
         }
         return out;
       },
-      py::arg("V"), py::arg("F"), py::arg("threads") = 0,
-      "The closed level curves of the prepared (V, F) (25 levels of the commute-time mapping function): a list of "
+      py::arg("V"), py::arg("F"), py::arg("levels") = 25, py::arg("threads") = 0,
+      "The closed level curves of the prepared (V, F) (`levels` levels of the commute-time mapping function): a list of "
       "(level, T x 3 array), T = 100 samples, unit length, centred.");
 
   m.def(
@@ -398,8 +417,9 @@ PYBIND11_MODULE(cgal_bof, m)
                     "of its models; saved to and loaded from one checksummed file.")
       .def_static(
           "build",
-          [](const py::sequence& models, const std::vector<std::string>& methods, const std::vector<std::string>& labels,
-             const std::vector<std::string>& names, std::size_t threads) {
+          [](const py::sequence& models, const std::vector<std::string>& methods,
+             const std::optional<std::vector<std::string>>& given_labels, const std::vector<std::string>& names, std::size_t threads) {
+            const std::vector<std::string> labels = given_labels ? *given_labels : std::vector<std::string>();
             const std::size_t n = std::size_t(py::len(models));
             if(n == 0) bad("models", "is empty");
             if(!labels.empty() && labels.size() != n)
@@ -436,7 +456,7 @@ PYBIND11_MODULE(cgal_bof, m)
             out.index = CGAL_bof::Shape_index::build(d, methods, labels, o);
             return out;
           },
-          py::arg("models"), py::arg("methods") = std::vector<std::string>{"bof"}, py::arg("labels") = std::vector<std::string>{},
+          py::arg("models"), py::arg("methods") = std::vector<std::string>{"bof"}, py::arg("labels") = py::none(),
           py::arg("names") = std::vector<std::string>{}, py::arg("threads") = 0,
           "Describes the models (mesh file paths, or (V, F) pairs), trains the methods on them, encodes them. A model "
           "is named by names[i], else by its file's stem, else 'model i'.")

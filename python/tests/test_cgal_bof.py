@@ -64,6 +64,12 @@ def test_sphere_eigenvalues_are_l_times_l_plus_one_with_multiplicity_2l_plus_1()
     for l, first in ((1, 1), (2, 4), (3, 9)):
         block = evals[first:first + 2 * l + 1]
         assert np.all(np.abs(block / (l * (l + 1)) - 1) < 0.02), (l, block)
+    # zero-copy: views of the library's result, which they keep alive on their own
+    assert not evecs.flags["OWNDATA"] and not evals.flags["OWNDATA"] and evecs.flags["F_CONTIGUOUS"]
+    del evals
+    import gc
+    gc.collect()
+    evals = cgal_bof.eigenbasis(V, F, k=16, normalize_area=False)[0]
     # M-orthonormal eigenvectors
     gram = evecs.T @ (mass[:, None] * evecs)
     assert np.allclose(gram, np.eye(16), atol=1e-8)
@@ -160,6 +166,8 @@ def test_index_round_trip_and_closed_curves_on_real_meshes():
             cgal_bof.Index.load(f)
     curves = cgal_bof.closed_curves(V, F)
     assert len(curves) > 10
+    coarse = cgal_bof.closed_curves(V, F, levels=5)
+    assert 0 < len(coarse) < len(curves) and max(level for level, _ in coarse) <= 5
     levels = sorted({level for level, _ in curves})
     assert levels[0] >= 1 and levels[-1] <= 25
     for _, c in curves:
@@ -213,9 +221,11 @@ def test_eigenvalues_agree_with_scipy_eigsh_on_the_same_matrices():
 @pytest.mark.skipif(not SUBSET.exists(), reason="shrec10_subset25 not found")
 def test_an_index_of_arrays_equals_an_index_of_the_same_files():
     paths = sorted((SUBSET / "meshes").glob("*.off"))[:6]
-    from_files = cgal_bof.Index.build([str(p) for p in paths], methods=["hks-bof", "shapedna"])
+    from_files = cgal_bof.Index.build([str(p) for p in paths], methods=["hks-bof", "shapedna"], labels=None)
     arrays = [cgal_bof.read_mesh(str(p))[:2] for p in paths]
-    from_arrays = cgal_bof.Index.build(arrays, methods=["hks-bof", "shapedna"], names=[p.stem for p in paths])
+    from_arrays = cgal_bof.Index.build(arrays, methods=["hks-bof", "shapedna"], names=[p.stem for p in paths],
+                                       labels=["c%d" % (i // 2) for i in range(6)])
+    assert from_arrays.labels == ["c0", "c0", "c1", "c1", "c2", "c2"] and from_files.labels == [""] * 6
     V, F = arrays[2]
     for method in (0, 1):
         assert from_arrays.query(V, F, k=6, method=method) == from_files.query(V, F, k=6, method=method)
