@@ -53,15 +53,8 @@ int main()
     CGAL_bof::Bof_stages stages; // the library's bof with one stage replaced, under a name of its own
     stages.method = "bof-rotation";
     stages.aligner = CGAL_bof::Curve_aligner(Rotation_only_aligner());
-    CGAL_bof::Method_entry entry;
-    entry.train = [stages](const std::vector<const CGAL_bof::Shape_description*>& t, const std::string& spec,
-                           const CGAL_bof::Training_options& o) {
-      // "bof-rotation[:key=value...]" trains the library's "bof[:key=value...]" with the aligner
-      return CGAL_bof::Bof_encoder::train(t, "bof" + spec.substr(stages.method.size()), o, nullptr, stages);
-    };
-    entry.read = [stages](CGAL_bof::internal::Byte_reader& in, std::string& why) { return CGAL_bof::Bof_encoder::read(in, why, stages); };
-    entry.summary = "bof with the curves aligned by a rotation only";
-    CGAL_bof::Method_registry::instance().add(stages.method, entry);
+    // "bof-rotation[:key=value...]" trains the library's "bof[:key=value...]" with these stages
+    CGAL_bof::register_bof_method(stages, "bof with the curves aligned by a rotation only");
 
     std::vector<CGAL_bof::Shape_description> models;
     std::vector<std::string> labels;

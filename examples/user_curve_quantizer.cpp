@@ -60,15 +60,8 @@ int main()
     CGAL_bof::Bof_stages stages; // the library's bof with its quantiser replaced, under a name of its own
     stages.method = "bof-vlad";
     stages.quantizer = CGAL_bof::Curve_quantizer(Vlad_quantizer());
-    CGAL_bof::Method_entry entry;
-    entry.train = [stages](const std::vector<const CGAL_bof::Shape_description*>& t, const std::string& spec,
-                           const CGAL_bof::Training_options& o) {
-      // "bof-vlad[:key=value...]" trains the library's "bof[:key=value...]" with the quantiser
-      return CGAL_bof::Bof_encoder::train(t, "bof" + spec.substr(stages.method.size()), o, nullptr, stages);
-    };
-    entry.read = [stages](CGAL_bof::internal::Byte_reader& in, std::string& why) { return CGAL_bof::Bof_encoder::read(in, why, stages); };
-    entry.summary = "bof with VLAD vectors of the curves instead of word counts";
-    CGAL_bof::Method_registry::instance().add(stages.method, entry);
+    // "bof-vlad[:key=value...]" trains the library's "bof[:key=value...]" with these stages
+    CGAL_bof::register_bof_method(stages, "bof with VLAD vectors of the curves instead of word counts");
 
     std::vector<CGAL_bof::Shape_description> models;
     std::vector<std::string> labels;

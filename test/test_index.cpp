@@ -492,6 +492,9 @@ TEST(BofStages, AUserCurveAlignerReplacesTheElasticAlignmentEverywhere)
   EXPECT_THROW(CGAL_bof::Bof_encoder::train(training, "bof:dp=0", o, nullptr, same), CGAL_bof::Invalid_input);
   same.method = "bof";
   EXPECT_THROW(CGAL_bof::Bof_encoder::train(training, "bof:dp=0", o, nullptr, same), CGAL_bof::Invalid_input);
+  EXPECT_THROW(CGAL_bof::register_bof_method(same, "named bof"), CGAL_bof::Invalid_input); // the registry too
+  same.method = "bof:x";
+  EXPECT_THROW(CGAL_bof::register_bof_method(same, "a ':' in the name"), CGAL_bof::Invalid_input);
   same.method = "bof-counted";
   const std::size_t refused = *counting.calls;
   EXPECT_EQ(refused, 0u) << "refused before any work";

@@ -58,7 +58,7 @@ CGAL_BOF_INLINE double dp_reparametrization(const double* P, int T, const Dp_ste
   // Same sums in the same order and the same strict-> tie-breaking in step order as a cell-by-cell
   // loop, so the result is bit-identical to it (test `DpRowByRowEqualsCellByCell`).
   buf.cross.resize(std::size_t(n));
-  buf.arg.assign(std::size_t(n), -1.0);
+  buf.arg.resize(std::size_t(n)); // reset row by row
   double* cross = buf.cross.data();
   double* arg = buf.arg.data();
   for(int i = 1; i <= T; ++i)
@@ -106,14 +106,9 @@ CGAL_BOF_INLINE double dp_reparametrization(const double* P, int T, const Dp_ste
         const double* row = P + std::ptrdiff_t(k + pc[p].dx) * T + pc[p].dy - b;
         for(int j = j0; j <= jhi; ++j) cross[j] += wp * row[j];
       }
-      for(int j = j0; j <= jhi; ++j)
-      {
-        const double v = Ek[j] + cross[j], current = Ei[j], a = arg[j];
-        const double best = v > current ? v : current;
-        const double best_arg = v > current ? sd : a;
-        Ei[j] = best;
-        arg[j] = best_arg;
-      }
+      const double* summed[1] = {cross};
+      const double one[1] = {1.0}; // 0 + 1·x = x: the same values
+      dp_relax<1>(summed, one, Ek, Ei, arg, sd, j0, jhi);
     }
     for(int j = jlo; j <= jhi; ++j) Si[j] = std::int16_t(arg[j]);
   }
