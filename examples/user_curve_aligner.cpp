@@ -6,6 +6,7 @@
 //   user_curve_aligner          (a synthetic collection: 4 classes x 3 poses, one more pose queried)
 #include <CGAL_bof/Datasets/make_synthetic_dataset.h>
 #include <CGAL_bof/Index/Bof_encoder.h>
+#include <CGAL_bof/Index/Method_registry.h>
 #include <CGAL_bof/Index/Shape_index.h>
 #include <CGAL_bof/Index/describe_shape.h>
 

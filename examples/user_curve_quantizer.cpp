@@ -7,6 +7,7 @@
 #include <CGAL_bof/Bag_of_features/Curve_quantizer.h>
 #include <CGAL_bof/Datasets/make_synthetic_dataset.h>
 #include <CGAL_bof/Index/Bof_encoder.h>
+#include <CGAL_bof/Index/Method_registry.h>
 #include <CGAL_bof/Index/Shape_index.h>
 #include <CGAL_bof/Index/describe_shape.h>
 

@@ -26,7 +26,6 @@
 
 #include <CGAL_bof/config.h>
 #include <CGAL_bof/Curve_distance/Curve_aligner.h>
-#include <CGAL_bof/Index/Method_registry.h>
 #include <CGAL_bof/Index/Shape_encoder.h>
 #include <CGAL_bof/Retrieval/bag_of_closed_curves.h>
 
@@ -131,14 +130,6 @@ private:
   double m_curve_scale = 1, m_hks_scale = 0;
   std::vector<std::vector<float>> m_training_vectors;
 };
-
-/// \ingroup PkgCGAL_bofIndex
-/// Registers a bag of closed curves with stages of one's own in `Method_registry` under
-/// `stages.method` (which must be set, and not `bof` or `bof-paper`): its specification
-/// `name[:key=value...]` trains the library's `bof[:key=value...]` with `stages`, and an index
-/// file holding it is read back with the same stages.
-/// \throws Invalid_input for an empty name, `bof`, `bof-paper`, or a name with ':'
-CGAL_BOF_INLINE void register_bof_method(const Bof_stages& stages, const std::string& summary);
 
 } // namespace CGAL_bof
 

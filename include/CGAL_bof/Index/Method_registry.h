@@ -73,6 +73,16 @@ private:
   std::map<std::string, Method_entry> m_entries;
 };
 
+struct Bof_stages; // Index/Bof_encoder.h
+
+/// \ingroup PkgCGAL_bofIndex
+/// Registers a bag of closed curves with stages of one's own in `Method_registry` under
+/// `stages.method` (which must be set, and not `bof` or `bof-paper`): its specification
+/// `name[:key=value...]` trains the library's `bof[:key=value...]` with `stages`, and an index
+/// file holding it is read back with the same stages.
+/// \throws Invalid_input for an empty name, `bof`, `bof-paper`, or a name with ':'
+CGAL_BOF_INLINE void register_bof_method(const Bof_stages& stages, const std::string& summary);
+
 } // namespace CGAL_bof
 
 #if CGAL_BOF_HEADER_ONLY

@@ -101,6 +101,20 @@ CGAL_BOF_INLINE std::shared_ptr<const Shape_encoder> Method_registry::read(const
   return e.read(in, why);
 }
 
+CGAL_BOF_INLINE void register_bof_method(const Bof_stages& stages, const std::string& summary)
+{
+  if(stages.method.empty() || stages.method == "bof" || stages.method == "bof-paper")
+    throw Invalid_input(stages.method.empty() ? std::string("(no name)") : stages.method,
+                        "a method with stages of its own needs a name of its own (Bof_stages::method)");
+  Method_entry entry;
+  entry.train = [stages](const std::vector<const Shape_description*>& t, const std::string& spec, const Training_options& o) {
+    return Bof_encoder::train(t, "bof" + spec.substr(stages.method.size()), o, nullptr, stages);
+  };
+  entry.read = [stages](internal::Byte_reader& in, std::string& why) { return Bof_encoder::read(in, why, stages); };
+  entry.summary = summary;
+  Method_registry::instance().add(stages.method, entry); // refuses a name with ':'
+}
+
 } // namespace CGAL_bof
 
 #endif // CGAL_BOF_INDEX_INTERNAL_METHOD_REGISTRY_IMPL_H
