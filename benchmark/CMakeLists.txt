@@ -15,6 +15,7 @@ target_link_libraries(bof_benchmark PRIVATE CLI11::CLI11 nlohmann_json::nlohmann
 bof_add_program(bof_make_dataset)
 bof_add_program(bof_robustness_sweep)
 bof_add_program(export_laplacian)
+bof_add_program(bof_refine_mesh)
 
 find_package(benchmark QUIET)
 if(benchmark_FOUND)

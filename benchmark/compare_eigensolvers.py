@@ -1,18 +1,25 @@
 #!/usr/bin/python3
-"""Compare CGAL_bof's eigensolver with scipy's eigsh and with the SparseLU setup of libigl, on the
-same matrices, in one run.
+"""The eigensolver against scipy's eigsh, on the same matrices, in one process.
 
-For each problem (a jittered torus grid of about 10k and 50k vertices by default), runs
-build/release/benchmark/export_laplacian (which writes S and M in Matrix Market format and times
-our Spectra_traits solver and Spectra's stock SparseLU shift-invert operator), then
-scipy.sparse.linalg.eigsh(S, k, M, sigma=-0.01) on the same matrices, and prints a table of wall
-times, the ratios, and the largest relative eigenvalue difference (lambda_2..lambda_k).
+For each mesh (by default a SHREC'10 mesh of 1,002 vertices refined by Loop and sqrt(3)
+subdivision to 4,002, 16,002 and 48,002 vertices with build/release/benchmark/bof_refine_mesh),
+reads it with cgal_bof.read_mesh (stage 0: unit area), takes the cotangent stiffness S and lumped
+mass M from cgal_bof.laplacian, and times, single-threaded, best of --repeat:
+  - cgal_bof.solve_eigenproblem(S, M, k) with the library's default solver
+    (Block_lanczos_traits), with its block method forced at any size ('block'), and with the
+    previous default, Spectra_traits() ('spectra');
+  - scipy.sparse.linalg.eigsh(S, k, M, sigma, which='LM') with the library's shift
+    sigma = -1e-3 / trace(M) (ARPACK, shift-invert mode, SuperLU);
+then prints a table: the times, scipy / ours, the largest relative eigenvalue difference to scipy
+(lambda_2..lambda_k), and where the default solver's time went (factorisation, solves,
+reorthogonalisation, Rayleigh-Ritz and restarts), from its report.
 
-Usage: benchmark/compare_eigensolvers.py [--sizes 100,224] [--ks 100,200] [--repeat 1]
-       (sizes are torus grid sides: N x N vertices). Needs python3-scipy (scripts/bootstrap.sh --with-python).
+Usage: benchmark/compare_eigensolvers.py [--mesh FILE] [--refine 0,l1,l2,l2s1] [--k 100] [--repeat 2]
+       [--module-dir build/test/python] [--meshes FILE ...]
+Needs python3-scipy and the Python module (scripts/bootstrap.sh --with-python; the module is built
+by the test preset into build/test/python).
 """
 import argparse
-import json
 import os
 import subprocess
 import sys
@@ -23,51 +30,71 @@ os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 import numpy as np  # noqa: E402
-import scipy.io  # noqa: E402
 import scipy.sparse.linalg  # noqa: E402
+
+REFINEMENTS = {"0": [], "l1": ["--loop", "1"], "l2": ["--loop", "2"], "l2s1": ["--loop", "2", "--sqrt3", "1"]}
+
+
+def best_of(repeat, f):
+    best, out = float("inf"), None
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        out = f()
+        best = min(best, time.perf_counter() - t0)
+    return best, out
 
 
 def main():
     here = os.path.dirname(os.path.abspath(__file__))
     root = os.path.dirname(here)
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--sizes", default="100,224", help="torus grid sides (N x N vertices)")
-    ap.add_argument("--ks", default="100,200", help="numbers of eigenpairs")
-    ap.add_argument("--exe", default=os.path.join(root, "build", "release", "benchmark", "export_laplacian"))
-    ap.add_argument("--no-sparselu", action="store_true", help="skip the SparseLU setup (slow at k=200)")
+    ap.add_argument("--mesh", default=os.path.join(root, "..", "shared", "data", "shrec10_nonrigid", "meshes", "T0.off"))
+    ap.add_argument("--refine", default="0,l1,l2,l2s1", help="refinements of --mesh: " + ", ".join(REFINEMENTS))
+    ap.add_argument("--meshes", nargs="*", default=None, help="mesh files to use instead of refining --mesh")
+    ap.add_argument("--k", type=int, default=100)
+    ap.add_argument("--repeat", type=int, default=2)
+    ap.add_argument("--module-dir", default=os.path.join(root, "build", "test", "python"))
+    ap.add_argument("--refiner", default=os.path.join(root, "build", "release", "benchmark", "bof_refine_mesh"))
     args = ap.parse_args()
-    if not os.path.exists(args.exe):
-        sys.exit(f"{args.exe} not found: build the release preset first (cmake --preset release && "
-                 f"cmake --build --preset release --target export_laplacian)")
-    rows = []
-    for n in [int(s) for s in args.sizes.split(",")]:
-        for k in [int(s) for s in args.ks.split(",")]:
-            with tempfile.TemporaryDirectory() as d:
-                cmd = [args.exe, d, "--torus", str(n), "--k", str(k)]
-                if args.no_sparselu:
-                    cmd.append("--no-sparselu")
-                subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
-                ours = json.load(open(os.path.join(d, "ours.json")))
-                S = scipy.io.mmread(os.path.join(d, "S.mtx")).tocsc()
-                M = scipy.io.mmread(os.path.join(d, "M.mtx")).tocsc()
-                t0 = time.perf_counter()
-                vals = scipy.sparse.linalg.eigsh(S, k, M, sigma=-0.01, which="LM", return_eigenvectors=True)[0]
-                t_scipy = time.perf_counter() - t0
-            vals = np.sort(vals)
-            mine = np.array(ours["ours"])
-            rel = np.max(np.abs(mine[1:] - vals[1:]) / np.abs(vals[1:]))
-            lu = ours["sparselu_seconds"]
-            rel_lu = float("nan")
-            if ours["sparselu"]:
-                luv = np.sort(np.array(ours["sparselu"]))
-                rel_lu = np.max(np.abs(mine[1:] - luv[1:]) / np.abs(luv[1:]))
-            rows.append((ours["n"], k, ours["ours_seconds"], t_scipy, lu, rel, rel_lu))
-    print("| n | k | ours (s) | scipy eigsh (s) | SparseLU setup (s) | scipy / ours | SparseLU / ours | max rel. diff vs scipy | vs SparseLU |")
+    sys.path.insert(0, args.module_dir)
+    try:
+        import cgal_bof
+    except ImportError as e:
+        sys.exit(f"cannot import cgal_bof from {args.module_dir} ({e}): build it (scripts/bootstrap.sh --with-python, "
+                 f"cmake --build build/test --target cgal_bof_python)")
+    with tempfile.TemporaryDirectory() as tmp:
+        meshes = args.meshes
+        if not meshes:
+            if not os.path.exists(args.refiner):
+                sys.exit(f"{args.refiner} not found: cmake --build build/release --target bof_refine_mesh")
+            meshes = []
+            for r in args.refine.split(","):
+                out = os.path.join(tmp, f"mesh_{r}.off")
+                subprocess.run([args.refiner, args.mesh, out] + REFINEMENTS[r], check=True, stdout=subprocess.DEVNULL)
+                meshes.append(out)
+        rows = []
+        for path in meshes:
+            V, F, _ = cgal_bof.read_mesh(path)
+            S, M = cgal_bof.laplacian(V, F)
+            S, M = S.tocsc(), M.tocsc()  # the same matrices for both
+            sigma = -1e-3 / M.diagonal().sum()
+            k = args.k
+            t_auto, (vals, _, rep) = best_of(args.repeat, lambda: cgal_bof.solve_eigenproblem(S, M, k))
+            t_block, _ = best_of(args.repeat, lambda: cgal_bof.solve_eigenproblem(S, M, k, solver="block"))
+            t_spectra, _ = best_of(args.repeat, lambda: cgal_bof.solve_eigenproblem(S, M, k, solver="spectra"))
+            t_scipy, ref = best_of(args.repeat, lambda: scipy.sparse.linalg.eigsh(S, k, M, sigma=sigma, which="LM")[0])
+            ref = np.sort(ref)
+            rel = float(np.max(np.abs(np.asarray(vals)[1:] - ref[1:]) / np.abs(ref[1:])))
+            rows.append((len(V), t_auto, t_block, t_spectra, t_scipy, rel, rep))
+            print(f"{len(V)} vertices done", file=sys.stderr)
+    print(f"k = {args.k}, one thread, best of {args.repeat}; eigenvalues vs scipy: largest relative difference of lambda_2..lambda_k")
+    print()
+    print("| vertices | ours (default) | block forced | previous default (Spectra_traits) | scipy `eigsh` | **scipy / ours** | max rel. diff | default: method | factorisation / solves / reorth. / Rayleigh–Ritz (s) |")
     print("|---|---|---|---|---|---|---|---|---|")
-    for n, k, to, ts, tl, rel, rel_lu in rows:
-        lu_txt = f"{tl:.2f}" if tl > 0 else "—"
-        ratio_lu = f"{tl / to:.2f}x" if tl > 0 else "—"
-        print(f"| {n} | {k} | {to:.2f} | {ts:.2f} | {lu_txt} | {ts / to:.2f}x | {ratio_lu} | {rel:.1e} | {rel_lu:.1e} |")
+    for n, ta, tb, tsp, tsc, rel, rep in rows:
+        parts = f"{rep['factorization_seconds']:.3f} / {rep['solve_seconds']:.3f} / {rep['orthogonalization_seconds']:.3f} / {rep['rayleigh_ritz_seconds']:.3f}"
+        method = rep["method"].split(" (")[0]
+        print(f"| {n} | {ta:.3f} s | {tb:.3f} s | {tsp:.3f} s | {tsc:.3f} s | **{tsc / ta:.2f}×** | {rel:.1e} | {method}, {rep['operations']} vectors | {parts} |")
 
 
 if __name__ == "__main__":

@@ -1,15 +1,22 @@
-// Eigensolver comparison driver (used by benchmark/compare_eigensolvers.py).
+// Eigensolver driver in C++ (the one-process comparison with scipy is
+// benchmark/compare_eigensolvers.py, through the Python module).
 //
-// Builds a procedural mesh (a jittered torus grid, as in the project's notes) or reads a mesh
-// file, writes its cotangent stiffness S and lumped mass M (unit total area) in Matrix Market
-// format, and solves S φ = λ M φ for the k smallest pairs with
-//   (1) CGAL_bof::Spectra_traits (LDLT shift-invert, standard form, margin of extra pairs), and
-//   (2) the libigl igl::spectra::eigs setup: Spectra's stock SymShiftInvert operator (SparseLU)
-//       with the generalised shift-invert solver, nev = k, ncv = 2k;
+// Builds a procedural mesh (a jittered torus grid) or reads a mesh file, writes its cotangent
+// stiffness S and lumped mass M (unit total area) in Matrix Market format, and solves
+// S φ = λ M φ for the k smallest pairs with
+//   (1) CGAL_bof::Block_lanczos_traits — the block method forced at any size, or with --auto the
+//       library's default (single-vector below 5,000 vertices); --block, --subspace-factor,
+//       --margin, --tol set its parameters; it prints where the time went;
+//   (2) with --spectra, CGAL_bof::Spectra_traits() (the previous default), and the ratio and the
+//       differences of eigenvalues and eigenvectors between the two;
+//   (3) unless --no-sparselu, the libigl igl::spectra::eigs setup: Spectra's stock SymShiftInvert
+//       operator (SparseLU) with the generalised shift-invert solver, nev = k, ncv = 2k;
 // and writes the eigenvalues and timings (seconds, wall clock) as JSON.
 //
-// Usage: export_laplacian OUT_DIR [--torus N] [--mesh FILE] [--k K] [--no-sparselu]
+// Usage: export_laplacian OUT_DIR [--torus N] [--mesh FILE] [--k K] [--no-sparselu] [--spectra]
+//        [--auto] [--block B] [--subspace-factor F] [--margin M] [--tol T]
 #include <CGAL_bof/Preparation/read_triangle_mesh.h>
+#include <CGAL_bof/Spectral/Block_lanczos_traits.h>
 #include <CGAL_bof/Spectral/Spectra_traits.h>
 #include <CGAL_bof/Spectral/cotangent_laplacian.h>
 
@@ -21,6 +28,7 @@
 #include <Spectra/SymGEigsShiftSolver.h>
 #include <unsupported/Eigen/SparseExtra>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -80,6 +88,10 @@ int main(int argc, char** argv)
   }
   const std::string out_dir = argv[1];
   std::size_t torus = 100, k = 100;
+  int block = 4, margin = -1;
+  double tol = 1e-10;
+  double factor = 4.0;
+  bool spectra = false, automatic = false;
   std::string file;
   bool sparselu = true;
   for(int i = 2; i < argc; ++i)
@@ -89,6 +101,12 @@ int main(int argc, char** argv)
     else if(a == "--mesh" && i + 1 < argc) file = argv[++i];
     else if(a == "--k" && i + 1 < argc) k = std::stoul(argv[++i]);
     else if(a == "--no-sparselu") sparselu = false;
+    else if(a == "--block" && i + 1 < argc) block = std::stoi(argv[++i]);
+    else if(a == "--subspace-factor" && i + 1 < argc) factor = std::stod(argv[++i]);
+    else if(a == "--spectra") spectra = true;
+    else if(a == "--auto") automatic = true;
+    else if(a == "--margin" && i + 1 < argc) margin = std::stoi(argv[++i]);
+    else if(a == "--tol" && i + 1 < argc) tol = std::stod(argv[++i]);
     else { std::cerr << "export_laplacian: unknown argument '" << a << "'\n"; return 2; }
   }
   Mesh tm;
@@ -118,9 +136,29 @@ int main(int argc, char** argv)
   Eigen::MatrixXd vectors;
   CGAL_bof::Eigensolver_report report;
   t0 = std::chrono::steady_clock::now();
-  const bool ok = CGAL_bof::Spectra_traits().solve_generalized_eigenproblem(S, M, k, ours_values, vectors, &report);
+  const bool ok = CGAL_bof::Block_lanczos_traits(1e-3, margin, tol, 1000, block, factor, automatic ? 5000 : 0)
+                      .solve_generalized_eigenproblem(S, M, k, ours_values, vectors, &report);
   const double t_ours = seconds_since(t0);
   if(!ok) { std::cerr << "our solver failed: " << report.message << '\n'; return 1; }
+  std::cout << report.method << " b=" << report.block_size << " m=" << report.subspace_dimension << ": " << t_ours
+            << " s (factor " << report.factorization_seconds << ", solves " << report.solve_seconds << ", orth "
+            << report.orthogonalization_seconds << ", RR " << report.rayleigh_ritz_seconds << "), " << report.operations
+            << " vectors, " << report.iterations << " restarts, " << report.second_passes << "/" << report.expansions << " second passes\n";
+  if(spectra)
+  {
+    Eigen::VectorXd sv;
+    Eigen::MatrixXd sV;
+    CGAL_bof::Eigensolver_report sr;
+    t0 = std::chrono::steady_clock::now();
+    CGAL_bof::Spectra_traits().solve_generalized_eigenproblem(S, M, k, sv, sV, &sr);
+    const double ts = seconds_since(t0);
+    double rel = 0, vdiff = 0;
+    for(Eigen::Index i = 1; i < sv.size(); ++i) rel = std::max(rel, std::abs(sv[i] - ours_values[i]) / std::abs(sv[i]));
+    for(Eigen::Index i = 1; i + 12 < sv.size(); ++i)
+      vdiff = std::max(vdiff, std::abs(std::abs((sV.col(i).cwiseProduct(M * vectors.col(i))).sum()) - 1.0));
+    std::cout << "Spectra: " << ts << " s (" << sr.operations << " solves): ratio " << ts / t_ours
+              << ", max rel eigenvalue diff " << rel << ", max |1 - |<phi_s, phi_b>_M|| (i < k-12) " << vdiff << "\n";
+  }
 
   double t_lu = -1;
   if(sparselu)

@@ -16,6 +16,8 @@
 #include <CGAL_bof/Mapping_function/compute_mapping_function.h>
 #include <CGAL_bof/Preparation/read_triangle_mesh.h>
 #include <CGAL_bof/Retrieval/evaluate_retrieval.h>
+#include <CGAL_bof/Spectral/Block_lanczos_traits.h>
+#include <CGAL_bof/Spectral/Spectra_traits.h>
 #include <CGAL_bof/Spectral/compute_laplace_beltrami_eigenbasis.h>
 #include <CGAL_bof/Spectral/cotangent_laplacian.h>
 #include <CGAL_bof/Spectral/spectral_distances.h>
@@ -246,17 +248,27 @@ PYBIND11_MODULE(cgal_bof, m)
 
   m.def(
       "eigenbasis",
-      [](const py::array& V, const py::array& F, std::size_t k, bool normalize_area, std::size_t threads) {
+      [](const py::array& V, const py::array& F, std::size_t k, bool normalize_area, std::size_t threads,
+         const std::string& solver, bool return_report) -> py::tuple {
         const Mesh tm = mesh_as_given(V, F);
         if(k < 1 || k >= tm.number_of_vertices())
           bad("k", std::to_string(k) + " eigenpairs of a mesh of " + std::to_string(tm.number_of_vertices()) +
                        " vertices (need 1 <= k < n)");
+        if(solver != "auto" && solver != "block" && solver != "spectra")
+          bad("solver", "must be 'auto', 'block' or 'spectra' (got '" + solver + "')");
         CGAL_bof::Laplace_beltrami_eigenbasis basis;
         {
           py::gil_scoped_release release;
-          basis = CGAL_bof::compute_laplace_beltrami_eigenbasis(
-              tm, CGAL_bof::parameters::number_of_eigenpairs(k).normalize_area(normalize_area).number_of_threads(threads));
+          const auto np = CGAL_bof::parameters::number_of_eigenpairs(k).normalize_area(normalize_area).number_of_threads(threads);
+          if(solver == "spectra")
+            basis = CGAL_bof::compute_laplace_beltrami_eigenbasis(tm, np.spectral_traits(CGAL_bof::Spectra_traits()));
+          else if(solver == "block")
+            basis = CGAL_bof::compute_laplace_beltrami_eigenbasis(
+                tm, np.spectral_traits(CGAL_bof::Block_lanczos_traits(1e-3, -1, 1e-10, 1000, 4, 4.0, 0)));
+          else
+            basis = CGAL_bof::compute_laplace_beltrami_eigenbasis(tm, np);
         }
+        const CGAL_bof::Eigensolver_report report = basis.solver_report();
         // Zero-copy: the three arrays are views of the library's basis, which they keep alive.
         auto* b = new CGAL_bof::Laplace_beltrami_eigenbasis(std::move(basis));
         const py::capsule owner(b, [](void* p) { delete static_cast<CGAL_bof::Laplace_beltrami_eigenbasis*>(p); });
@@ -264,14 +276,71 @@ PYBIND11_MODULE(cgal_bof, m)
         const py::array values({kk}, {d}, b->eigenvalues().data(), owner);
         const py::array vectors({n, kk}, {d, d * n}, b->eigenvectors().data(), owner); // column-major (Fortran order)
         const py::array mass({n}, {d}, b->mass().data(), owner);
-        return py::make_tuple(values, vectors, mass);
+        if(!return_report) return py::make_tuple(values, vectors, mass);
+        py::dict r;
+        r["method"] = report.method;
+        r["computed"] = report.computed;
+        r["block_size"] = report.block_size;
+        r["subspace_dimension"] = report.subspace_dimension;
+        r["restarts"] = report.iterations;
+        r["operations"] = report.operations;
+        r["shift"] = report.shift;
+        r["total_seconds"] = report.total_seconds;
+        r["factorization_seconds"] = report.factorization_seconds;
+        r["solve_seconds"] = report.solve_seconds;
+        r["orthogonalization_seconds"] = report.orthogonalization_seconds;
+        r["rayleigh_ritz_seconds"] = report.rayleigh_ritz_seconds;
+        return py::make_tuple(values, vectors, mass, r);
       },
       py::arg("V"), py::arg("F"), py::arg("k") = 100, py::arg("normalize_area") = true, py::arg("threads") = 0,
+      py::arg("solver") = "auto", py::arg("return_report") = false,
       "The k smallest eigenpairs of the cotangent Laplace-Beltrami operator of (V, F) as given (S phi = lambda M phi, "
       "S positive semi-definite, M the lumped mass): (eigenvalues (k,), eigenvectors (n, k) M-orthonormal, mass (n,)). "
       "With normalize_area (the library's default) the mesh is rescaled to unit area first: the eigenvalues are "
       "multiplied by the area and the mass sums to 1. The arrays are views of the library's result (no copy; "
-      "evecs in Fortran order).");
+      "evecs in Fortran order). solver: 'auto' (the library's default, Block_lanczos_traits: block Lanczos from "
+      "5,000 vertices, single-vector below), 'block' (block Lanczos at any size), 'spectra' (Spectra_traits with its defaults). "
+      "return_report adds a fourth element: the solver's report as a dict (method, restarts, operations, "
+      "shift, and the seconds of the whole solve, the factorisation, the solves, the reorthogonalisation and the "
+      "Rayleigh-Ritz steps; 0 where a method does not measure them).");
+
+  m.def(
+      "solve_eigenproblem",
+      [](const Eigen::SparseMatrix<double>& S, const Eigen::SparseMatrix<double>& M, std::size_t k, const std::string& solver) {
+        if(S.rows() != S.cols() || M.rows() != S.rows() || M.cols() != S.rows())
+          bad("S, M", "must be square and of the same size");
+        if(k < 1 || Eigen::Index(k) >= S.rows()) bad("k", "needs 1 <= k < n");
+        if(solver != "auto" && solver != "block" && solver != "spectra")
+          bad("solver", "must be 'auto', 'block' or 'spectra' (got '" + solver + "')");
+        Eigen::VectorXd values;
+        Eigen::MatrixXd vectors;
+        CGAL_bof::Eigensolver_report report;
+        bool ok = false;
+        {
+          py::gil_scoped_release release;
+          if(solver == "spectra") ok = CGAL_bof::Spectra_traits().solve_generalized_eigenproblem(S, M, k, values, vectors, &report);
+          else if(solver == "block")
+            ok = CGAL_bof::Block_lanczos_traits(1e-3, -1, 1e-10, 1000, 4, 4.0, 0)
+                     .solve_generalized_eigenproblem(S, M, k, values, vectors, &report);
+          else ok = CGAL_bof::Block_lanczos_traits().solve_generalized_eigenproblem(S, M, k, values, vectors, &report);
+        }
+        if(!ok) throw std::runtime_error("the eigensolver failed: " + report.message);
+        py::dict r;
+        r["method"] = report.method;
+        r["operations"] = report.operations;
+        r["shift"] = report.shift;
+        r["total_seconds"] = report.total_seconds;
+        r["factorization_seconds"] = report.factorization_seconds;
+        r["solve_seconds"] = report.solve_seconds;
+        r["orthogonalization_seconds"] = report.orthogonalization_seconds;
+        r["rayleigh_ritz_seconds"] = report.rayleigh_ritz_seconds;
+        return py::make_tuple(values, vectors, r);
+      },
+      py::arg("S"), py::arg("M"), py::arg("k") = 100, py::arg("solver") = "auto",
+      "The k smallest eigenpairs of S phi = lambda M phi for given scipy.sparse matrices (S symmetric positive "
+      "semi-definite, M symmetric positive definite, both in full storage, e.g. from laplacian()), by the library's "
+      "eigensolver (solver as in eigenbasis()): (eigenvalues (k,), eigenvectors (n, k) M-orthonormal, report dict). "
+      "The shift is -1e-3 / trace(M).");
 
   m.def(
       "laplacian",

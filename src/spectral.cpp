@@ -6,9 +6,11 @@
 // cache, the spectral distances), and of the shared internal/mesh_topology.h and
 // internal/resample_closed_polygon.h, compiled once. The only file of the library that includes
 // Spectra.
+#include <CGAL_bof/Spectral/internal/Block_lanczos_traits_impl.h>
 #include <CGAL_bof/Spectral/internal/Dense_eigen_traits_impl.h>
 #include <CGAL_bof/Spectral/internal/Eigenbasis_cache_impl.h>
 #include <CGAL_bof/Spectral/internal/Spectra_traits_impl.h>
+#include <CGAL_bof/Spectral/internal/block_lanczos_impl.h>
 #include <CGAL_bof/Spectral/internal/compute_laplace_beltrami_eigenbasis_impl.h>
 #include <CGAL_bof/Spectral/internal/cotangent_laplacian_impl.h>
 #include <CGAL_bof/Spectral/internal/spectral_distances_impl.h>

@@ -1,6 +1,11 @@
 // Stage 1: cotangent Laplacian, eigenbasis, spectral distances, eigenbasis cache.
 #include <CGAL_bof/Preparation/read_triangle_mesh.h>
+#include <CGAL_bof/Spectral/Block_lanczos_traits.h>
 #include <CGAL_bof/Spectral/Dense_eigen_traits.h>
+#include <CGAL_bof/Spectral/Spectra_traits.h>
+#include <CGAL_bof/Spectral/internal/block_kernels.h>
+#include <CGAL_bof/Spectral/internal/block_lanczos.h>
+#include <CGAL_bof/internal/random.h>
 #include <CGAL_bof/Spectral/compute_laplace_beltrami_eigenbasis.h>
 #include <CGAL_bof/Spectral/spectral_distances.h>
 
@@ -8,6 +13,7 @@
 #include <CGAL/Surface_mesh.h>
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/SparseCholesky>
 
 #include <gtest/gtest.h>
 
@@ -315,7 +321,7 @@ TEST(Eigenbasis, AgreesWithScipyOnRealMeshes)
   std::string line;
   std::getline(in, line);
   int checked = 0;
-  double worst = 0;
+  double worst = 0, worst_block = 0;
   while(std::getline(in, line))
   {
     std::stringstream ls(line);
@@ -326,13 +332,200 @@ TEST(Eigenbasis, AgreesWithScipyOnRealMeshes)
     Mesh tm;
     CGAL_bof::read_triangle_mesh(meshes + "/" + model + ".off", tm);
     const auto basis = CGAL_bof::compute_laplace_beltrami_eigenbasis(tm, bp::number_of_eigenpairs(ref.size()));
+    // The block method, forced below its size threshold.
+    const auto block = CGAL_bof::compute_laplace_beltrami_eigenbasis(
+        tm, bp::number_of_eigenpairs(ref.size()).spectral_traits(CGAL_bof::Block_lanczos_traits(1e-3, -1, 1e-10, 1000, 4, 4.0, 0)));
+    EXPECT_EQ(block.solver_report().method, "block Lanczos");
     for(std::size_t i = 1; i < ref.size(); ++i)
+    {
       worst = std::max(worst, std::abs(basis.eigenvalue(i) - ref[i]) / ref[i]);
+      worst_block = std::max(worst_block, std::abs(block.eigenvalue(i) - ref[i]) / ref[i]);
+    }
     ++checked;
   }
   EXPECT_EQ(checked, 25);
   EXPECT_LT(worst, 1e-8);
-  std::cout << "largest relative difference to scipy over 25 meshes x 49 eigenvalues: " << worst << std::endl;
+  EXPECT_LT(worst_block, 1e-8);
+  std::cout << "largest relative difference to scipy over 25 meshes x 49 eigenvalues: " << worst << " (block Lanczos "
+            << worst_block << ")" << std::endl;
+}
+
+// ------------------------------------------------------------------ block Lanczos (issue 19)
+
+namespace {
+
+CGAL_bof::Block_lanczos_traits forced_block(int block_size = 4)
+{
+  return CGAL_bof::Block_lanczos_traits(1e-3, -1, 1e-10, 1000, block_size, 2.0, 0);
+}
+
+} // namespace
+
+TEST(BlockLanczos, BlockSolveEqualsOneLdltSolvePerColumn)
+{
+  const Mesh tm = bof_test::to_mesh<Mesh>(bof_test::perturbed(bof_test::icosphere(3), 0.03, 7));
+  Eigen::SparseMatrix<double> S, M;
+  CGAL_bof::cotangent_laplacian(tm, S, M);
+  const Eigen::VectorXd mass = M.diagonal();
+  const double sigma = -0.1;
+  CGAL_bof::internal::Ldlt_block_shift_invert op;
+  ASSERT_TRUE(op.factorize(S, mass, sigma));
+  Eigen::SparseMatrix<double> A = S - sigma * M;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(A);
+  const Eigen::VectorXd r = mass.cwiseSqrt();
+  for(int b : {1, 3, 4, 7, 8, 13, 16, 21})
+  {
+    const Eigen::MatrixXd X = Eigen::MatrixXd::Random(S.rows(), b);
+    Eigen::MatrixXd Y;
+    op.apply(X, Y);
+    ASSERT_EQ(Y.cols(), b);
+    for(int c = 0; c < b; ++c)
+    {
+      const Eigen::VectorXd y = r.asDiagonal() * ldlt.solve(Eigen::VectorXd(r.asDiagonal() * X.col(c)));
+      EXPECT_LT((Y.col(c) - y).norm(), 1e-12 * y.norm()) << "block of " << b << ", column " << c;
+    }
+  }
+  // Not positive definite: refused.
+  EXPECT_FALSE(op.factorize(S, mass, 50.0));
+}
+
+TEST(BlockLanczos, KernelsGiveTheSameBitsOnEveryInstructionSet)
+{
+#if CGAL_BOF_DISPATCH_AVX2
+  if(!CGAL_bof::internal::block_kernels::cpu_has_avx2()) GTEST_SKIP() << "the CPU has no AVX2";
+  namespace bk = CGAL_bof::internal::block_kernels;
+  const Eigen::Index n = 1000, c = 37;
+  const Eigen::MatrixXd V = Eigen::MatrixXd::Random(n, c);
+  const Eigen::MatrixXd W0 = Eigen::MatrixXd::Random(8, n); // row-major n × 8
+  Eigen::MatrixXd C1(8, c), C2(8, c), W1 = W0, W2 = W0;
+  bk::project_body<8>(V.data(), n, n, c, W0.data(), C1.data());
+  bk::project_avx2<8>(V.data(), n, n, c, W0.data(), C2.data());
+  EXPECT_EQ(std::memcmp(C1.data(), C2.data(), sizeof(double) * std::size_t(C1.size())), 0);
+  bk::accumulate_body<8, -1>(V.data(), n, n, c, C1.data(), W1.data());
+  bk::accumulate_avx2<8, -1>(V.data(), n, n, c, C1.data(), W2.data());
+  EXPECT_EQ(std::memcmp(W1.data(), W2.data(), sizeof(double) * std::size_t(W1.size())), 0);
+  EXPECT_GT((W1 - W0).norm(), 0.0);
+  // The triangular solves, on a random unit lower triangular factor.
+  std::vector<int> Lp{0}, Li;
+  std::vector<double> Lx, inv_d;
+  CGAL_bof::internal::Random rng(3);
+  for(int j = 0; j < int(n); ++j)
+  {
+    for(int i = j + 1; i < std::min(int(n), j + 6); ++i)
+    {
+      Li.push_back(i);
+      Lx.push_back(rng.uniform(-0.3, 0.3));
+    }
+    Lp.push_back(int(Li.size()));
+    inv_d.push_back(1.0 / rng.uniform(1, 2));
+  }
+  Eigen::MatrixXd Z1 = W0, Z2 = W0;
+  bk::ldlt_solve_body<8>(int(n), Lp.data(), Li.data(), Lx.data(), inv_d.data(), Z1.data());
+  bk::ldlt_solve_avx2<8>(int(n), Lp.data(), Li.data(), Lx.data(), inv_d.data(), Z2.data());
+  EXPECT_EQ(std::memcmp(Z1.data(), Z2.data(), sizeof(double) * std::size_t(Z1.size())), 0);
+#else
+  GTEST_SKIP() << "no run-time dispatch in this build (not x86-64 GCC/Clang, or built for AVX2 already)";
+#endif
+}
+
+TEST(BlockLanczos, AgreesWithTheDenseSolverAndIsMassOrthonormal)
+{
+  const Mesh tm = bof_test::to_mesh<Mesh>(bof_test::perturbed(bof_test::icosphere(3), 0.03, 21));
+  const std::size_t k = 60;
+  const auto dense = CGAL_bof::compute_laplace_beltrami_eigenbasis(
+      tm, bp::number_of_eigenpairs(k).spectral_traits(CGAL_bof::Dense_eigen_traits()));
+  Eigen::SparseMatrix<double> S, M;
+  const double area = CGAL_bof::cotangent_laplacian(tm, S, M);
+  M /= area;
+  for(int b : {1, 4, 8})
+  {
+    const auto basis = CGAL_bof::compute_laplace_beltrami_eigenbasis(tm, bp::number_of_eigenpairs(k).spectral_traits(forced_block(b)));
+    ASSERT_EQ(basis.solver_report().method, "block Lanczos") << "block " << b;
+    EXPECT_LT(max_rel_diff(basis.eigenvalues(), dense.eigenvalues(), 1), 1e-9) << "block " << b;
+    EXPECT_NEAR(basis.eigenvalue(0), 0.0, 1e-8);
+    const Eigen::MatrixXd& U = basis.eigenvectors();
+    const Eigen::MatrixXd G = U.transpose() * (M * U);
+    EXPECT_LT((G - Eigen::MatrixXd::Identity(Eigen::Index(k), Eigen::Index(k))).cwiseAbs().maxCoeff(), 1e-10) << "block " << b;
+    const Eigen::MatrixXd R = S * U - M * U * basis.eigenvalues().asDiagonal();
+    EXPECT_LT(R.cwiseAbs().maxCoeff() / basis.eigenvalues().maxCoeff(), 1e-7) << "block " << b;
+  }
+}
+
+TEST(BlockLanczos, FindsEveryCopyOfTheRepeatedEigenvaluesOfASymmetricSphere)
+{
+  const Mesh tm = bof_test::to_mesh<Mesh>(bof_test::icosphere(3));
+  const std::size_t k = 30;
+  const auto dense = CGAL_bof::compute_laplace_beltrami_eigenbasis(
+      tm, bp::number_of_eigenpairs(k).spectral_traits(CGAL_bof::Dense_eigen_traits()));
+  for(int b : {1, 2, 4})
+  {
+    const auto block = CGAL_bof::compute_laplace_beltrami_eigenbasis(tm, bp::number_of_eigenpairs(k).spectral_traits(forced_block(b)));
+    EXPECT_LT(max_rel_diff(block.eigenvalues(), dense.eigenvalues(), 1), 1e-8) << "block " << b;
+  }
+}
+
+TEST(BlockLanczos, IsDeterministicAndFallsBackToSpectraWhereItDoesNotPay)
+{
+  Mesh tm;
+  const std::string file = bof_test::data_dir() + "/shrec10_subset25/meshes/T8.off";
+  if(!bof_test::file_exists(file)) GTEST_SKIP() << "data not found (" << file << ")";
+  CGAL_bof::read_triangle_mesh(file, tm);
+  // Below the size threshold the default is Spectra_traits (margin 10, Krylov space 2.5 (k + 10) + 1),
+  // bit for bit.
+  const auto by_default = CGAL_bof::compute_laplace_beltrami_eigenbasis(tm);
+  const auto spectra =
+      CGAL_bof::compute_laplace_beltrami_eigenbasis(tm, bp::spectral_traits(CGAL_bof::Spectra_traits(1e-3, 10, 1e-10, 1000, 2.5)));
+  EXPECT_EQ(by_default.eigenvalues(), spectra.eigenvalues());
+  EXPECT_EQ(by_default.eigenvectors(), spectra.eigenvectors());
+  EXPECT_NE(by_default.solver_report().method.find("Spectra"), std::string::npos) << by_default.solver_report().method;
+  // The block method twice: the same bits (seeded start block).
+  const auto a = CGAL_bof::compute_laplace_beltrami_eigenbasis(tm, bp::spectral_traits(forced_block()));
+  const auto b = CGAL_bof::compute_laplace_beltrami_eigenbasis(tm, bp::spectral_traits(forced_block()));
+  EXPECT_EQ(a.eigenvalues(), b.eigenvalues());
+  EXPECT_EQ(a.eigenvectors(), b.eigenvectors());
+  EXPECT_LT(max_rel_diff(a.eigenvalues(), spectra.eigenvalues(), 1), 1e-10);
+  const CGAL_bof::Eigensolver_report& r = a.solver_report();
+  EXPECT_EQ(r.block_size, 4u);
+  EXPECT_EQ(r.computed, 110u);
+  EXPECT_GE(r.operations, 220u);
+  EXPECT_GE(r.iterations, 1u); // the test's basis (2 (k + margin)) is restarted
+  EXPECT_GT(r.solve_seconds, 0.0);
+  EXPECT_GT(r.orthogonalization_seconds, 0.0);
+  EXPECT_GE(r.total_seconds, r.factorization_seconds + r.solve_seconds + r.orthogonalization_seconds);
+  // A full (non-diagonal) mass matrix: Spectra's generalised mode.
+  const auto full = CGAL_bof::compute_laplace_beltrami_eigenbasis(
+      tm, bp::number_of_eigenpairs(20).mass_matrix_type(CGAL_bof::Mass_matrix_type::FULL_FEM).spectral_traits(forced_block()));
+  EXPECT_NE(full.solver_report().method.find("non-diagonal"), std::string::npos) << full.solver_report().method;
+}
+
+TEST(BlockLanczos, ABasisTooSmallOrABadOperatorIsAReportedFailure)
+{
+  CGAL_bof::internal::Block_lanczos_options o;
+  o.wanted = 10;
+  o.block_size = 4;
+  o.subspace = 30;
+  Eigen::VectorXd theta;
+  Eigen::MatrixXd X;
+  CGAL_bof::internal::Block_lanczos_outcome out;
+  const auto identity = [](const Eigen::Ref<const Eigen::MatrixXd>& in, Eigen::MatrixXd& res) { res = in; };
+  EXPECT_FALSE(CGAL_bof::internal::block_lanczos_largest(identity, 20, o, theta, X, out)); // 30 + 8 > 20
+  EXPECT_NE(out.message.find("inconsistent sizes"), std::string::npos) << out.message;
+  // A diagonal operator with known eigenvalues 1..200: the 10 largest, exactly.
+  const auto diagonal = [](const Eigen::Ref<const Eigen::MatrixXd>& in, Eigen::MatrixXd& res) {
+    res = Eigen::VectorXd::LinSpaced(in.rows(), 1, double(in.rows())).asDiagonal() * in;
+  };
+  ASSERT_TRUE(CGAL_bof::internal::block_lanczos_largest(diagonal, 200, o, theta, X, out)) << out.message;
+  for(int i = 0; i < 10; ++i) EXPECT_NEAR(theta[i], 200.0 - i, 1e-9 * 200);
+  // No restart allowed and a slowly converging spectrum: the failure says why.
+  o.max_restarts = 0;
+  o.subspace = 24;
+  const auto clustered = [](const Eigen::Ref<const Eigen::MatrixXd>& in, Eigen::MatrixXd& res) {
+    Eigen::VectorXd d(in.rows());
+    for(Eigen::Index i = 0; i < d.size(); ++i) d[i] = 1.0 + 1e-3 * double(i);
+    res = d.asDiagonal() * in;
+  };
+  EXPECT_FALSE(CGAL_bof::internal::block_lanczos_largest(clustered, 2000, o, theta, X, out));
+  EXPECT_NE(out.message.find("did not converge"), std::string::npos) << out.message;
 }
 
 // ------------------------------------------------------------------ non-finite values (issue 8)

@@ -34,6 +34,29 @@ struct Eigensolver_report
   double shift = 0;
   /// Empty on success, else why the solve failed.
   std::string message;
+  /// The method that produced the result (e.g. "block Lanczos", or the fallback and why).
+  std::string method;
+  /// Vectors per block of a block method (0 otherwise).
+  std::size_t block_size = 0;
+  /// Blocks added to the basis by a block method, and how many of them needed a second
+  /// Gram–Schmidt pass.
+  std::size_t expansions = 0;
+  /** \var second_passes
+      Blocks that needed a second Gram–Schmidt pass. */
+  std::size_t second_passes = 0;
+  /// Wall-clock seconds: the whole solve, and the parts a shift-invert method measures — the
+  /// sparse factorisation, the operator applications (triangular solves), the reorthogonalisation
+  /// of new vectors against the basis, the Rayleigh–Ritz steps and restarts (0 when not measured).
+  double total_seconds = 0;
+  /** \var factorization_seconds
+      Seconds of the sparse factorisation(s). */
+  double factorization_seconds = 0;
+  /** Seconds of the operator applications (triangular solves). */
+  double solve_seconds = 0;
+  /** Seconds of the reorthogonalisation. */
+  double orthogonalization_seconds = 0;
+  /** Seconds of the Rayleigh–Ritz steps and restarts. */
+  double rayleigh_ritz_seconds = 0;
 };
 
 } // namespace CGAL_bof

@@ -57,9 +57,12 @@ public:
   /// \param margin extra eigenpairs computed and discarded; a negative value means `max(10, k/5)`
   /// \param tolerance relative tolerance of the Ritz values (Spectra's `tol`)
   /// \param max_restarts maximum number of Lanczos restarts per attempt
+  /// \param subspace_factor Krylov subspace dimension `ncv = max(⌊subspace_factor · nev⌋ + 1, nev + 20)`,
+  ///        `nev = k + margin` (2: Spectra's and ARPACK's usual `2 nev + 1`)
   explicit Spectra_traits(double shift_factor = 1e-3, int margin = -1, double tolerance = 1e-10,
-                          int max_restarts = 1000)
-    : m_shift_factor(shift_factor), m_margin(margin), m_tolerance(tolerance), m_max_restarts(max_restarts)
+                          int max_restarts = 1000, double subspace_factor = 2.0)
+    : m_shift_factor(shift_factor), m_margin(margin), m_tolerance(tolerance), m_max_restarts(max_restarts),
+      m_subspace_factor(subspace_factor)
   {}
 
   /// Computes the `k` smallest eigenpairs of `S φ = λ M φ` (`S` symmetric positive semi-definite,
@@ -74,6 +77,7 @@ private:
   int m_margin;
   double m_tolerance;
   int m_max_restarts;
+  double m_subspace_factor;
 };
 
 } // namespace CGAL_bof

@@ -10,6 +10,7 @@
 #include <CGAL_bof/config.h>
 #include <CGAL_bof/Spectral/Eigenbasis_cache.h>
 #include <CGAL_bof/Spectral/Laplace_beltrami_eigenbasis.h>
+#include <CGAL_bof/Spectral/Block_lanczos_traits.h>
 #include <CGAL_bof/Spectral/Spectra_traits.h>
 #include <CGAL_bof/Spectral/cotangent_laplacian.h>
 
@@ -65,7 +66,7 @@ Laplace_beltrami_eigenbasis solve_eigenbasis(const Eigen::SparseMatrix<double>& 
 /// | `normalize_area` | compute the eigenpairs of the mesh rescaled to unit area | `bool` | `true` |
 /// | `mass_matrix_type` | mass discretisation | `Mass_matrix_type` | `LUMPED_BARYCENTRIC` |
 /// | `cotangent_epsilon` | margin of the intrinsic mollification | `double` | `1e-6` |
-/// | `spectral_traits` | the eigensolver | a model of `SpectralTraits` | `Spectra_traits()` |
+/// | `spectral_traits` | the eigensolver | a model of `SpectralTraits` | `Block_lanczos_traits()` |
 /// | `vertex_point_map` | the point of each vertex | a model of `ReadablePropertyMap` | `get_const_property_map(CGAL::vertex_point, tm)` |
 /// | `eigenbasis_cache` | read the basis from this cache when it holds a valid entry, else store it there | `Eigenbasis_cache*` | `nullptr` (no cache) |
 /// | `vertex_index_map` | row of each vertex | a model of `ReadablePropertyMap` | `CGAL::get_initialized_vertex_index_map(tm, np)` |
@@ -79,7 +80,7 @@ Laplace_beltrami_eigenbasis compute_laplace_beltrami_eigenbasis(
   using CGAL::parameters::get_parameter;
   const std::size_t k = choose_parameter(get_parameter(np, internal_np::number_of_eigenpairs), std::size_t(100));
   const bool normalize = choose_parameter(get_parameter(np, internal_np::normalize_area), true);
-  const auto traits = choose_parameter(get_parameter(np, internal_np::spectral_traits), Spectra_traits());
+  const auto traits = choose_parameter(get_parameter(np, internal_np::spectral_traits), Block_lanczos_traits());
   Eigenbasis_cache* cache = choose_parameter(get_parameter(np, internal_np::eigenbasis_cache),
                                              static_cast<Eigenbasis_cache*>(nullptr));
   std::uint64_t key = 0;

@@ -14,6 +14,7 @@
 #include <Spectra/SymGEigsShiftSolver.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <stdexcept>
 
@@ -104,9 +105,14 @@ CGAL_BOF_INLINE bool Spectra_traits::solve_generalized_eigenproblem(const Sparse
                                                                     std::size_t k, Vector& values, Matrix& vectors,
                                                                     Eigensolver_report* report) const
 {
+  const auto start = std::chrono::steady_clock::now();
+  const auto seconds_since = [](std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
   Eigensolver_report local;
   Eigensolver_report& r = report ? *report : local;
   r = Eigensolver_report();
+  r.method = "Spectra shift-invert Lanczos";
   r.requested = k;
   const Eigen::Index n = S.rows();
   if(k == 0 || static_cast<Eigen::Index>(k) >= n)
@@ -123,7 +129,8 @@ CGAL_BOF_INLINE bool Spectra_traits::solve_generalized_eigenproblem(const Sparse
   const bool diagonal = internal::is_diagonal(M);
   Eigen::VectorXd mass = M.diagonal();
 
-  Eigen::Index ncv = (std::min)(n, (std::max)(2 * nev + 1, nev + 20));
+  Eigen::Index ncv = (std::min)(
+      n, (std::max)(static_cast<Eigen::Index>(std::floor((std::max)(1.0, m_subspace_factor) * double(nev))) + 1, nev + 20));
   for(int attempt = 0; attempt < 3; ++attempt)
   {
     if(attempt == 1) ncv = (std::min)(n, 2 * ncv);
@@ -137,7 +144,9 @@ CGAL_BOF_INLINE bool Spectra_traits::solve_generalized_eigenproblem(const Sparse
       if(diagonal)
       {
         internal::Diagonal_mass_shift_invert_op op(S, mass);
-        Spectra::SymEigsShiftSolver<internal::Diagonal_mass_shift_invert_op> es(op, nev, ncv, sigma);
+        const auto t0 = std::chrono::steady_clock::now();
+        Spectra::SymEigsShiftSolver<internal::Diagonal_mass_shift_invert_op> es(op, nev, ncv, sigma); // factorises
+        r.factorization_seconds += seconds_since(t0);
         es.init();
         es.compute(Spectra::SortRule::LargestMagn, m_max_restarts, m_tolerance, Spectra::SortRule::SmallestAlge);
         if(es.info() == Spectra::CompInfo::Successful)
@@ -151,6 +160,7 @@ CGAL_BOF_INLINE bool Spectra_traits::solve_generalized_eigenproblem(const Sparse
           vectors = inv_sqrt.asDiagonal() * U.leftCols(static_cast<Eigen::Index>(k));
           r.converged = true;
           r.message.clear();
+          r.total_seconds = seconds_since(start);
           return true;
         }
       }
@@ -158,9 +168,11 @@ CGAL_BOF_INLINE bool Spectra_traits::solve_generalized_eigenproblem(const Sparse
       {
         internal::General_shift_invert_op op(S, M);
         Spectra::SparseSymMatProd<double> bop(M);
+        const auto t0 = std::chrono::steady_clock::now();
         Spectra::SymGEigsShiftSolver<internal::General_shift_invert_op, Spectra::SparseSymMatProd<double>,
                                      Spectra::GEigsMode::ShiftInvert>
-            es(op, bop, nev, ncv, sigma);
+            es(op, bop, nev, ncv, sigma); // factorises
+        r.factorization_seconds += seconds_since(t0);
         es.init();
         es.compute(Spectra::SortRule::LargestMagn, m_max_restarts, m_tolerance, Spectra::SortRule::SmallestAlge);
         if(es.info() == Spectra::CompInfo::Successful)
@@ -173,6 +185,7 @@ CGAL_BOF_INLINE bool Spectra_traits::solve_generalized_eigenproblem(const Sparse
           vectors = U.leftCols(static_cast<Eigen::Index>(k));
           r.converged = true;
           r.message.clear();
+          r.total_seconds = seconds_since(start);
           return true;
         }
       }
@@ -184,6 +197,7 @@ CGAL_BOF_INLINE bool Spectra_traits::solve_generalized_eigenproblem(const Sparse
       r.message = e.what();
     }
   }
+  r.total_seconds = seconds_since(start);
   return false;
 }
 

@@ -1,0 +1,327 @@
+// Copyright (c) 2026 CGAL_bof contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+#ifndef CGAL_BOF_SPECTRAL_INTERNAL_BLOCK_LANCZOS_IMPL_H
+#define CGAL_BOF_SPECTRAL_INTERNAL_BLOCK_LANCZOS_IMPL_H
+
+// Definitions of <CGAL_bof/Spectral/internal/block_lanczos.h>: included by it in header-only mode,
+// compiled once into CGAL_bof::compiled with CGAL_BOF_SEPARATE_COMPILATION.
+
+#include <CGAL_bof/Spectral/internal/block_kernels.h>
+#include <CGAL_bof/Spectral/internal/block_lanczos.h>
+#include <CGAL_bof/internal/random.h>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/QR>
+#include <Eigen/SparseCholesky>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numeric>
+#include <vector>
+
+namespace CGAL_bof {
+namespace internal {
+
+CGAL_BOF_INLINE bool Ldlt_block_shift_invert::factorize(const Eigen::SparseMatrix<double>& S, const Eigen::VectorXd& mass,
+                                                        double sigma)
+{
+  m_n = S.rows();
+  Eigen::SparseMatrix<double> A = S;
+  for(Eigen::Index i = 0; i < m_n; ++i) A.coeffRef(i, i) -= sigma * mass[i];
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::AMDOrdering<int>> ldlt(A);
+  if(ldlt.info() != Eigen::Success) return false;
+  const Eigen::VectorXd d = ldlt.vectorD();
+  if(!(d.array() > 0).all()) return false;
+  m_inv_d = d.cwiseInverse();
+  m_sqrt_mass = mass.cwiseSqrt();
+  // P A Pᵀ = L D Lᵀ with (P x)[indices[i]] = x[i].
+  const auto& P = ldlt.permutationP().indices();
+  m_perm.assign(P.data(), P.data() + m_n);
+  const Eigen::SparseMatrix<double>& L = ldlt.matrixL().nestedExpression();
+  m_Lp.assign(std::size_t(m_n) + 1, 0);
+  m_Li.clear();
+  m_Lx.clear();
+  for(Eigen::Index j = 0; j < m_n; ++j)
+  {
+    for(Eigen::SparseMatrix<double>::InnerIterator it(L, j); it; ++it)
+      if(it.row() > j) // unit diagonal
+      {
+        m_Li.push_back(int(it.row()));
+        m_Lx.push_back(it.value());
+      }
+    m_Lp[std::size_t(j) + 1] = int(m_Li.size());
+  }
+  return true;
+}
+
+CGAL_BOF_INLINE void Ldlt_block_shift_invert::apply(const Eigen::Ref<const Eigen::MatrixXd>& X, Eigen::MatrixXd& Y) const
+{
+  const Eigen::Index n = m_n, b = X.cols();
+  Y.resize(n, b);
+  for(Eigen::Index c0 = 0; c0 < b; c0 += 16)
+  {
+    const Eigen::Index w = std::min<Eigen::Index>(16, b - c0);
+    const int B = block_kernels::padded_width(w);
+    m_z.assign(std::size_t(n) * std::size_t(B), 0.0);
+    for(Eigen::Index c = 0; c < w; ++c)
+      for(Eigen::Index i = 0; i < n; ++i)
+        m_z[std::size_t(m_perm[std::size_t(i)]) * std::size_t(B) + std::size_t(c)] = m_sqrt_mass[i] * X(i, c0 + c);
+    const int nn = int(n);
+    const int *Lp = m_Lp.data(), *Li = m_Li.data();
+    const double *Lx = m_Lx.data(), *inv_d = m_inv_d.data();
+    switch(B)
+    {
+    case 4: block_kernels::ldlt_solve<4>(nn, Lp, Li, Lx, inv_d, m_z.data()); break;
+    case 8: block_kernels::ldlt_solve<8>(nn, Lp, Li, Lx, inv_d, m_z.data()); break;
+    default: block_kernels::ldlt_solve<16>(nn, Lp, Li, Lx, inv_d, m_z.data()); break;
+    }
+    for(Eigen::Index c = 0; c < w; ++c)
+      for(Eigen::Index i = 0; i < n; ++i)
+        Y(i, c0 + c) = m_sqrt_mass[i] * m_z[std::size_t(m_perm[std::size_t(i)]) * std::size_t(B) + std::size_t(c)];
+  }
+}
+
+namespace block_lanczos {
+
+inline double elapsed_seconds(std::chrono::steady_clock::time_point t0)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+template <int B>
+void gram_schmidt_kernels(const double* V, Eigen::Index ldv, Eigen::Index n, Eigen::Index c, double* rows, double* coef)
+{
+  block_kernels::project<B>(V, ldv, n, c, rows, coef);
+  block_kernels::accumulate<B, -1>(V, ldv, n, c, coef, rows);
+}
+
+// One pass of block Gram–Schmidt: C = Vᵀ W, W −= V C, for W (n × b, column-major, b ≤ 16).
+// Against the columns [first, first + c) of V.
+inline void gram_schmidt_pass(const Eigen::MatrixXd& Vfull, Eigen::Index first, Eigen::Index c, Eigen::MatrixXd& W,
+                              Eigen::MatrixXd& C, std::vector<double>& rows, std::vector<double>& coef)
+{
+  const Eigen::Index n = W.rows(), b = W.cols();
+  const int B = block_kernels::padded_width(b);
+  rows.assign(std::size_t(n * B), 0.0);
+  for(Eigen::Index k = 0; k < b; ++k)
+    for(Eigen::Index i = 0; i < n; ++i) rows[std::size_t(i * B + k)] = W(i, k);
+  coef.resize(std::size_t(c * B));
+  const Eigen::Index ldv = Vfull.rows();
+  const double* V = Vfull.data() + first * ldv;
+  switch(B)
+  {
+  case 4: gram_schmidt_kernels<4>(V, ldv, n, c, rows.data(), coef.data()); break;
+  case 8: gram_schmidt_kernels<8>(V, ldv, n, c, rows.data(), coef.data()); break;
+  default: gram_schmidt_kernels<16>(V, ldv, n, c, rows.data(), coef.data()); break;
+  }
+  C.resize(c, b);
+  for(Eigen::Index k = 0; k < b; ++k)
+  {
+    for(Eigen::Index i = 0; i < n; ++i) W(i, k) = rows[std::size_t(i * B + k)];
+    for(Eigen::Index j = 0; j < c; ++j) C(j, k) = coef[std::size_t(j * B + k)];
+  }
+}
+
+// U = V[:, 0:c] Y (Y is c × p), sixteen columns of U at a time.
+inline void multiply_basis(const Eigen::MatrixXd& Vfull, Eigen::Index c, const Eigen::MatrixXd& Y, Eigen::MatrixXd& U,
+                           std::vector<double>& rows, std::vector<double>& coef)
+{
+  const Eigen::Index n = Vfull.rows(), p = Y.cols();
+  U.resize(n, p);
+  for(Eigen::Index g = 0; g < p; g += 16)
+  {
+    const Eigen::Index w = (std::min<Eigen::Index>)(16, p - g);
+    coef.assign(std::size_t(c * 16), 0.0);
+    for(Eigen::Index j = 0; j < c; ++j)
+      for(Eigen::Index k = 0; k < w; ++k) coef[std::size_t(j * 16 + k)] = Y(j, g + k);
+    rows.assign(std::size_t(n * 16), 0.0);
+    block_kernels::accumulate<16, 1>(Vfull.data(), Vfull.rows(), n, c, coef.data(), rows.data());
+    for(Eigen::Index k = 0; k < w; ++k)
+      for(Eigen::Index i = 0; i < n; ++i) U(i, g + k) = rows[std::size_t(i * 16 + k)];
+  }
+}
+
+// Q (n × b) with orthonormal columns spanning W's, W = Q R (R upper triangular, b × b); qr keeps
+// its storage from one call to the next.
+inline void thin_qr(const Eigen::MatrixXd& W, Eigen::MatrixXd& Q, Eigen::MatrixXd& R, Eigen::HouseholderQR<Eigen::MatrixXd>& qr)
+{
+  const Eigen::Index n = W.rows(), b = W.cols();
+  qr.compute(W);
+  R = qr.matrixQR().topRows(b).triangularView<Eigen::Upper>();
+  Q.setIdentity(n, b);
+  Q.applyOnTheLeft(qr.householderQ());
+}
+
+} // namespace block_lanczos
+
+CGAL_BOF_INLINE bool block_lanczos_largest(const Block_operator& op, Eigen::Index n, const Block_lanczos_options& o,
+                                           Eigen::VectorXd& theta, Eigen::MatrixXd& X, Block_lanczos_outcome& out)
+{
+  using namespace block_lanczos;
+  out = Block_lanczos_outcome();
+  const Eigen::Index b = o.block_size, m = o.subspace, nev = o.wanted;
+  if(b < 1 || nev < 1 || m < nev + 2 * b || m + 2 * b > n)
+  {
+    out.message = "block Lanczos: inconsistent sizes (n = " + std::to_string(n) + ", wanted = " + std::to_string(nev) +
+                  ", block = " + std::to_string(b) + ", subspace = " + std::to_string(m) + ")";
+    return false;
+  }
+  const Eigen::Index cap = m + 2 * b;
+  Eigen::MatrixXd V(n, cap), H = Eigen::MatrixXd::Zero(cap, cap);
+  Eigen::MatrixXd W, Q1, Q, R1, R2, Cl, C1, C2, C, Ry, U;
+  std::vector<double> rows, coef;
+  Eigen::HouseholderQR<Eigen::MatrixXd> qr;
+  Random rng(o.seed);
+  auto random_block = [&](Eigen::Ref<Eigen::MatrixXd> Z) {
+    for(Eigen::Index c = 0; c < Z.cols(); ++c)
+      for(Eigen::Index i = 0; i < Z.rows(); ++i) Z(i, c) = rng.uniform(-0.5, 0.5);
+  };
+
+  // Start block.
+  W.resize(n, b);
+  random_block(W);
+  thin_qr(W, Q, R1, qr);
+  V.leftCols(b) = Q;
+  Eigen::Index cur = b; // basis columns; the last block [cur − b, cur) is the one expanded next
+
+  // Convergence is checked (a Rayleigh–Ritz step) from `check_from` basis vectors on, every
+  // `check_every`, and at `subspace`, where the basis is restarted if not converged.
+  const Eigen::Index check_every = std::max<Eigen::Index>(b, o.check_every);
+  Eigen::Index next_check = std::min(m, std::max<Eigen::Index>(o.check_from, nev + b));
+  for(;;)
+  {
+    while(cur - b < next_check)
+    {
+      auto t0 = std::chrono::steady_clock::now();
+      op(V.middleCols(cur - b, b), W);
+      out.applications += std::size_t(b);
+      ++out.expansions;
+      out.apply_seconds += elapsed_seconds(t0);
+      t0 = std::chrono::steady_clock::now();
+      const auto Vc = V.leftCols(cur);
+      // The three-term recurrence first: against the last two blocks, where A V_j has its large
+      // components (after a thick restart, also the kept Ritz vectors: the test below catches it).
+      const Eigen::Index lo = std::max<Eigen::Index>(0, cur - 2 * b);
+      gram_schmidt_pass(V, lo, cur - lo, W, Cl, rows, coef);
+      const Eigen::RowVectorXd in_norms = W.colwise().norm();
+      // Then a full pass.
+      gram_schmidt_pass(V, 0, cur, W, C1, rows, coef);
+      C1.middleRows(lo, cur - lo) += Cl;
+      thin_qr(W, Q1, R1, qr);
+      // Another full pass unless no column lost more than 1 − 1/√2 of its norm in the full one
+      // (Daniel, Gragg, Kaufman & Stewart 1976: then it is orthogonal to working precision).
+      bool second = false;
+      for(Eigen::Index c = 0; c < b; ++c)
+        if(!(std::abs(R1(c, c)) > 0.7071 * in_norms[c])) second = true;
+      if(!second)
+      {
+        Q.swap(Q1);
+        R2.setIdentity(b, b);
+        C = C1;
+      }
+      else
+      {
+        ++out.second_passes;
+        gram_schmidt_pass(V, 0, cur, Q1, C2, rows, coef);
+        C = C1;
+        C.noalias() += C2 * R1;
+        // Breakdown: a column the second pass found (almost) inside the basis was rounding noise.
+        for(Eigen::Index c = 0; c < b; ++c)
+          if(Q1.col(c).norm() < 0.5)
+          {
+            R1.row(c).setZero();
+            random_block(Q1.col(c));
+            for(int pass = 0; pass < 2; ++pass)
+            {
+              const Eigen::VectorXd h = Vc.transpose() * Q1.col(c);
+              Q1.col(c).noalias() -= Vc * h;
+            }
+          }
+        thin_qr(Q1, Q, R2, qr);
+      }
+      V.middleCols(cur, b) = Q;
+      H.block(0, cur - b, cur, b) = C;
+      H.block(cur - b, 0, b, cur) = C.transpose();
+      Ry.noalias() = R2 * R1;
+      H.block(cur, cur - b, b, b) = Ry;
+      H.block(cur - b, cur, b, b) = Ry.transpose();
+      cur += b;
+      out.orthogonalization_seconds += elapsed_seconds(t0);
+    }
+
+    // Rayleigh–Ritz on the basis [0, mm); the block [mm, mm + b) is the next one.
+    auto t0 = std::chrono::steady_clock::now();
+    const Eigen::Index mm = cur - b;
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(H.topLeftCorner(mm, mm));
+    if(es.info() != Eigen::Success)
+    {
+      out.message = "block Lanczos: the eigensolver of the projected matrix failed";
+      return false;
+    }
+    // Descending order: column mm − 1 − i of the ascending solver is Ritz pair i.
+    const Eigen::MatrixXd& Y = es.eigenvectors();
+    const Eigen::VectorXd& ev = es.eigenvalues();
+    const Eigen::MatrixXd Bl = H.block(mm, mm - b, b, b);
+    const Eigen::MatrixXd S = Bl * Y.bottomRows(b); // b × mm: residual coordinates of every Ritz pair
+    Eigen::Index nconv = 0;
+    for(Eigen::Index i = 0; i < nev; ++i)
+    {
+      const Eigen::Index col = mm - 1 - i;
+      if(S.col(col).norm() <= o.tolerance * std::abs(ev[col])) ++nconv;
+    }
+    if(nconv == nev)
+    {
+      theta.resize(nev);
+      Eigen::MatrixXd Ysel(mm, nev);
+      for(Eigen::Index i = 0; i < nev; ++i)
+      {
+        theta[i] = ev[mm - 1 - i];
+        Ysel.col(i) = Y.col(mm - 1 - i);
+      }
+      multiply_basis(V, mm, Ysel, X, rows, coef);
+      out.rayleigh_ritz_seconds += elapsed_seconds(t0);
+      out.converged = true;
+      return true;
+    }
+    if(mm < m) // an early check: go on expanding
+    {
+      next_check = std::min(m, mm + check_every);
+      out.rayleigh_ritz_seconds += elapsed_seconds(t0);
+      continue;
+    }
+    if(out.restarts >= o.max_restarts)
+    {
+      out.message = "block Lanczos did not converge (" + std::to_string(o.max_restarts) + " restarts, " +
+                    std::to_string(nconv) + " of " + std::to_string(nev) + " pairs converged)";
+      out.rayleigh_ritz_seconds += elapsed_seconds(t0);
+      return false;
+    }
+    // Thick restart from the p largest Ritz vectors and the next block.
+    const Eigen::Index p = std::min(mm - b, nev + std::min(nconv, (mm - nev) / 2));
+    Eigen::MatrixXd Ysel(mm, p), Ssel(b, p);
+    Eigen::VectorXd tsel(p);
+    for(Eigen::Index i = 0; i < p; ++i)
+    {
+      Ysel.col(i) = Y.col(mm - 1 - i);
+      Ssel.col(i) = S.col(mm - 1 - i);
+      tsel[i] = ev[mm - 1 - i];
+    }
+    multiply_basis(V, mm, Ysel, U, rows, coef);
+    V.leftCols(p) = U;
+    V.middleCols(p, b) = V.middleCols(mm, b).eval();
+    H.setZero();
+    H.topLeftCorner(p, p).diagonal() = tsel;
+    H.block(p, 0, b, p) = Ssel;
+    H.block(0, p, p, b) = Ssel.transpose();
+    cur = p + b;
+    next_check = std::min(m, p + check_every);
+    ++out.restarts;
+    out.rayleigh_ritz_seconds += elapsed_seconds(t0);
+  }
+}
+
+} // namespace internal
+} // namespace CGAL_bof
+
+#endif // CGAL_BOF_SPECTRAL_INTERNAL_BLOCK_LANCZOS_IMPL_H
