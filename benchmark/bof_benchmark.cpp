@@ -75,6 +75,11 @@ Options parse(int argc, char** argv)
       ->type_name("N")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--seed", o.seed, "seed of every random choice (default: 0)")->type_name("S");
+  app.add_option("--target-vertices", o.target_vertices,
+                 "simplify every mesh to about N vertices after stage 0 (edge collapse, Lindstrom-Turk; "
+                 "default 0: the meshes as read; N >= 100)")
+      ->type_name("N")
+      ->check(CLI::NonNegativeNumber);
   app.add_option("--out", o.out, "output folder (default: bof_results)")->type_name("DIR");
   app.add_flag("--quiet", o.quiet, "no progress on stderr");
   app.add_flag("--resume", o.resume,
@@ -516,6 +521,7 @@ int main(int argc, char** argv)
     js["classes"] = present_classes.size();
     js["threads"] = opt.threads;
     js["seed"] = opt.seed;
+    js["target_vertices"] = opt.target_vertices;
     js["classification"] = dataset.classification_file;
     js["skipped"] = Json::array();
     for(const Model_data& m : collection.models)

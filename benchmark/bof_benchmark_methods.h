@@ -15,6 +15,7 @@
 #include <CGAL_bof/Index/Method_registry.h>
 #include <CGAL_bof/Index/Shape_index.h>
 #include <CGAL_bof/Preparation/fill_holes.h>
+#include <CGAL_bof/Preparation/simplify_triangle_mesh.h>
 #include <CGAL_bof/Retrieval/distance_matrix.h>
 #include <CGAL_bof/internal/kmeans.h>
 #include <CGAL_bof/internal/parallel_for.h>
@@ -64,7 +65,16 @@ struct Options
   bool use_cache = true;                 // --no-cache turns it off
   std::string cache;                     // --cache (default: OUT/cache)
   std::size_t simulate_interrupt = 0;    // --simulate-interrupt (tests)
+  std::size_t target_vertices = 0;       // --target-vertices (0: meshes as read)
 };
+
+// Stage 0 of a model: read and prepare the file, then simplify it when --target-vertices asks.
+inline CGAL_bof::Mesh_preparation_report read_model_mesh(const Options& opt, const std::string& file, Mesh& mesh)
+{
+  CGAL_bof::Mesh_preparation_report report = CGAL_bof::read_triangle_mesh(file, mesh);
+  CGAL_bof::simplify_triangle_mesh(mesh, opt.target_vertices, &report);
+  return report;
+}
 
 inline std::vector<std::string> split_list(const std::string& s)
 {
@@ -438,7 +448,7 @@ inline Collection describe_models(const CGAL_bof::Dataset& dataset, const Option
       try
       {
         const auto a = std::chrono::steady_clock::now();
-        m.preparation = CGAL_bof::read_triangle_mesh(m.mesh_file, meshes[i]);
+        m.preparation = read_model_mesh(opt, m.mesh_file, meshes[i]);
         const auto b = std::chrono::steady_clock::now();
         eigenbasis_stage(meshes[i], m, opt, cache);
         const auto c = std::chrono::steady_clock::now();

@@ -122,7 +122,7 @@ inline Query_set make_partial_queries(const Collection& database, const std::vec
     set.original[k] = k;
     describe_query(q, opt, set.queries.with_curves, cache, [&](Mesh& part) {
       Mesh mesh;
-      CGAL_bof::read_triangle_mesh(src.mesh_file, mesh);
+      read_model_mesh(opt, src.mesh_file, mesh);
       removed[k] = CGAL_bof::make_partial_model(
                        mesh, mode, fraction, part,
                        bp::random_seed(static_cast<unsigned>(opt.seed * 1000003u + ok[k])).eigenbasis(&src.basis))
@@ -171,8 +171,8 @@ inline Query_set make_combined_queries(const Collection& database, const std::ve
     q.class_index = a.class_index;
     describe_query(q, opt, set.queries.with_curves, cache, [&](Mesh& joined) {
       Mesh ma, mb;
-      CGAL_bof::read_triangle_mesh(a.mesh_file, ma);
-      CGAL_bof::read_triangle_mesh(b.mesh_file, mb);
+      read_model_mesh(opt, a.mesh_file, ma);
+      read_model_mesh(opt, b.mesh_file, mb);
       CGAL_bof::make_combined_model(ma, mb, joined);
     }, &set.meshes[k]);
     progress.tick();

@@ -130,6 +130,20 @@ TEST(ShapeDescription, HoldsTheEigenbasisAndTheCurvesOfTheFile)
   }
 }
 
+TEST(ShapeDescription, ATargetVertexCountSimplifiesTheMeshBeforeTheSpectralStage)
+{
+  NEED_DATA();
+  const std::string file = bof_test::data_dir() + "/shrec10_subset25/meshes/T8.off";
+  const CGAL_bof::Shape_description d = CGAL_bof::describe_shape_file(file, CGAL_bof::parameters::target_vertices(500));
+  EXPECT_EQ(d.preparation.vertices_before_simplification, 1002u);
+  EXPECT_NEAR(double(d.preparation.vertices), 500.0, 15.0);
+  EXPECT_EQ(d.basis.number_of_vertices(), d.preparation.vertices);
+  EXPECT_EQ(d.basis.size(), 100u);
+  EXPECT_GT(d.curves.size(), 20u);
+  // The default is the mesh as read.
+  EXPECT_EQ(CGAL_bof::describe_shape_file(file).preparation.vertices, 1002u);
+}
+
 TEST(ShapeDescription, UnreadableFileIsAnErrorNamingIt)
 {
   const fs::path d = temp_dir("describe");

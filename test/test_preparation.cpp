@@ -1,5 +1,6 @@
 // Stage 0: reading and preparing meshes; every kind of bad input has a defined outcome.
 #include <CGAL_bof/Preparation/read_triangle_mesh.h>
+#include <CGAL_bof/Preparation/simplify_triangle_mesh.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
@@ -356,4 +357,49 @@ TEST(ReadTriangleMesh, RealMeshesWithKnownDefectsAreRepaired)
     EXPECT_TRUE(CGAL::is_valid_polygon_mesh(tm));
     std::cout << "T78: " << r.summary() << std::endl;
   }
+}
+
+// ------------------------------------------------------------------ simplification (issue 19)
+
+TEST(SimplifyTriangleMesh, ReachesTheTargetAndKeepsUnitAreaAndAConsistentReport)
+{
+  // A sphere of radius 3 centred at (5, -2, 1), 2,562 vertices.
+  bof_test::Soup s = bof_test::icosphere(4, 3.0);
+  for(auto& p : s.points)
+  {
+    p[0] += 5;
+    p[1] -= 2;
+    p[2] += 1;
+  }
+  Mesh tm = bof_test::to_mesh<Mesh>(s);
+  CGAL_bof::Mesh_preparation_report report = CGAL_bof::prepare_triangle_mesh(tm);
+  ASSERT_EQ(report.vertices, 2562u);
+  const std::size_t removed = CGAL_bof::simplify_triangle_mesh(tm, 500, &report);
+  EXPECT_EQ(removed, 2562u - tm.number_of_vertices());
+  EXPECT_NEAR(double(tm.number_of_vertices()), 500.0, 10.0);
+  EXPECT_EQ(report.vertices, tm.number_of_vertices());
+  EXPECT_EQ(report.faces, tm.number_of_faces());
+  EXPECT_EQ(report.vertices_before_simplification, 2562u);
+  EXPECT_NE(report.summary().find("simplified from 2562 to"), std::string::npos) << report.summary();
+  EXPECT_TRUE(CGAL::is_closed(tm));
+  EXPECT_NEAR(CGAL::Polygon_mesh_processing::area(tm), 1.0, 1e-12);
+  // prepared = scale_factor · (original − translation): the centre and the radius come back.
+  const double pi = 3.14159265358979;
+  EXPECT_NEAR(report.scale_factor, 1.0 / (3.0 * std::sqrt(4 * pi)), 0.02 * report.scale_factor); // area 4π r²
+  EXPECT_NEAR(report.translation[0], 5.0, 0.01);
+  EXPECT_NEAR(report.translation[1], -2.0, 0.01);
+  EXPECT_NEAR(report.translation[2], 1.0, 0.01);
+  for(auto v : tm.vertices()) // on the sphere of unit area, within the chord error of the coarser mesh
+    EXPECT_NEAR(std::sqrt(CGAL::squared_distance(tm.point(v), K::Point_3(0, 0, 0))), 1.0 / std::sqrt(4 * pi), 0.01);
+}
+
+TEST(SimplifyTriangleMesh, DoesNothingWhenOffOrAlreadySmallAndRefusesTooSmallATarget)
+{
+  Mesh tm = bof_test::to_mesh<Mesh>(bof_test::icosphere(3));
+  CGAL_bof::prepare_triangle_mesh(tm);
+  const std::size_t n = tm.number_of_vertices();
+  EXPECT_EQ(CGAL_bof::simplify_triangle_mesh(tm, 0), 0u);
+  EXPECT_EQ(CGAL_bof::simplify_triangle_mesh(tm, n), 0u);
+  EXPECT_EQ(tm.number_of_vertices(), n);
+  EXPECT_THROW(CGAL_bof::simplify_triangle_mesh(tm, 99), CGAL_bof::Invalid_input);
 }

@@ -470,11 +470,9 @@ TEST(BlockLanczos, IsDeterministicAndFallsBackToSpectraWhereItDoesNotPay)
   const std::string file = bof_test::data_dir() + "/shrec10_subset25/meshes/T8.off";
   if(!bof_test::file_exists(file)) GTEST_SKIP() << "data not found (" << file << ")";
   CGAL_bof::read_triangle_mesh(file, tm);
-  // Below the size threshold the default is Spectra_traits (margin 10, Krylov space 2.5 (k + 10) + 1),
-  // bit for bit.
+  // Below the size threshold the default is Spectra_traits (the previous default), bit for bit.
   const auto by_default = CGAL_bof::compute_laplace_beltrami_eigenbasis(tm);
-  const auto spectra =
-      CGAL_bof::compute_laplace_beltrami_eigenbasis(tm, bp::spectral_traits(CGAL_bof::Spectra_traits(1e-3, 10, 1e-10, 1000, 2.5)));
+  const auto spectra = CGAL_bof::compute_laplace_beltrami_eigenbasis(tm, bp::spectral_traits(CGAL_bof::Spectra_traits()));
   EXPECT_EQ(by_default.eigenvalues(), spectra.eigenvalues());
   EXPECT_EQ(by_default.eigenvectors(), spectra.eigenvectors());
   EXPECT_NE(by_default.solver_report().method.find("Spectra"), std::string::npos) << by_default.solver_report().method;
@@ -486,8 +484,8 @@ TEST(BlockLanczos, IsDeterministicAndFallsBackToSpectraWhereItDoesNotPay)
   EXPECT_LT(max_rel_diff(a.eigenvalues(), spectra.eigenvalues(), 1), 1e-10);
   const CGAL_bof::Eigensolver_report& r = a.solver_report();
   EXPECT_EQ(r.block_size, 4u);
-  EXPECT_EQ(r.computed, 110u);
-  EXPECT_GE(r.operations, 220u);
+  EXPECT_EQ(r.computed, 120u);
+  EXPECT_GE(r.operations, 240u);
   EXPECT_GE(r.iterations, 1u); // the test's basis (2 (k + margin)) is restarted
   EXPECT_GT(r.solve_seconds, 0.0);
   EXPECT_GT(r.orthogonalization_seconds, 0.0);

@@ -16,6 +16,7 @@
 #include <CGAL_bof/Index/Description_cache.h>
 #include <CGAL_bof/Index/Shape_index.h>
 #include <CGAL_bof/Index/describe_shape.h>
+#include <CGAL_bof/Preparation/simplify_triangle_mesh.h>
 #include <CGAL_bof/IO/internal/simplify_for_drawing.h>
 #include <CGAL_bof/IO/write_mesh_svg_grid.h>
 #include <CGAL_bof/internal/parallel_for.h>
@@ -505,11 +506,12 @@ int run_info(const std::string& file, bool json)
 
 // For viewers: the prepared mesh (OFF), the mapping function on it (PLY with a per-vertex
 // `quality`), the curves (OBJ polylines, one group per level), and a JSON summary.
-int run_describe(const std::string& mesh_file, const std::string& out_dir)
+int run_describe(const std::string& mesh_file, const std::string& out_dir, std::size_t target_vertices)
 {
   namespace bp = CGAL_bof::parameters;
   Mesh mesh;
-  const CGAL_bof::Mesh_preparation_report report = CGAL_bof::read_triangle_mesh(mesh_file, mesh);
+  CGAL_bof::Mesh_preparation_report report = CGAL_bof::read_triangle_mesh(mesh_file, mesh);
+  CGAL_bof::simplify_triangle_mesh(mesh, target_vertices, &report);
   const CGAL_bof::Laplace_beltrami_eigenbasis basis = CGAL_bof::compute_laplace_beltrami_eigenbasis(mesh);
   std::vector<CGAL_bof::Closed_curve_3> curves;
   std::vector<Mesh::Vertex_index> features;
@@ -650,6 +652,10 @@ int main(int argc, char** argv)
   CLI::App* describe = app.add_subcommand("describe", "the prepared mesh, its mapping function and closed curves, for viewers");
   describe->add_option("MESH", file, "a mesh file")->required();
   describe->add_option("--out", out_dir, "output folder")->required();
+  std::size_t target_vertices = 0;
+  describe->add_option("--target-vertices", target_vertices,
+                       "simplify the mesh to about N vertices first (edge collapse; default 0: as read; N >= 100)")
+      ->check(CLI::NonNegativeNumber);
 
   try
   {
@@ -666,7 +672,7 @@ int main(int argc, char** argv)
     if(*add) return run_add(file, meshes, label, common);
     if(*query) return run_query(file, meshes, k, method, json, svg, svg_meshes, common);
     if(*info) return run_info(file, json);
-    if(*describe) return run_describe(file, out_dir);
+    if(*describe) return run_describe(file, out_dir, target_vertices);
   }
   catch(const std::exception& e)
   {

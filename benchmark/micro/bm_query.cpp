@@ -3,7 +3,9 @@
 // each method of the index, and the exact search; then the whole library call of a query
 // (describe_shape_file() + Shape_index::query(), method 0), which the stages add up to within the
 // run-to-run variation of the eigensolve and the encoding.
-//   bm_query INDEX MESH [--benchmark_...]
+//   bm_query INDEX MESH [--target-vertices N] [--benchmark_...]
+// With --target-vertices every stage runs on the mesh simplified to about N vertices
+// (simplify_triangle_mesh(), timed in ReadAndPrepare).
 // e.g. an index of the 200 models of shrec10_nonrigid and a mesh it does not hold (README):
 //   build/release/tools/bof index ../shared/data/shrec10_nonrigid/meshes -o nonrigid.bofidx --methods bof,hks-bof,shapedna
 //   build/release/benchmark/bm_query nonrigid.bofidx ../shared/data/mcgill_3dsb/meshes/b1.off
@@ -11,6 +13,7 @@
 #include <CGAL_bof/Index/describe_shape.h>
 #include <CGAL_bof/Level_curves/extract_shape_curves.h>
 #include <CGAL_bof/Preparation/read_triangle_mesh.h>
+#include <CGAL_bof/Preparation/simplify_triangle_mesh.h>
 #include <CGAL_bof/Spectral/compute_laplace_beltrami_eigenbasis.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -25,6 +28,13 @@
 typedef CGAL::Surface_mesh<CGAL::Exact_predicates_inexact_constructions_kernel::Point_3> Mesh;
 
 static std::string index_file, mesh_file;
+static std::size_t target_vertices = 0;
+
+static void read_mesh(Mesh& tm)
+{
+  CGAL_bof::read_triangle_mesh(mesh_file, tm);
+  CGAL_bof::simplify_triangle_mesh(tm, target_vertices);
+}
 
 static const CGAL_bof::Shape_index& the_index()
 {
@@ -34,7 +44,8 @@ static const CGAL_bof::Shape_index& the_index()
 
 static const CGAL_bof::Shape_description& the_query()
 {
-  static const CGAL_bof::Shape_description d = CGAL_bof::describe_shape_file(mesh_file);
+  static const CGAL_bof::Shape_description d =
+      CGAL_bof::describe_shape_file(mesh_file, CGAL_bof::parameters::target_vertices(target_vertices));
   return d;
 }
 
@@ -43,7 +54,7 @@ static void BM_ReadAndPrepare(benchmark::State& state)
   for(auto _ : state)
   {
     Mesh tm;
-    CGAL_bof::read_triangle_mesh(mesh_file, tm);
+    read_mesh(tm);
     benchmark::DoNotOptimize(tm.number_of_vertices());
   }
 }
@@ -51,7 +62,7 @@ static void BM_ReadAndPrepare(benchmark::State& state)
 static void BM_Eigenbasis(benchmark::State& state)
 {
   Mesh tm;
-  CGAL_bof::read_triangle_mesh(mesh_file, tm);
+  read_mesh(tm);
   for(auto _ : state) benchmark::DoNotOptimize(CGAL_bof::compute_laplace_beltrami_eigenbasis(tm).size());
   state.counters["vertices"] = double(tm.number_of_vertices());
 }
@@ -59,7 +70,7 @@ static void BM_Eigenbasis(benchmark::State& state)
 static void BM_Curves(benchmark::State& state)
 {
   Mesh tm;
-  CGAL_bof::read_triangle_mesh(mesh_file, tm);
+  read_mesh(tm);
   const CGAL_bof::Laplace_beltrami_eigenbasis basis = CGAL_bof::compute_laplace_beltrami_eigenbasis(tm);
   for(auto _ : state)
   {
@@ -87,16 +98,22 @@ static void BM_Search(benchmark::State& state)
 static void BM_WholeQuery(benchmark::State& state)
 {
   for(auto _ : state)
-    benchmark::DoNotOptimize(the_index().query(CGAL_bof::describe_shape_file(mesh_file), 10, 0, 1).size());
+    benchmark::DoNotOptimize(
+        the_index().query(CGAL_bof::describe_shape_file(mesh_file, CGAL_bof::parameters::target_vertices(target_vertices)), 10, 0, 1).size());
   state.SetLabel("describe_shape_file() + Shape_index::query(), method " + the_index().encoder(0).specification());
 }
 
 int main(int argc, char** argv)
 {
   benchmark::Initialize(&argc, argv);
+  if(argc == 5 && std::string(argv[3]) == "--target-vertices")
+  {
+    target_vertices = std::stoul(argv[4]);
+    argc = 3;
+  }
   if(argc != 3)
   {
-    std::cerr << "usage: bm_query INDEX MESH [--benchmark_...]\n";
+    std::cerr << "usage: bm_query INDEX MESH [--target-vertices N] [--benchmark_...]\n";
     return 2;
   }
   index_file = argv[1];

@@ -13,6 +13,7 @@
 #include <CGAL_bof/Index/Shape_description.h>
 #include <CGAL_bof/Level_curves/extract_shape_curves.h>
 #include <CGAL_bof/Preparation/read_triangle_mesh.h>
+#include <CGAL_bof/Preparation/simplify_triangle_mesh.h>
 #include <CGAL_bof/Spectral/compute_laplace_beltrami_eigenbasis.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -69,14 +70,20 @@ Shape_description describe_shape(const TriangleMesh& tm, const std::string& name
 /// (`read_triangle_mesh()`) and describes it. The name of the description is the file's stem.
 ///
 /// \param file the mesh file
-/// \param np optional named parameters: those of `read_triangle_mesh()` and `describe_shape()`
+/// \param np optional named parameters: those of `read_triangle_mesh()` and `describe_shape()`, and
+/// | name | description | type | default |
+/// |---|---|---|---|
+/// | `target_vertices` | simplify the prepared mesh to about this many vertices first (`simplify_triangle_mesh()`; 0: as read) | `std::size_t` | `0` |
 /// \throws Invalid_input naming the file and the reason (unreadable, unusable mesh); Numerical_error
 template <class NamedParameters>
 Shape_description describe_shape_file(const std::string& file, const NamedParameters& np)
 {
   typedef CGAL::Surface_mesh<CGAL::Exact_predicates_inexact_constructions_kernel::Point_3> Mesh;
   Mesh mesh;
-  const Mesh_preparation_report report = read_triangle_mesh(file, mesh, np);
+  Mesh_preparation_report report = read_triangle_mesh(file, mesh, np);
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  simplify_triangle_mesh(mesh, choose_parameter(get_parameter(np, internal_np::target_vertices), std::size_t(0)), &report);
   Shape_description d = describe_shape(mesh, file, np);
   d.name = std::filesystem::path(file).stem().string();
   d.preparation = report;

@@ -87,6 +87,8 @@ struct Mesh_preparation_report
   std::size_t boundary_edges = 0;
   /// Vertices and faces of the prepared mesh.
   std::size_t vertices = 0, faces = 0;
+  /// Vertices before `simplify_triangle_mesh()` reduced them (0: not simplified).
+  std::size_t vertices_before_simplification = 0;
   /** \var faces
       Faces of the prepared mesh. */
   /// Total area before rescaling, and the uniform scale factor applied (1 if not rescaled), so

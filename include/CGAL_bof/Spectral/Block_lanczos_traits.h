@@ -14,8 +14,9 @@
 ///   unit-area mesh by default), so that `S − σM` is positive definite and λ₁ = 0 is not at the
 ///   pole. `M` diagonal (the lumped mass): the standard form `A = M^{1/2} (S − σM)^{-1} M^{1/2}`,
 ///   whose largest eigenvalues θ give `λ = σ + 1/θ` and `φ = M^{-1/2} ψ`.
-/// - `k + margin` pairs are computed and the `k` smallest kept (margin `max(10, k/10)` by
-///   default: the copies of a repeated eigenvalue at the end of the wanted range are not missed);
+/// - `k + margin` pairs are computed and the `k` smallest kept (margin `max(10, k/5)` by
+///   default, as `Spectra_traits`: the copies of a repeated eigenvalue at the end of the wanted
+///   range are not missed);
 ///   a pair is converged when `‖A ψ − θ ψ‖ ≤ tolerance · θ` (tolerance 1e-10: the eigenvalues are
 ///   then exact to far below 1e-8 relative). Eigenvalues ascending, eigenvectors `M`-orthonormal.
 /// - From `min_block_vertices` vertices (5,000 by default): thick-restart block Lanczos
@@ -25,13 +26,13 @@
 ///   vectors on, every (k + margin)/4, a restart at `subspace_factor` (k + margin) (4). The dense
 ///   kernels run on AVX2 when the CPU has it, with the same bits either way. The start block is
 ///   seeded: the result is deterministic.
-/// - Below it: `Spectra_traits` (one vector at a time) with a Krylov space of 2.5 (k + margin) + 1,
-///   enough for these spectra to converge without a restart. A block Krylov space needs more
-///   vectors than a single-vector one (k = 100: 332 instead of 277), and on small meshes the
+/// - Below it: `Spectra_traits` with the same shift, margin, tolerance and restarts — one vector
+///   at a time, bit for bit the library's previous default. A block Krylov space needs more
+///   vectors than a single-vector one (k = 100: 360 instead of 303), and on small meshes the
 ///   single-vector orthogonalisation runs from the cache: measured on one core (portable build,
-///   Loop/√3-refined SHREC meshes, k = 100), block / single-vector time is 1.9 at 1,002
-///   vertices, 1.1 at 3,002, 0.95 at 4,002, 0.78 at 9,002, and the block method is 1.6–2.6×
-///   faster from 16,000 vertices on (the README's speed table).
+///   Loop/√3-refined SHREC meshes, k = 100), block / single-vector time is about 2 at 1,002
+///   vertices, 1 at 4,002, and the block method is 2–2.7× faster from 16,000 vertices on (the
+///   README's speed table).
 /// - Also `Spectra_traits` when `M` is not diagonal, when the block basis does not fit, and when
 ///   the block iteration does not converge or the factorisation fails;
 ///   `Eigensolver_report::method` says which ran and why.
@@ -64,7 +65,7 @@ public:
   typedef Eigen::MatrixXd Matrix;
 
   /// \param shift_factor σ = −shift_factor / trace(M)
-  /// \param margin extra eigenpairs computed and discarded; a negative value means `max(10, k/10)`
+  /// \param margin extra eigenpairs computed and discarded; a negative value means `max(10, k/5)`
   /// \param tolerance relative residual of a converged pair (`‖Aψ − θψ‖ ≤ tolerance · θ`)
   /// \param max_restarts maximum number of thick restarts
   /// \param block_size vectors per block (1 to 16)

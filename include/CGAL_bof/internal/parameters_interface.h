@@ -13,6 +13,7 @@ CGAL_BOF_add_named_parameter(normalize_area_t, normalize_area, normalize_area)
 CGAL_BOF_add_named_parameter(center_mesh_t, center_mesh, center_mesh)
 CGAL_BOF_add_named_parameter(preparation_report_t, preparation_report, preparation_report)
 CGAL_BOF_add_named_parameter(keep_largest_component_t, keep_largest_component, keep_largest_component)
+CGAL_BOF_add_named_parameter(target_vertices_t, target_vertices, target_vertices)
 CGAL_BOF_add_named_parameter(fair_holes_t, fair_holes, fair_holes)
 CGAL_BOF_add_named_parameter(maximum_hole_edges_t, maximum_hole_edges, maximum_hole_edges)
 

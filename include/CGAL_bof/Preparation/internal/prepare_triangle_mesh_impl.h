@@ -31,6 +31,9 @@ CGAL_BOF_INLINE std::string Mesh_preparation_report::summary() const
   if(orientation_reversed) s << (s.tellp() > 0 ? "; " : "") << "orientation reversed";
   item(degenerate_faces, "zero-area faces");
   item(boundary_edges, "boundary edges");
+  if(vertices_before_simplification != 0)
+    s << (s.tellp() > 0 ? "; " : "") << "simplified from " << vertices_before_simplification << " to " << vertices
+      << " vertices";
   return s.str();
 }
 

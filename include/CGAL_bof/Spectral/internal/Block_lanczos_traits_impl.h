@@ -25,13 +25,13 @@ CGAL_BOF_INLINE bool Block_lanczos_traits::solve_generalized_eigenproblem(const 
   Eigensolver_report local;
   Eigensolver_report& r = report ? *report : local;
   const Eigen::Index n = S.rows();
-  const std::size_t margin = m_margin >= 0 ? static_cast<std::size_t>(m_margin) : (std::max)(std::size_t(10), k / 10);
+  const std::size_t margin = m_margin >= 0 ? static_cast<std::size_t>(m_margin) : (std::max)(std::size_t(10), k / 5);
   const Eigen::Index nev = (std::min)(static_cast<Eigen::Index>(k + margin), n - 1);
   const Eigen::Index b = (std::max)(1, (std::min)(16, m_block_size));
   const Eigen::Index m = (std::max)(static_cast<Eigen::Index>(std::ceil(std::max(1.2, m_subspace_factor) * double(nev))),
                                     nev + 2 * b);
   auto fallback = [&](const std::string& why) {
-    const Spectra_traits spectra(m_shift_factor, static_cast<int>(margin), m_tolerance, m_max_restarts, 2.5);
+    const Spectra_traits spectra(m_shift_factor, m_margin, m_tolerance, m_max_restarts);
     const bool ok = spectra.solve_generalized_eigenproblem(S, M, k, values, vectors, &r);
     r.method = "Spectra shift-invert Lanczos (" + why + ")";
     r.total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
