@@ -216,6 +216,17 @@ def test_eigenvalues_agree_with_scipy_eigsh_on_the_same_matrices():
     theirs = np.sort(sparse_linalg.eigsh(S.tocsc(), k=30, M=M.tocsc(), sigma=-1e-3, which="LM", tol=1e-12)[0])
     assert abs(ours[0]) < 1e-8 and abs(theirs[0]) < 1e-8
     assert np.allclose(ours[1:], theirs[1:], rtol=1e-8, atol=0), np.max(np.abs(ours[1:] / theirs[1:] - 1))
+    # The solver on the matrices themselves, each method: the same eigenvalues, M-orthonormal vectors.
+    for solver in ("auto", "block", "spectra"):
+        vals, vecs, report = cgal_bof.solve_eigenproblem(S, M, 30, solver=solver)
+        assert np.allclose(vals[1:], theirs[1:], rtol=1e-8, atol=0), solver
+        assert np.abs(vecs.T @ (M @ vecs) - np.eye(30)).max() < 1e-10, solver
+        assert report["total_seconds"] > 0 and report["operations"] > 0, report
+        assert ("block" in report["method"]) == (solver == "block"), report["method"]  # auto: single-vector below 5,000
+    _, _, _, report = cgal_bof.eigenbasis(V, F, k=30, return_report=True)
+    assert "Spectra" in report["method"]
+    with pytest.raises(ValueError, match="solver"):
+        cgal_bof.solve_eigenproblem(S, M, 30, solver="lobpcg")
 
 
 @pytest.mark.skipif(not SUBSET.exists(), reason="shrec10_subset25 not found")
