@@ -28,11 +28,11 @@
 ///   seeded: the result is deterministic.
 /// - Below it: `Spectra_traits` with the same shift, margin, tolerance and restarts — one vector
 ///   at a time, bit for bit the library's previous default. A block Krylov space needs more
-///   vectors than a single-vector one (k = 100: 360 instead of 303), and on small meshes the
+///   vectors than a single-vector one (k = 100: 364 instead of 303), and on small meshes the
 ///   single-vector orthogonalisation runs from the cache: measured on one core (portable build,
 ///   Loop/√3-refined SHREC meshes, k = 100), block / single-vector time is about 2 at 1,002
-///   vertices, 1 at 4,002, and the block method is 2–2.7× faster from 16,000 vertices on (the
-///   README's speed table).
+///   vertices, 1 at 4,002, and the block method is 1.6× faster at 16,000 vertices, 2.4× at
+///   48,000 (the README's speed table).
 /// - Also `Spectra_traits` when `M` is not diagonal, when the block basis does not fit, and when
 ///   the block iteration does not converge or the factorisation fails;
 ///   `Eigensolver_report::method` says which ran and why.
