@@ -205,6 +205,35 @@ CGAL_bof::Laplace_beltrami_eigenbasis default_basis(const Mesh& tm, std::size_t 
   return CGAL_bof::compute_laplace_beltrami_eigenbasis(tm, CGAL_bof::parameters::number_of_threads(threads));
 }
 
+// Calls f with the eigensolver named by `solver`: "auto" (the library's default), "block" (the
+// block method at any size), "spectra" (Spectra_traits with its defaults).
+template <class F>
+auto with_solver(const std::string& solver, F&& f)
+{
+  if(solver == "spectra") return f(CGAL_bof::Spectra_traits());
+  if(solver == "block") return f(CGAL_bof::Block_lanczos_traits(1e-3, -1, 1e-10, 1000, 4, 4.0, 0));
+  if(solver != "auto") bad("solver", "must be 'auto', 'block' or 'spectra' (got '" + solver + "')");
+  return f(CGAL_bof::Block_lanczos_traits());
+}
+
+py::dict solver_report_dict(const CGAL_bof::Eigensolver_report& report)
+{
+  py::dict r;
+  r["method"] = report.method;
+  r["computed"] = report.computed;
+  r["block_size"] = report.block_size;
+  r["subspace_dimension"] = report.subspace_dimension;
+  r["restarts"] = report.iterations;
+  r["operations"] = report.operations;
+  r["shift"] = report.shift;
+  r["total_seconds"] = report.total_seconds;
+  r["factorization_seconds"] = report.factorization_seconds;
+  r["solve_seconds"] = report.solve_seconds;
+  r["orthogonalization_seconds"] = report.orthogonalization_seconds;
+  r["rayleigh_ritz_seconds"] = report.rayleigh_ritz_seconds;
+  return r;
+}
+
 struct Index
 {
   CGAL_bof::Shape_index index;
@@ -254,20 +283,11 @@ PYBIND11_MODULE(cgal_bof, m)
         if(k < 1 || k >= tm.number_of_vertices())
           bad("k", std::to_string(k) + " eigenpairs of a mesh of " + std::to_string(tm.number_of_vertices()) +
                        " vertices (need 1 <= k < n)");
-        if(solver != "auto" && solver != "block" && solver != "spectra")
-          bad("solver", "must be 'auto', 'block' or 'spectra' (got '" + solver + "')");
-        CGAL_bof::Laplace_beltrami_eigenbasis basis;
-        {
+        const auto np = CGAL_bof::parameters::number_of_eigenpairs(k).normalize_area(normalize_area).number_of_threads(threads);
+        CGAL_bof::Laplace_beltrami_eigenbasis basis = with_solver(solver, [&](const auto& traits) {
           py::gil_scoped_release release;
-          const auto np = CGAL_bof::parameters::number_of_eigenpairs(k).normalize_area(normalize_area).number_of_threads(threads);
-          if(solver == "spectra")
-            basis = CGAL_bof::compute_laplace_beltrami_eigenbasis(tm, np.spectral_traits(CGAL_bof::Spectra_traits()));
-          else if(solver == "block")
-            basis = CGAL_bof::compute_laplace_beltrami_eigenbasis(
-                tm, np.spectral_traits(CGAL_bof::Block_lanczos_traits(1e-3, -1, 1e-10, 1000, 4, 4.0, 0)));
-          else
-            basis = CGAL_bof::compute_laplace_beltrami_eigenbasis(tm, np);
-        }
+          return CGAL_bof::compute_laplace_beltrami_eigenbasis(tm, np.spectral_traits(traits));
+        });
         const CGAL_bof::Eigensolver_report report = basis.solver_report();
         // Zero-copy: the three arrays are views of the library's basis, which they keep alive.
         auto* b = new CGAL_bof::Laplace_beltrami_eigenbasis(std::move(basis));
@@ -277,20 +297,7 @@ PYBIND11_MODULE(cgal_bof, m)
         const py::array vectors({n, kk}, {d, d * n}, b->eigenvectors().data(), owner); // column-major (Fortran order)
         const py::array mass({n}, {d}, b->mass().data(), owner);
         if(!return_report) return py::make_tuple(values, vectors, mass);
-        py::dict r;
-        r["method"] = report.method;
-        r["computed"] = report.computed;
-        r["block_size"] = report.block_size;
-        r["subspace_dimension"] = report.subspace_dimension;
-        r["restarts"] = report.iterations;
-        r["operations"] = report.operations;
-        r["shift"] = report.shift;
-        r["total_seconds"] = report.total_seconds;
-        r["factorization_seconds"] = report.factorization_seconds;
-        r["solve_seconds"] = report.solve_seconds;
-        r["orthogonalization_seconds"] = report.orthogonalization_seconds;
-        r["rayleigh_ritz_seconds"] = report.rayleigh_ritz_seconds;
-        return py::make_tuple(values, vectors, mass, r);
+        return py::make_tuple(values, vectors, mass, solver_report_dict(report));
       },
       py::arg("V"), py::arg("F"), py::arg("k") = 100, py::arg("normalize_area") = true, py::arg("threads") = 0,
       py::arg("solver") = "auto", py::arg("return_report") = false,
@@ -310,31 +317,15 @@ PYBIND11_MODULE(cgal_bof, m)
         if(S.rows() != S.cols() || M.rows() != S.rows() || M.cols() != S.rows())
           bad("S, M", "must be square and of the same size");
         if(k < 1 || Eigen::Index(k) >= S.rows()) bad("k", "needs 1 <= k < n");
-        if(solver != "auto" && solver != "block" && solver != "spectra")
-          bad("solver", "must be 'auto', 'block' or 'spectra' (got '" + solver + "')");
         Eigen::VectorXd values;
         Eigen::MatrixXd vectors;
         CGAL_bof::Eigensolver_report report;
-        bool ok = false;
-        {
+        const bool ok = with_solver(solver, [&](const auto& traits) {
           py::gil_scoped_release release;
-          if(solver == "spectra") ok = CGAL_bof::Spectra_traits().solve_generalized_eigenproblem(S, M, k, values, vectors, &report);
-          else if(solver == "block")
-            ok = CGAL_bof::Block_lanczos_traits(1e-3, -1, 1e-10, 1000, 4, 4.0, 0)
-                     .solve_generalized_eigenproblem(S, M, k, values, vectors, &report);
-          else ok = CGAL_bof::Block_lanczos_traits().solve_generalized_eigenproblem(S, M, k, values, vectors, &report);
-        }
+          return traits.solve_generalized_eigenproblem(S, M, k, values, vectors, &report);
+        });
         if(!ok) throw std::runtime_error("the eigensolver failed: " + report.message);
-        py::dict r;
-        r["method"] = report.method;
-        r["operations"] = report.operations;
-        r["shift"] = report.shift;
-        r["total_seconds"] = report.total_seconds;
-        r["factorization_seconds"] = report.factorization_seconds;
-        r["solve_seconds"] = report.solve_seconds;
-        r["orthogonalization_seconds"] = report.orthogonalization_seconds;
-        r["rayleigh_ritz_seconds"] = report.rayleigh_ritz_seconds;
-        return py::make_tuple(values, vectors, r);
+        return py::make_tuple(values, vectors, solver_report_dict(report));
       },
       py::arg("S"), py::arg("M"), py::arg("k") = 100, py::arg("solver") = "auto",
       "The k smallest eigenpairs of S phi = lambda M phi for given scipy.sparse matrices (S symmetric positive "

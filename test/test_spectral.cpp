@@ -39,6 +39,14 @@ double max_rel_diff(const Eigen::VectorXd& a, const Eigen::VectorXd& b, Eigen::I
   return m;
 }
 
+// The block method at any size (below its threshold of 5,000 vertices). With a basis of
+// 2 (k + margin) it is restarted on these spectra, so the restart is exercised; 4 is the default
+// (convergence checks, no restart).
+CGAL_bof::Block_lanczos_traits forced_block(int block_size = 4, double subspace_factor = 2.0)
+{
+  return CGAL_bof::Block_lanczos_traits(1e-3, -1, 1e-10, 1000, block_size, subspace_factor, 0);
+}
+
 } // namespace
 
 TEST(CotangentLaplacian, RegularTetrahedronHasExactEntries)
@@ -334,7 +342,7 @@ TEST(Eigenbasis, AgreesWithScipyOnRealMeshes)
     const auto basis = CGAL_bof::compute_laplace_beltrami_eigenbasis(tm, bp::number_of_eigenpairs(ref.size()));
     // The block method, forced below its size threshold.
     const auto block = CGAL_bof::compute_laplace_beltrami_eigenbasis(
-        tm, bp::number_of_eigenpairs(ref.size()).spectral_traits(CGAL_bof::Block_lanczos_traits(1e-3, -1, 1e-10, 1000, 4, 4.0, 0)));
+        tm, bp::number_of_eigenpairs(ref.size()).spectral_traits(forced_block(4, 4.0)));
     EXPECT_EQ(block.solver_report().method, "block Lanczos");
     for(std::size_t i = 1; i < ref.size(); ++i)
     {
@@ -351,15 +359,6 @@ TEST(Eigenbasis, AgreesWithScipyOnRealMeshes)
 }
 
 // ------------------------------------------------------------------ block Lanczos (issue 19)
-
-namespace {
-
-CGAL_bof::Block_lanczos_traits forced_block(int block_size = 4)
-{
-  return CGAL_bof::Block_lanczos_traits(1e-3, -1, 1e-10, 1000, block_size, 2.0, 0);
-}
-
-} // namespace
 
 TEST(BlockLanczos, BlockSolveEqualsOneLdltSolvePerColumn)
 {

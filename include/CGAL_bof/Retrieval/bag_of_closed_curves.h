@@ -32,7 +32,6 @@
 #include <CGAL_bof/Vocabulary/build_keyshape_vocabulary.h>
 #include <CGAL_bof/parameters.h>
 
-#include <chrono>
 #include <cstddef>
 #include <functional>
 #include <map>
@@ -123,8 +122,6 @@ struct Bof_timings
 namespace internal {
 
 CGAL_BOF_INLINE double median_off_diagonal(const Eigen::MatrixXd& D);
-
-CGAL_BOF_INLINE double seconds_since(std::chrono::steady_clock::time_point t);
 
 // The named parameters of `compute_bof_distance_matrix()`.
 struct Bof_distance_matrix_options

@@ -10,6 +10,7 @@
 
 #include <CGAL_bof/exceptions.h>
 #include <CGAL_bof/internal/parallel_for.h>
+#include <CGAL_bof/internal/seconds_since.h>
 
 #include <algorithm>
 #include <cmath>
@@ -106,11 +107,6 @@ CGAL_BOF_INLINE double median_off_diagonal(const Eigen::MatrixXd& D)
   if(v.empty()) return 1;
   std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
   return v[v.size() / 2] > 0 ? v[v.size() / 2] : 1;
-}
-
-CGAL_BOF_INLINE double seconds_since(std::chrono::steady_clock::time_point t)
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
 
 CGAL_BOF_INLINE Bof_curve_training train_bof_curves(const std::vector<const std::vector<Closed_curve_3>*>& curves,

@@ -9,6 +9,7 @@
 #include <CGAL_bof/Spectral/Block_lanczos_traits.h>
 #include <CGAL_bof/Spectral/Spectra_traits.h>
 #include <CGAL_bof/Spectral/internal/block_lanczos.h>
+#include <CGAL_bof/internal/seconds_since.h>
 
 #include <algorithm>
 #include <chrono>
@@ -34,7 +35,7 @@ CGAL_BOF_INLINE bool Block_lanczos_traits::solve_generalized_eigenproblem(const 
     const Spectra_traits spectra(m_shift_factor, m_margin, m_tolerance, m_max_restarts);
     const bool ok = spectra.solve_generalized_eigenproblem(S, M, k, values, vectors, &r);
     r.method = "Spectra shift-invert Lanczos (" + why + ")";
-    r.total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    r.total_seconds = internal::seconds_since(start);
     return ok;
   };
   if(static_cast<std::size_t>(n) < m_min_block_vertices) return fallback("fewer than " + std::to_string(m_min_block_vertices) + " vertices");
@@ -58,7 +59,7 @@ CGAL_BOF_INLINE bool Block_lanczos_traits::solve_generalized_eigenproblem(const 
     auto t0 = std::chrono::steady_clock::now();
     internal::Ldlt_block_shift_invert op;
     const bool factored = op.factorize(S, mass, sigma);
-    r.factorization_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    r.factorization_seconds += internal::seconds_since(t0);
     if(!factored)
     {
       r.message = "the sparse LDLT factorisation of S - sigma*M failed (matrix not positive definite?)";
@@ -96,7 +97,7 @@ CGAL_BOF_INLINE bool Block_lanczos_traits::solve_generalized_eigenproblem(const 
     vectors = mass.cwiseSqrt().cwiseInverse().asDiagonal() * X.leftCols(kk);
     r.converged = true;
     r.message.clear();
-    r.total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    r.total_seconds = internal::seconds_since(start);
     return true;
   }
   return fallback("block Lanczos failed: " + r.message);

@@ -7,6 +7,7 @@
 // header-only mode, compiled once into CGAL_bof::compiled with CGAL_BOF_SEPARATE_COMPILATION.
 
 #include <CGAL_bof/Spectral/Spectra_traits.h>
+#include <CGAL_bof/internal/seconds_since.h>
 
 #include <Eigen/SparseCholesky>
 #include <Spectra/MatOp/SparseSymMatProd.h>
@@ -106,9 +107,6 @@ CGAL_BOF_INLINE bool Spectra_traits::solve_generalized_eigenproblem(const Sparse
                                                                     Eigensolver_report* report) const
 {
   const auto start = std::chrono::steady_clock::now();
-  const auto seconds_since = [](std::chrono::steady_clock::time_point t0) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  };
   Eigensolver_report local;
   Eigensolver_report& r = report ? *report : local;
   r = Eigensolver_report();
@@ -146,7 +144,7 @@ CGAL_BOF_INLINE bool Spectra_traits::solve_generalized_eigenproblem(const Sparse
         internal::Diagonal_mass_shift_invert_op op(S, mass);
         const auto t0 = std::chrono::steady_clock::now();
         Spectra::SymEigsShiftSolver<internal::Diagonal_mass_shift_invert_op> es(op, nev, ncv, sigma); // factorises
-        r.factorization_seconds += seconds_since(t0);
+        r.factorization_seconds += internal::seconds_since(t0);
         es.init();
         es.compute(Spectra::SortRule::LargestMagn, m_max_restarts, m_tolerance, Spectra::SortRule::SmallestAlge);
         if(es.info() == Spectra::CompInfo::Successful)
@@ -160,7 +158,7 @@ CGAL_BOF_INLINE bool Spectra_traits::solve_generalized_eigenproblem(const Sparse
           vectors = inv_sqrt.asDiagonal() * U.leftCols(static_cast<Eigen::Index>(k));
           r.converged = true;
           r.message.clear();
-          r.total_seconds = seconds_since(start);
+          r.total_seconds = internal::seconds_since(start);
           return true;
         }
       }
@@ -172,7 +170,7 @@ CGAL_BOF_INLINE bool Spectra_traits::solve_generalized_eigenproblem(const Sparse
         Spectra::SymGEigsShiftSolver<internal::General_shift_invert_op, Spectra::SparseSymMatProd<double>,
                                      Spectra::GEigsMode::ShiftInvert>
             es(op, bop, nev, ncv, sigma); // factorises
-        r.factorization_seconds += seconds_since(t0);
+        r.factorization_seconds += internal::seconds_since(t0);
         es.init();
         es.compute(Spectra::SortRule::LargestMagn, m_max_restarts, m_tolerance, Spectra::SortRule::SmallestAlge);
         if(es.info() == Spectra::CompInfo::Successful)
@@ -185,7 +183,7 @@ CGAL_BOF_INLINE bool Spectra_traits::solve_generalized_eigenproblem(const Sparse
           vectors = U.leftCols(static_cast<Eigen::Index>(k));
           r.converged = true;
           r.message.clear();
-          r.total_seconds = seconds_since(start);
+          r.total_seconds = internal::seconds_since(start);
           return true;
         }
       }
@@ -197,7 +195,7 @@ CGAL_BOF_INLINE bool Spectra_traits::solve_generalized_eigenproblem(const Sparse
       r.message = e.what();
     }
   }
-  r.total_seconds = seconds_since(start);
+  r.total_seconds = internal::seconds_since(start);
   return false;
 }
 

@@ -9,6 +9,7 @@
 #include <CGAL_bof/Spectral/internal/block_kernels.h>
 #include <CGAL_bof/Spectral/internal/block_lanczos.h>
 #include <CGAL_bof/internal/random.h>
+#include <CGAL_bof/internal/seconds_since.h>
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/QR>
@@ -83,11 +84,6 @@ CGAL_BOF_INLINE void Ldlt_block_shift_invert::apply(const Eigen::Ref<const Eigen
 }
 
 namespace block_lanczos {
-
-inline double elapsed_seconds(std::chrono::steady_clock::time_point t0)
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 template <int B>
 void gram_schmidt_kernels(const double* V, Eigen::Index ldv, Eigen::Index n, Eigen::Index c, double* rows, double* coef)
@@ -197,7 +193,7 @@ CGAL_BOF_INLINE bool block_lanczos_largest(const Block_operator& op, Eigen::Inde
       op(V.middleCols(cur - b, b), W);
       out.applications += std::size_t(b);
       ++out.expansions;
-      out.apply_seconds += elapsed_seconds(t0);
+      out.apply_seconds += seconds_since(t0);
       t0 = std::chrono::steady_clock::now();
       const auto Vc = V.leftCols(cur);
       // The three-term recurrence first: against the last two blocks, where A V_j has its large
@@ -247,7 +243,7 @@ CGAL_BOF_INLINE bool block_lanczos_largest(const Block_operator& op, Eigen::Inde
       H.block(cur, cur - b, b, b) = Ry;
       H.block(cur - b, cur, b, b) = Ry.transpose();
       cur += b;
-      out.orthogonalization_seconds += elapsed_seconds(t0);
+      out.orthogonalization_seconds += seconds_since(t0);
     }
 
     // Rayleigh–Ritz on the basis [0, mm); the block [mm, mm + b) is the next one.
@@ -280,21 +276,21 @@ CGAL_BOF_INLINE bool block_lanczos_largest(const Block_operator& op, Eigen::Inde
         Ysel.col(i) = Y.col(mm - 1 - i);
       }
       multiply_basis(V, mm, Ysel, X, rows, coef);
-      out.rayleigh_ritz_seconds += elapsed_seconds(t0);
+      out.rayleigh_ritz_seconds += seconds_since(t0);
       out.converged = true;
       return true;
     }
     if(mm < m) // an early check: go on expanding
     {
       next_check = std::min(m, mm + check_every);
-      out.rayleigh_ritz_seconds += elapsed_seconds(t0);
+      out.rayleigh_ritz_seconds += seconds_since(t0);
       continue;
     }
     if(out.restarts >= o.max_restarts)
     {
       out.message = "block Lanczos did not converge (" + std::to_string(o.max_restarts) + " restarts, " +
                     std::to_string(nconv) + " of " + std::to_string(nev) + " pairs converged)";
-      out.rayleigh_ritz_seconds += elapsed_seconds(t0);
+      out.rayleigh_ritz_seconds += seconds_since(t0);
       return false;
     }
     // Thick restart from the p largest Ritz vectors and the next block.
@@ -317,7 +313,7 @@ CGAL_BOF_INLINE bool block_lanczos_largest(const Block_operator& op, Eigen::Inde
     cur = p + b;
     next_check = std::min(m, p + check_every);
     ++out.restarts;
-    out.rayleigh_ritz_seconds += elapsed_seconds(t0);
+    out.rayleigh_ritz_seconds += seconds_since(t0);
   }
 }
 
