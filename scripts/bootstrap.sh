@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages CGAL_bof needs to build, test and benchmark.
 # Idempotent: prints nothing and exits 0 when everything is already installed.
-# Usage: scripts/bootstrap.sh [--with-doc] [--with-fuzz] [--with-python]
+# Usage: scripts/bootstrap.sh [--with-doc] [--with-fuzz] [--with-python] [--with-mpi] [--with-faiss]
 set -euo pipefail
 
 packages=(cmake ninja-build g++ libcgal-dev libeigen3-dev libspectra-dev libboost-dev
@@ -14,6 +14,10 @@ for arg in "$@"; do
     --with-fuzz) packages+=(clang libclang-rt-14-dev llvm) ;;
     # the Python module (pybind11), its tests and examples, and the scipy comparison of the eigensolver
     --with-python) packages+=(pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib python3-scipy) ;;
+    # `mpirun -n N bof index` (Boost.MPI over Open MPI) and its test
+    --with-mpi) packages+=(libboost-mpi-dev libopenmpi-dev openmpi-bin) ;;
+    # the index's approximate search (HNSW); FAISS's CMake package needs OpenMP's and BLAS's headers
+    --with-faiss) packages+=(libfaiss-dev) ;;
     *) echo "bootstrap.sh: unknown option '$arg'" >&2; exit 2 ;;
   esac
 done

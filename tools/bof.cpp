@@ -2,6 +2,7 @@
 // once, keep it in a file, add models to it, query it with meshes it has never seen.
 //
 //   bof index DIR -o FILE [--methods M,...] [--labels FILE.cla] [--threads N] [--seed S] [--cache DIR]
+//             [--train-sample N] [--target-vertices N]      (also: mpirun -n R bof index ...)
 //   bof add FILE MESH... [--label L] [--cache DIR]
 //   bof query FILE MESH... [-k 10] [--method M] [--json] [--svg OUT.svg --meshes DIR]
 //   bof info FILE [--json]
@@ -15,11 +16,17 @@
 #include <CGAL_bof/Datasets/read_dataset.h>
 #include <CGAL_bof/Index/Description_cache.h>
 #include <CGAL_bof/Index/Shape_index.h>
+#include <CGAL_bof/Index/build_shape_index.h>
 #include <CGAL_bof/Index/describe_shape.h>
 #include <CGAL_bof/Preparation/simplify_triangle_mesh.h>
 #include <CGAL_bof/IO/internal/simplify_for_drawing.h>
 #include <CGAL_bof/IO/write_mesh_svg_grid.h>
 #include <CGAL_bof/internal/parallel_for.h>
+#if CGAL_BOF_HAS_MPI
+#include <CGAL_bof/Index/Mpi_communicator.h>
+
+#include <boost/mpi/environment.hpp>
+#endif
 
 #include <CGAL/IO/OFF.h>
 
@@ -29,6 +36,8 @@
 #include <algorithm>
 #include <atomic>
 #include <cctype>
+#include <cstdlib>
+#include <functional>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -120,8 +129,8 @@ std::vector<std::string> labels_of(const std::vector<std::string>& files, const 
 }
 
 // Describes the files in parallel; a file that fails is reported on stderr and left out.
-std::vector<CGAL_bof::Shape_description> describe_files(const std::vector<std::string>& files, const Common& o,
-                                                        std::vector<std::size_t>& kept, std::size_t& failed)
+std::vector<CGAL_bof::Shape_description> describe_files(const std::vector<std::string>& files, const CGAL_bof::Description_options& how,
+                                                        const Common& o, std::vector<std::size_t>& kept, std::size_t& failed)
 {
   std::vector<CGAL_bof::Shape_description> d(files.size());
   std::vector<std::string> errors(files.size());
@@ -137,7 +146,7 @@ std::vector<CGAL_bof::Shape_description> describe_files(const std::vector<std::s
       std::string why;
       if(cache)
       {
-        key = CGAL_bof::Description_cache::key_of_file(files[i], fs::path(files[i]).stem().string());
+        key = CGAL_bof::Description_cache::key_of_file(files[i], fs::path(files[i]).stem().string(), how.key());
         const auto status = cache->load(key, d[i], &why);
         if(status == CGAL_bof::Eigenbasis_cache_status::LOADED)
         {
@@ -151,7 +160,7 @@ std::vector<CGAL_bof::Shape_description> describe_files(const std::vector<std::s
           std::cerr << "bof: " << cache->path(key) << ": " << why << " (described again)" << std::endl;
         }
       }
-      d[i] = CGAL_bof::describe_shape_file(files[i]);
+      d[i] = CGAL_bof::describe_shape_file(files[i], how);
       if(cache)
       {
         try
@@ -189,40 +198,64 @@ std::vector<CGAL_bof::Shape_description> describe_files(const std::vector<std::s
   return out;
 }
 
-int run_index(const std::string& dir, const std::string& file, const std::string& methods, const std::string& labels_file,
-              unsigned seed, const Common& o)
+// Progress of build_shape_index() on stderr: a line per stage, rewritten at most once a second.
+std::function<void(const std::string&, std::size_t, std::size_t)> index_progress(const Common& o, const std::string& rank)
 {
+  if(o.quiet) return nullptr;
+  auto last = std::make_shared<std::chrono::steady_clock::time_point>();
+  return [last, rank](const std::string& stage, std::size_t done, std::size_t total) {
+    const auto now = std::chrono::steady_clock::now();
+    if(done != total && now - *last < std::chrono::seconds(1)) return;
+    *last = now;
+    std::cerr << stage << rank << " " << done << "/" << total << (done == total ? "\n" : "\r") << std::flush;
+  };
+}
+
+template <class Communicator>
+int run_index(const std::string& dir, const std::string& file, const std::string& methods, const std::string& labels_file,
+              unsigned seed, std::size_t train_sample, std::size_t target_vertices, const Common& o, const Communicator& comm)
+{
+  const bool root = comm.rank() == 0;
   const std::vector<std::string> files = CGAL_bof::find_mesh_files(dir);
+  if(files.empty()) throw CGAL_bof::Invalid_input(dir, "holds no mesh file (.off .ply .obj .stl)");
   std::vector<std::string> labels;
   if(!labels_file.empty())
   {
     std::size_t unlabelled = 0;
     labels = labels_of(files, labels_file, unlabelled);
-    if(unlabelled && !o.quiet) std::cerr << "bof: " << unlabelled << " of " << files.size() << " meshes have no label in " << labels_file << std::endl;
+    if(unlabelled && !o.quiet && root)
+      std::cerr << "bof: " << unlabelled << " of " << files.size() << " meshes have no label in " << labels_file << std::endl;
   }
-  std::vector<std::size_t> kept;
-  std::size_t failed = 0;
-  const auto t0 = std::chrono::steady_clock::now();
-  std::vector<CGAL_bof::Shape_description> d = describe_files(files, o, kept, failed);
-  if(d.empty()) throw CGAL_bof::Invalid_input(dir, "no mesh could be described");
-  for(std::size_t j = 0; j < kept.size(); ++j) d[j].name = fs::relative(files[kept[j]], dir).replace_extension().generic_string();
-  std::vector<std::string> kept_labels;
-  if(!labels.empty())
-    for(std::size_t i : kept) kept_labels.push_back(labels[i]);
-  const double t_describe = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if(!o.quiet) std::cerr << "training " << methods << " on " << d.size() << " models" << std::endl;
-  CGAL_bof::Training_options to;
-  to.seed = seed;
-  to.number_of_threads = o.threads;
-  const auto t1 = std::chrono::steady_clock::now();
-  const CGAL_bof::Shape_index index = CGAL_bof::Shape_index::build(d, split_list(methods), kept_labels, to);
-  const double t_train = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+  std::vector<CGAL_bof::Index_source> sources(files.size());
+  for(std::size_t i = 0; i < files.size(); ++i)
+    sources[i] = {files[i], fs::relative(files[i], dir).replace_extension().generic_string(), labels.empty() ? std::string() : labels[i]};
+  CGAL_bof::Index_build_options bo;
+  bo.methods = split_list(methods);
+  bo.train_sample = train_sample;
+  bo.seed = seed;
+  bo.number_of_threads = o.threads;
+  bo.cache = o.cache;
+  bo.description.target_vertices = target_vertices;
+  const std::string rank = comm.size() > 1 ? " (rank 0 of " + std::to_string(comm.size()) + ")" : std::string();
+  if(root) bo.progress = index_progress(o, rank);
+  CGAL_bof::Index_build_report rep;
+  const CGAL_bof::Shape_index index = CGAL_bof::build_shape_index(sources, bo, &rep, comm);
+  if(!root) return 0;
+  for(const std::string& w : rep.warnings) std::cerr << "bof: " << w << std::endl;
+  for(const auto& f : rep.failures) std::cerr << "bof: skipped " << f.reason << std::endl;
+  if(index.size() == 0) throw CGAL_bof::Invalid_input(dir, "no mesh could be indexed");
   index.save(file);
   if(!o.quiet)
-    std::cerr << "wrote " << file << ": " << index.size() << " models, " << index.number_of_methods() << " methods (describe "
-              << std::fixed << std::setprecision(1) << t_describe << " s, train and encode " << t_train << " s)"
-              << (failed ? ", " + std::to_string(failed) + " meshes skipped" : std::string()) << std::endl;
-  return failed ? 1 : 0;
+  {
+    std::cerr << std::fixed << std::setprecision(1) << "wrote " << file << ": " << index.size() << " models, " << index.number_of_methods()
+              << " methods, trained on " << rep.trained_on << (rep.trained_on < rep.indexed ? " (a sample)" : "") << " (sample "
+              << rep.sample_seconds << " s, training " << rep.training_seconds << " s, describing and encoding " << rep.encoding_seconds
+              << " s" << (comm.size() > 1 ? ", " + std::to_string(comm.size()) + " ranks" : std::string()) << ")";
+    if(!o.cache.empty()) std::cerr << ", " << rep.cache_reads << " descriptions read from " << o.cache;
+    if(!rep.failures.empty()) std::cerr << ", " << rep.failures.size() << " meshes skipped";
+    std::cerr << std::endl;
+  }
+  return rep.failures.empty() ? 0 : 1;
 }
 
 int run_add(const std::string& file, const std::vector<std::string>& meshes, const std::string& label, const Common& o)
@@ -230,7 +263,7 @@ int run_add(const std::string& file, const std::vector<std::string>& meshes, con
   CGAL_bof::Shape_index index = CGAL_bof::Shape_index::load(file);
   std::vector<std::size_t> kept;
   std::size_t failed = 0;
-  const std::vector<CGAL_bof::Shape_description> d = describe_files(meshes, o, kept, failed);
+  const std::vector<CGAL_bof::Shape_description> d = describe_files(meshes, index.description_options(), o, kept, failed);
   std::size_t added = 0;
   for(const auto& x : d)
   {
@@ -422,7 +455,7 @@ int run_query(const std::string& file, const std::vector<std::string>& meshes, s
   Common q = o;
   q.quiet = o.quiet || meshes.size() == 1;
   const auto t2 = std::chrono::steady_clock::now();
-  const std::vector<CGAL_bof::Shape_description> d = describe_files(meshes, q, kept, failed);
+  const std::vector<CGAL_bof::Shape_description> d = describe_files(meshes, index.description_options(), q, kept, failed);
   const auto t3 = std::chrono::steady_clock::now();
   auto seconds = [](std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
     return std::chrono::duration<double>(b - a).count();
@@ -614,7 +647,18 @@ int main(int argc, char** argv)
   for(const auto& n : CGAL_bof::Method_registry::instance().names()) known += (known.empty() ? "" : ", ") + n;
   index->add_option("--methods", methods, "comma-separated methods, each name[:key=value...] (" + known + ")")->capture_default_str();
   index->add_option("--labels", labels, "a .cla or classes.csv file giving the class of the meshes (optional)");
-  index->add_option("--seed", seed, "seed of every random choice of training")->capture_default_str();
+  index->add_option("--seed", seed, "seed of every random choice of training (and of the training sample)")->capture_default_str();
+  std::size_t train_sample = 500, index_target_vertices = 0;
+  index->add_option("--train-sample", train_sample,
+                    "train on at most N models, a seeded sample of the collection (0: all); the others are described, encoded "
+                    "and dropped one at a time, so memory does not grow with the collection")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  index->add_option("--target-vertices", index_target_vertices,
+                    "simplify every mesh to about N vertices before its eigenbasis (edge collapse; 0: as read); recorded in the "
+                    "index, so that `bof add` and `bof query` describe their meshes the same way")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   add_common(index);
   add_cache(index);
 
@@ -668,7 +712,35 @@ int main(int argc, char** argv)
   }
   try
   {
-    if(*index) return run_index(dir, file, methods, labels, seed, common);
+    if(*index)
+    {
+      // under mpirun (Open MPI, or an MPI of the PMI family) the ranks build the index together
+      const bool mpirun = std::getenv("OMPI_COMM_WORLD_SIZE") || std::getenv("PMI_SIZE") || std::getenv("PMIX_RANK");
+#if CGAL_BOF_HAS_MPI
+      if(mpirun)
+      {
+        boost::mpi::environment env(argc, argv, boost::mpi::threading::funneled);
+        const CGAL_bof::Mpi_communicator comm;
+        try
+        {
+          return run_index(dir, file, methods, labels, seed, train_sample, index_target_vertices, common, comm);
+        }
+        catch(const std::exception& e)
+        {
+          // every rank throws the same error for a bad option or method (nothing was written): leave together
+          std::cerr << "bof: rank " << comm.rank() << " of " << comm.size() << ": " << e.what() << std::endl;
+          env.abort(1);
+        }
+      }
+#else
+      const char* n = std::getenv("OMPI_COMM_WORLD_SIZE");
+      if(mpirun && (!n || std::string(n) != "1"))
+        throw CGAL_bof::Invalid_input("bof index", "run under mpirun, but this bof was built without MPI (configure with "
+                                                   "-DCGAL_BOF_WITH_MPI=ON and Debian's libboost-mpi-dev): every rank would build "
+                                                   "the whole index; run it without mpirun or rebuild it");
+#endif
+      return run_index(dir, file, methods, labels, seed, train_sample, index_target_vertices, common, CGAL_bof::Single_process_communicator());
+    }
     if(*add) return run_add(file, meshes, label, common);
     if(*query) return run_query(file, meshes, k, method, json, svg, svg_meshes, common);
     if(*info) return run_info(file, json);

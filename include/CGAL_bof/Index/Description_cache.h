@@ -9,9 +9,10 @@
 /// computing it (DESIGN §7, "describe … cacheable").
 ///
 /// The key of a mesh file is the FNV-1a hash of the description format version, the library
-/// version, the name the description will have, and the bytes of the file: a changed file, another
-/// library version or a file moved under another name misses the cache. Only descriptions computed
-/// with the default parameters (`describe_shape_file(file)`) belong in it.
+/// version, the name the description will have, the describing parameters if they are not the
+/// defaults (`Description_options::key()`, e.g. `target_vertices=500`) and the bytes of the file:
+/// a changed file, another library version, other parameters or a file moved under another name
+/// misses the cache.
 ///
 /// An entry `description_<key>.bin` is: the magic `CGALBOFD`, the format version (2), a zero word,
 /// the key, the name, the preparation report, the eigenbasis (`write_eigenbasis()`'s bytes), the
@@ -38,9 +39,11 @@ public:
   /// The cache in `folder` (created by the first `store()`).
   explicit Description_cache(const std::string& folder) : m_folder(folder) {}
 
-  /// The key of the description named `name` of the mesh `file` (see the file documentation).
+  /// The key of the description named `name` of the mesh `file` described with `parameters`
+  /// (empty for the defaults; see the file documentation).
   /// \throws Invalid_input naming the file if it cannot be read
-  CGAL_BOF_INLINE static std::uint64_t key_of_file(const std::string& file, const std::string& name);
+  CGAL_BOF_INLINE static std::uint64_t key_of_file(const std::string& file, const std::string& name,
+                                                   const std::string& parameters = std::string());
 
   /// The path of the entry `key`.
   CGAL_BOF_INLINE std::string path(std::uint64_t key) const;

@@ -11,15 +11,18 @@
 /// parallel: the distance to each model is summed in double precision in a fixed order, and ties
 /// are broken by the model's position, so results do not depend on the number of threads.
 ///
-/// The index file (format version 1) is a magic `CGALBOFX`, the format version, then sections,
+/// The index file (format version 2) is a magic `CGALBOFX`, the format version, then sections,
 /// each a 4-character tag, the length of its payload, the payload and the FNV-1a checksum of the
 /// payload: `INFO` (the library version that wrote it, the numbers of models and methods),
-/// `NAME` (names and labels), per method `METH` (name, specification, metric, dimension, trained
-/// state) and `VECS` (the vectors, float32), and `END `. Every size is checked against the file
+/// `NAME` (names and labels), `DESC` (the description options), per method `METH` (name,
+/// specification, metric, dimension, trained state), `VECS` (the vectors, float32) and `SRCH` (the
+/// kind and bytes of its approximate search structure, both empty if it has none), and `END `.
+/// Files of version 1 (no `DESC`, no `SRCH`: default description, exact search) are read too. Every size is checked against the file
 /// before anything is allocated. `save()` writes to a temporary file in the same folder and
 /// renames it, so a crash never leaves a half-written index under the file's name.
 
 #include <CGAL_bof/config.h>
+#include <CGAL_bof/Index/Description_options.h>
 #include <CGAL_bof/Index/Method_registry.h>
 #include <CGAL_bof/Index/Shape_encoder.h>
 
@@ -59,6 +62,17 @@ CGAL_BOF_INLINE Eigen::MatrixXd vector_distance_matrix(const std::vector<const f
 class Shape_index
 {
 public:
+  /// An empty index (no model, no method).
+  Shape_index() = default;
+
+  /// An index of trained methods and their vectors: `vectors[m]` holds `names.size()` rows of
+  /// `encoders[m]->dimension()` floats (row-major), `labels` is empty or one per name (what
+  /// `build_shape_index()` assembles).
+  /// \throws Invalid_input if the sizes disagree, a value is not finite or a method is given twice
+  CGAL_BOF_INLINE Shape_index(std::vector<std::shared_ptr<const Shape_encoder>> encoders, std::vector<std::vector<float>> vectors,
+                              std::vector<std::string> names, std::vector<std::string> labels = std::vector<std::string>(),
+                              const Description_options& description = Description_options());
+
   /// Trains every method of `methods` (specifications, see `Method_registry`) on `descriptions`
   /// and adds them to the index, in order. `labels` is empty or holds one label per description.
   /// \throws Invalid_input for an unknown or bad method, a model a method cannot encode (named)
@@ -103,13 +117,35 @@ public:
   /// The vector of model `i` under method `m` (`encoder(m).dimension()` floats).
   const float* vector(std::size_t m, std::size_t i) const { return m_vectors.at(m).data() + i * m_encoders[m]->dimension(); }
 
-  /// The format version this library writes and reads.
-  static constexpr std::uint32_t format_version = 1;
+  /// How the models were described; describe the meshes added or queried the same way
+  /// (`describe_shape_file(file, index.description_options())`).
+  const Description_options& description_options() const { return m_description; }
+  /// Sets them (for an index assembled by hand).
+  void set_description_options(const Description_options& o) { m_description = o; }
+
+  /// The kind of the approximate search structure kept with method `m` (e.g. `faiss-hnsw`,
+  /// `Hnsw_search`), empty if none.
+  const std::string& search_structure_kind(std::size_t m) const { return m_search_kind.at(m); }
+  /// Its bytes, as its writer produced them; it may cover fewer models than the index holds when
+  /// models were `add()`ed since (its reader then adds the others).
+  const std::string& search_structure(std::size_t m) const { return m_search.at(m); }
+  /// Keeps `bytes` of a structure of kind `kind` with method `m` (saved with the index; an empty
+  /// kind removes it).
+  void set_search_structure(std::size_t m, const std::string& kind, std::string bytes)
+  {
+    m_search_kind.at(m) = kind;
+    m_search.at(m) = kind.empty() ? std::string() : std::move(bytes);
+  }
+
+  /// The format version this library writes (it reads versions 1 and 2).
+  static constexpr std::uint32_t format_version = 2;
 
 private:
   std::vector<std::shared_ptr<const Shape_encoder>> m_encoders;
   std::vector<std::vector<float>> m_vectors; // per method: size() × dimension, row-major
   std::vector<std::string> m_names, m_labels;
+  Description_options m_description;
+  std::vector<std::string> m_search_kind, m_search; // per method
 };
 
 } // namespace CGAL_bof

@@ -10,6 +10,7 @@
 /// `FaceListGraph`); `describe_shape_file()` reads and prepares a mesh file first.
 
 #include <CGAL_bof/config.h>
+#include <CGAL_bof/Index/Description_options.h>
 #include <CGAL_bof/Index/Shape_description.h>
 #include <CGAL_bof/Level_curves/extract_shape_curves.h>
 #include <CGAL_bof/Preparation/read_triangle_mesh.h>
@@ -94,6 +95,12 @@ Shape_description describe_shape_file(const std::string& file, const NamedParame
 /// `describe_shape_file()` with the default parameters (compiled once in the library's
 /// compiled mode).
 CGAL_BOF_INLINE Shape_description describe_shape_file(const std::string& file);
+
+/// \ingroup PkgCGAL_bofIndex
+/// `describe_shape_file()` with the options of an index (`Shape_index::description_options()`),
+/// compiled once in the library's compiled mode: how `bof` describes the meshes it indexes, adds
+/// and queries.
+CGAL_BOF_INLINE Shape_description describe_shape_file(const std::string& file, const Description_options& options);
 
 } // namespace CGAL_bof
 

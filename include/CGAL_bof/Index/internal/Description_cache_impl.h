@@ -6,7 +6,7 @@
 #define CGAL_BOF_INDEX_INTERNAL_DESCRIPTION_CACHE_IMPL_H
 
 #include <CGAL_bof/Index/Description_cache.h>
-#include <CGAL_bof/Index/internal/curves_io.h>
+#include <CGAL_bof/Index/internal/description_io.h>
 #include <CGAL_bof/exceptions.h>
 #include <CGAL_bof/internal/binary_io.h>
 #include <CGAL_bof/version.h>
@@ -20,62 +20,8 @@
 #include <sstream>
 
 namespace CGAL_bof {
-namespace internal {
 
-inline void put_report(Byte_writer& w, const Mesh_preparation_report& r)
-{
-  w.put_string(r.source);
-  for(std::size_t v : {r.input_vertices, r.input_faces, r.polygons_triangulated, r.invalid_polygons_removed, r.polygons_reoriented,
-                       r.duplicate_points_merged, r.non_manifold_points_duplicated, r.isolated_vertices_removed, r.components,
-                       r.components_dropped, r.faces_dropped, r.degenerate_faces, r.boundary_edges, r.vertices, r.faces})
-    w.put(std::uint64_t(v));
-  w.put(std::uint8_t(r.orientation_reversed));
-  for(double x : {r.original_area, r.scale_factor, r.translation[0], r.translation[1], r.translation[2]}) w.put(x);
-}
-
-inline bool get_report(Byte_reader& r, Mesh_preparation_report& p, std::string& why)
-{
-  if(!r.get_string(p.source)) return (why = "truncated preparation report"), false;
-  std::size_t* sizes[] = {&p.input_vertices, &p.input_faces, &p.polygons_triangulated, &p.invalid_polygons_removed,
-                          &p.polygons_reoriented, &p.duplicate_points_merged, &p.non_manifold_points_duplicated,
-                          &p.isolated_vertices_removed, &p.components, &p.components_dropped, &p.faces_dropped,
-                          &p.degenerate_faces, &p.boundary_edges, &p.vertices, &p.faces};
-  for(std::size_t* s : sizes)
-  {
-    std::uint64_t v = 0;
-    if(!r.get(v)) return (why = "truncated preparation report"), false;
-    *s = static_cast<std::size_t>(v);
-  }
-  std::uint8_t reversed = 0;
-  if(!r.get(reversed) || reversed > 1) return (why = "bad preparation report"), false;
-  p.orientation_reversed = reversed != 0;
-  double* values[] = {&p.original_area, &p.scale_factor, &p.translation[0], &p.translation[1], &p.translation[2]};
-  for(double* x : values)
-    if(!r.get(*x) || !std::isfinite(*x)) return (why = "truncated or non-finite preparation report"), false;
-  return true;
-}
-
-// An eigenbasis as one length-prefixed string of write_eigenbasis()'s bytes.
-inline void put_basis(Byte_writer& w, const Laplace_beltrami_eigenbasis& b, std::uint64_t key)
-{
-  std::ostringstream s(std::ios::binary);
-  write_eigenbasis(s, b, key);
-  w.put_string(s.str());
-}
-
-inline bool get_basis(Byte_reader& r, std::uint64_t key, Laplace_beltrami_eigenbasis& b, const char* what, std::string& why)
-{
-  std::string bytes;
-  if(!r.get_string(bytes)) return (why = std::string("truncated ") + what), false;
-  std::istringstream s(bytes, std::ios::binary);
-  std::string reason;
-  if(read_eigenbasis(s, key, b, &reason) != Eigenbasis_cache_status::LOADED) return (why = std::string(what) + ": " + reason), false;
-  return true;
-}
-
-} // namespace internal
-
-CGAL_BOF_INLINE std::uint64_t Description_cache::key_of_file(const std::string& file, const std::string& name)
+CGAL_BOF_INLINE std::uint64_t Description_cache::key_of_file(const std::string& file, const std::string& name, const std::string& parameters)
 {
   std::ifstream in(file, std::ios::binary);
   if(!in) throw Invalid_input(file, "cannot be opened");
@@ -84,6 +30,11 @@ CGAL_BOF_INLINE std::uint64_t Description_cache::key_of_file(const std::string& 
   h.add(CGAL_BOF_VERSION_STRING, std::strlen(CGAL_BOF_VERSION_STRING));
   h.add_value(std::uint64_t(name.size()));
   h.add(name.data(), name.size());
+  if(!parameters.empty())
+  {
+    h.add_value(std::uint64_t(parameters.size()));
+    h.add(parameters.data(), parameters.size());
+  }
   char buffer[1 << 16];
   while(in)
   {
@@ -109,13 +60,7 @@ CGAL_BOF_INLINE void Description_cache::store(std::uint64_t key, const Shape_des
   w.put(format_version);
   w.put(std::uint32_t(0));
   w.put(key);
-  w.put_string(d.name);
-  internal::put_report(w, d.preparation);
-  internal::put_basis(w, d.basis, key);
-  internal::put_curves(w, d.number_of_feature_points, d.curve_statistics, d.curves);
-  const bool spectral = d.spectral_basis.number_of_vertices() > 0;
-  w.put(std::uint32_t(spectral ? 1 : 0));
-  if(spectral) internal::put_basis(w, d.spectral_basis, key);
+  internal::put_description(w, d, key);
   const std::string bytes = w.finish();
 
   const std::string target = path(key);
@@ -166,15 +111,7 @@ CGAL_BOF_INLINE Eigenbasis_cache_status Description_cache::load(std::uint64_t ke
   if(!internal::checksum_ok(bytes, payload)) return (why = "checksum mismatch (truncated or damaged)"), result(Eigenbasis_cache_status::CORRUPT);
   r = internal::Byte_reader(bytes.data() + 24, payload - 24);
   Shape_description d;
-  if(!r.get_string(d.name)) return (why = "truncated name"), result(Eigenbasis_cache_status::CORRUPT);
-  if(!internal::get_report(r, d.preparation, why)) return result(Eigenbasis_cache_status::CORRUPT);
-  if(!internal::get_basis(r, key, d.basis, "eigenbasis", why)) return result(Eigenbasis_cache_status::CORRUPT);
-  if(!internal::get_curves(r, d.number_of_feature_points, d.curve_statistics, d.curves, why))
-    return result(Eigenbasis_cache_status::CORRUPT);
-  std::uint32_t spectral = 0;
-  if(!r.get(spectral) || spectral > 1) return (why = "truncated or bad spectral-basis flag"), result(Eigenbasis_cache_status::CORRUPT);
-  if(spectral && !internal::get_basis(r, key, d.spectral_basis, "spectral eigenbasis", why))
-    return result(Eigenbasis_cache_status::CORRUPT);
+  if(!internal::get_description(r, key, d, why)) return result(Eigenbasis_cache_status::CORRUPT);
   if(r.remaining() != 0) return (why = "trailing bytes"), result(Eigenbasis_cache_status::CORRUPT);
   out = std::move(d);
   return result(Eigenbasis_cache_status::LOADED);

@@ -65,6 +65,32 @@ inline void expect_end(const std::string& file, const Byte_reader& payload, cons
 
 } // namespace internal
 
+CGAL_BOF_INLINE Shape_index::Shape_index(std::vector<std::shared_ptr<const Shape_encoder>> encoders, std::vector<std::vector<float>> vectors,
+                                        std::vector<std::string> names, std::vector<std::string> labels, const Description_options& description)
+    : m_encoders(std::move(encoders)), m_vectors(std::move(vectors)), m_names(std::move(names)), m_labels(std::move(labels)),
+      m_description(description)
+{
+  if(m_vectors.size() != m_encoders.size())
+    throw Invalid_input("index", std::to_string(m_vectors.size()) + " vector sets for " + std::to_string(m_encoders.size()) + " methods");
+  if(m_labels.empty()) m_labels.resize(m_names.size());
+  if(m_labels.size() != m_names.size())
+    throw Invalid_input("index", std::to_string(m_labels.size()) + " labels for " + std::to_string(m_names.size()) + " models");
+  for(std::size_t m = 0; m < m_encoders.size(); ++m)
+  {
+    if(!m_encoders[m]) throw Invalid_input("index", "method " + std::to_string(m + 1) + " is null");
+    const std::string& spec = m_encoders[m]->specification();
+    for(std::size_t j = 0; j < m; ++j)
+      if(m_encoders[j]->specification() == spec) throw Invalid_input(spec, "the method is given twice");
+    if(m_vectors[m].size() != m_names.size() * m_encoders[m]->dimension())
+      throw Invalid_input(spec, std::to_string(m_vectors[m].size()) + " values for " + std::to_string(m_names.size()) +
+                                    " models of dimension " + std::to_string(m_encoders[m]->dimension()));
+    for(float x : m_vectors[m])
+      if(!std::isfinite(x)) throw Invalid_input(spec, "a vector value is not finite");
+  }
+  m_search_kind.assign(m_encoders.size(), std::string());
+  m_search.assign(m_encoders.size(), std::string());
+}
+
 CGAL_BOF_INLINE Shape_index Shape_index::build(const std::vector<Shape_description>& descriptions, const std::vector<std::string>& methods,
                                                const std::vector<std::string>& labels, const Training_options& options)
 {
@@ -106,6 +132,8 @@ CGAL_BOF_INLINE Shape_index Shape_index::build(const std::vector<Shape_descripti
       });
     index.m_encoders.push_back(enc);
     index.m_vectors.push_back(std::move(v));
+    index.m_search_kind.emplace_back();
+    index.m_search.emplace_back();
   }
   return index;
 }
@@ -206,6 +234,11 @@ CGAL_BOF_INLINE void Shape_index::save(const std::string& file) const
     }
     internal::put_section(out, "NAME", w.bytes());
   }
+  {
+    internal::Byte_writer w;
+    w.put(std::uint64_t(m_description.target_vertices));
+    internal::put_section(out, "DESC", w.bytes());
+  }
   for(std::size_t m = 0; m < number_of_methods(); ++m)
   {
     const Shape_encoder& e = *m_encoders[m];
@@ -221,6 +254,10 @@ CGAL_BOF_INLINE void Shape_index::save(const std::string& file) const
     internal::Byte_writer v;
     v.put_vector(m_vectors[m]);
     internal::put_section(out, "VECS", v.bytes());
+    internal::Byte_writer a;
+    a.put_string(m_search_kind[m]);
+    a.put_string(m_search[m]);
+    internal::put_section(out, "SRCH", a.bytes());
   }
   internal::put_section(out, "END ", std::string());
 
@@ -262,8 +299,8 @@ CGAL_BOF_INLINE Shape_index Shape_index::load(const std::string& file)
   if(!r.get_bytes(magic, 8) || std::memcmp(magic, internal::index_magic, 8) != 0)
     throw Invalid_input(file, "not a CGAL_bof index (bad magic)");
   if(!r.get(version) || !r.get(zero)) throw Invalid_input(file, "truncated header");
-  if(version != format_version)
-    throw Invalid_input(file, "index format version " + std::to_string(version) + "; this program reads version " +
+  if(version != 1 && version != format_version)
+    throw Invalid_input(file, "index format version " + std::to_string(version) + "; this program reads versions 1 to " +
                                   std::to_string(format_version) + " (rebuild the index with this version)");
   Shape_index index;
   internal::Byte_reader p = internal::get_section(file, r, "INFO", "");
@@ -283,6 +320,14 @@ CGAL_BOF_INLINE Shape_index Shape_index::load(const std::string& file)
     index.m_labels.push_back(std::move(label));
   }
   internal::expect_end(file, p, "section NAME");
+  if(version >= 2)
+  {
+    p = internal::get_section(file, r, "DESC", "");
+    std::uint64_t target = 0;
+    if(!p.get(target)) throw Invalid_input(file, "section DESC: truncated");
+    internal::expect_end(file, p, "section DESC");
+    index.m_description.target_vertices = static_cast<std::size_t>(target);
+  }
 
   for(std::uint64_t m = 0; m < methods; ++m)
   {
@@ -310,8 +355,17 @@ CGAL_BOF_INLINE Shape_index Shape_index::load(const std::string& file)
                                     " models of dimension " + std::to_string(dim));
     for(float x : v)
       if(!std::isfinite(x)) throw Invalid_input(file, "section VECS" + which + ": a value is not finite");
+    std::string kind, search;
+    if(version >= 2)
+    {
+      p = internal::get_section(file, r, "SRCH", which);
+      if(!p.get_string(kind) || !p.get_string(search)) throw Invalid_input(file, "section SRCH" + which + ": truncated");
+      internal::expect_end(file, p, "section SRCH" + which);
+    }
     index.m_encoders.push_back(enc);
     index.m_vectors.push_back(std::move(v));
+    index.m_search_kind.push_back(std::move(kind));
+    index.m_search.push_back(std::move(search));
   }
   internal::get_section(file, r, "END ", "");
   if(r.remaining() != 0) throw Invalid_input(file, std::to_string(r.remaining()) + " bytes after the end section");
