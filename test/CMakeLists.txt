@@ -46,6 +46,9 @@ target_link_libraries(test_benchmark_cli PRIVATE nlohmann_json::nlohmann_json)
 bof_add_test(test_fuzz_regressions test_fuzz_regressions.cpp)
 bof_add_test(test_index test_index.cpp)
 target_link_libraries(test_index PRIVATE nlohmann_json::nlohmann_json)
+if(CGAL_BOF_HAS_FAISS)
+  target_link_libraries(test_index PRIVATE CGAL_bof::FAISS_support)
+endif()
 # test_benchmark_cli runs bof_benchmark (BOF_BENCHMARK_EXE; its tests skip without it), test_index
 # runs bof (BOF_EXE). The top level adds benchmark/ and tools/ after test/, so whether that target exists is known only at the end of the
 # configuration: the wiring is deferred to then (CMake >= 3.19).
@@ -63,6 +66,13 @@ if(CMAKE_VERSION VERSION_LESS 3.19)
   bof_wire_benchmark_cli_test()
 else()
   cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL bof_wire_benchmark_cli_test)
+endif()
+
+# `mpirun -n 3 bof index` = `bof index`, byte for byte (when Boost.MPI and mpirun are found).
+if(CGAL_BOF_HAS_MPI AND CGAL_BOF_MPIEXEC AND CGAL_BOF_BUILD_TOOLS)
+  add_test(NAME BofIndexOnThreeMpiRanksWritesTheIndexOfOneProcess
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi_index_test.sh $<TARGET_FILE:bof> ${CGAL_BOF_MPIEXEC} ${CGAL_BOF_DATA_DIR}
+            ${CMAKE_CURRENT_BINARY_DIR}/mpi_index_test)
 endif()
 
 # Every *_impl.h is compiled exactly once into CGAL_bof::compiled (include/CGAL_bof/config.h).

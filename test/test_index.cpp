@@ -6,6 +6,10 @@
 #include <CGAL_bof/Index/Description_cache.h>
 #include <CGAL_bof/Index/internal/matrix_io.h>
 #include <CGAL_bof/Index/describe_shape.h>
+#include <CGAL_bof/Index/build_shape_index.h>
+#if CGAL_BOF_HAS_FAISS
+#include <CGAL_bof/Index/Hnsw_search.h>
+#endif
 #include <CGAL_bof/Retrieval/bag_of_closed_curves.h>
 #include <CGAL_bof/Retrieval/evaluate_retrieval.h>
 #include <CGAL_bof/internal/parallel_for.h>
@@ -20,6 +24,10 @@
 
 #include <algorithm>
 #include <atomic>
+#include <condition_variable>
+#include <mutex>
+#include <random>
+#include <thread>
 #include <cstring>
 #include <cmath>
 #include <filesystem>
@@ -402,8 +410,8 @@ TEST(ShapeIndex, DamagedTruncatedAndOtherVersionFilesAreErrorsNamingTheFileAndTh
   expect_error(bytes.substr(0, bytes.size() / 2), {"truncated"});
   // another format version
   std::string v = bytes;
-  v[8] = 2;
-  expect_error(v, {"format version 2"});
+  v[8] = 3;
+  expect_error(v, {"format version 3"});
   // not an index
   expect_error("hello, world", {"not a CGAL_bof index"});
   bof_test::expect_invalid_input([&] { CGAL_bof::Shape_index::load((d / "missing.bofidx").string()); }, {"missing.bofidx", "cannot be opened"});
@@ -804,3 +812,405 @@ TEST(BofCommand, AnIndexRunKilledInTheMiddleLeavesThePreviousIndexAndItsDescript
   EXPECT_EQ(index.number_of_methods(), 2u);
 #endif
 }
+
+// ---------------------------------------------------------------- build_shape_index()
+namespace {
+
+// An IndexCommunicator of threads of this process: the ranks of an MPI run without MPI, so that the
+// sharding of build_shape_index() is tested in every build.
+class Thread_group_communicator
+{
+public:
+  struct Shared
+  {
+    explicit Shared(std::size_t n) : ranks(n), slots(n) {}
+    const std::size_t ranks;
+    std::mutex mutex;
+    std::condition_variable cv;
+    std::size_t arrived = 0, generation = 0;
+    std::vector<std::string> slots;
+    std::string broadcast;
+  };
+  Thread_group_communicator(std::shared_ptr<Shared> s, std::size_t rank) : m_s(std::move(s)), m_rank(rank) {}
+  std::size_t rank() const { return m_rank; }
+  std::size_t size() const { return m_s->ranks; }
+  std::vector<std::string> gather(std::string& bytes) const
+  {
+    m_s->slots[m_rank] = std::move(bytes);
+    barrier();
+    std::vector<std::string> out;
+    if(m_rank == 0) out.swap(m_s->slots);
+    barrier();
+    if(m_rank == 0) m_s->slots.resize(out.size());
+    barrier();
+    return out;
+  }
+  void broadcast(std::string& bytes) const
+  {
+    if(m_rank == 0) m_s->broadcast = bytes;
+    barrier();
+    if(m_rank != 0) bytes = m_s->broadcast;
+    barrier();
+  }
+
+private:
+  void barrier() const
+  {
+    std::unique_lock<std::mutex> lock(m_s->mutex);
+    const std::size_t g = m_s->generation;
+    if(++m_s->arrived == m_s->ranks)
+    {
+      m_s->arrived = 0;
+      ++m_s->generation;
+      m_s->cv.notify_all();
+    }
+    else
+      m_s->cv.wait(lock, [&] { return m_s->generation != g; });
+  }
+  std::shared_ptr<Shared> m_s;
+  std::size_t m_rank;
+};
+
+// build_shape_index() on `ranks` threads playing the ranks; rank 0's index and report.
+CGAL_bof::Shape_index build_on_ranks(const std::vector<CGAL_bof::Index_source>& sources, const CGAL_bof::Index_build_options& o,
+                                     std::size_t ranks, CGAL_bof::Index_build_report& report)
+{
+  auto shared = std::make_shared<Thread_group_communicator::Shared>(ranks);
+  std::vector<CGAL_bof::Shape_index> out(ranks);
+  std::vector<CGAL_bof::Index_build_report> reports(ranks);
+  std::vector<std::string> errors(ranks);
+  std::vector<std::thread> threads;
+  for(std::size_t r = 0; r < ranks; ++r)
+    threads.emplace_back([&, r] {
+      try
+      {
+        out[r] = CGAL_bof::build_shape_index(sources, o, &reports[r], Thread_group_communicator(shared, r));
+      }
+      catch(const std::exception& e)
+      {
+        errors[r] = e.what();
+      }
+    });
+  for(auto& t : threads) t.join();
+  for(std::size_t r = 0; r < ranks; ++r)
+  {
+    if(!errors[r].empty()) throw CGAL_bof::Invalid_input("rank " + std::to_string(r), errors[r]);
+    if(r > 0) EXPECT_EQ(out[r].size(), 0u) << "only rank 0 returns the index";
+  }
+  report = reports[0];
+  return std::move(out[0]);
+}
+
+// The meshes of shrec10_subset25 as sources (named and labelled as `bof index` names them).
+std::vector<CGAL_bof::Index_source> subset_sources()
+{
+  std::vector<CGAL_bof::Index_source> out;
+  const CGAL_bof::Dataset ds = CGAL_bof::read_dataset(bof_test::data_dir() + "/shrec10_subset25");
+  const std::vector<std::string> labels = ds.class_labels();
+  for(std::size_t i = 0; i < ds.number_of_models(); ++i)
+    out.push_back({ds.models[i].mesh_file, fs::path(ds.models[i].mesh_file).stem().string(), labels[i]});
+  return out;
+}
+
+std::string saved_bytes(const CGAL_bof::Shape_index& index, const std::string& name)
+{
+  const fs::path f = fs::temp_directory_path() / ("cgal_bof_test_index_" + name + ".bofidx");
+  index.save(f.string());
+  return read_bytes(f);
+}
+
+} // namespace
+
+TEST(BuildShapeIndex, TheTrainingSampleIsSeededSortedWithoutRepeatsAndTheWholeCollectionWhenSmall)
+{
+  namespace bi = CGAL_bof::internal::build_index;
+  const std::vector<std::size_t> a = bi::training_sample(1000, 50, 7), b = bi::training_sample(1000, 50, 7), c = bi::training_sample(1000, 50, 8);
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a, c);
+  ASSERT_EQ(a.size(), 50u);
+  EXPECT_TRUE(std::is_sorted(a.begin(), a.end()));
+  EXPECT_EQ(std::adjacent_find(a.begin(), a.end()), a.end());
+  EXPECT_LT(a.back(), 1000u);
+  EXPECT_GT(a.back() - a.front(), 500u) << "drawn over the whole collection, not its start";
+  for(std::size_t count : {std::size_t(0), std::size_t(20), std::size_t(25)})
+  {
+    const std::vector<std::size_t> all = bi::training_sample(20, count, 3);
+    ASSERT_EQ(all.size(), 20u);
+    for(std::size_t i = 0; i < 20; ++i) EXPECT_EQ(all[i], i);
+  }
+}
+
+TEST(BuildShapeIndex, WithTheWholeCollectionAsSampleItIsShapeIndexBuildOfTheSameDescriptions)
+{
+  NEED_DATA();
+  // the ten models of index_of_all_methods(), as files
+  std::vector<CGAL_bof::Index_source> sources;
+  for(const auto& s : subset_sources())
+    for(const auto& d : collection().descriptions)
+      if(d.name == s.name) sources.push_back(s);
+  ASSERT_EQ(sources.size(), collection().descriptions.size());
+  std::sort(sources.begin(), sources.end(), [&](const auto& a, const auto& b) {
+    auto pos = [&](const std::string& n) {
+      for(std::size_t i = 0; i < collection().descriptions.size(); ++i)
+        if(collection().descriptions[i].name == n) return i;
+      return std::size_t(0);
+    };
+    return pos(a.name) < pos(b.name);
+  });
+  CGAL_bof::Index_build_options o;
+  o.methods = {"bof:dp=0", "shapedna"};
+  o.seed = 5;
+  o.number_of_threads = 2;
+  o.train_sample = 0;
+  CGAL_bof::Index_build_report rep;
+  const CGAL_bof::Shape_index built = CGAL_bof::build_shape_index(sources, o, &rep);
+  EXPECT_EQ(rep.trained_on, sources.size());
+  EXPECT_EQ(rep.indexed, sources.size());
+  EXPECT_TRUE(rep.failures.empty());
+  const CGAL_bof::Shape_index& reference = index_of_all_methods();
+  for(const std::string& spec : o.methods)
+  {
+    const std::size_t m = built.find_method(spec), r = reference.find_method(spec);
+    ASSERT_LT(m, built.number_of_methods());
+    const std::size_t D = built.encoder(m).dimension();
+    for(std::size_t i = 0; i < built.size(); ++i)
+      EXPECT_TRUE(std::equal(built.vector(m, i), built.vector(m, i) + D, reference.vector(r, i))) << spec << ", model " << i;
+  }
+  EXPECT_EQ(built.labels(), reference.labels());
+}
+
+TEST(BuildShapeIndex, ThreeRanksGiveTheIndexOfOneByteForByteAndTheSampleBoundsTraining)
+{
+  NEED_DATA();
+  const std::vector<CGAL_bof::Index_source> sources = subset_sources();
+  CGAL_bof::Index_build_options o;
+  o.methods = {"bof:dp=0", "shapedna"};
+  o.seed = 3;
+  o.train_sample = 8;
+  o.number_of_threads = 2;
+  CGAL_bof::Index_build_report one, three;
+  const CGAL_bof::Shape_index a = CGAL_bof::build_shape_index(sources, o, &one);
+  o.number_of_threads = 1;
+  const CGAL_bof::Shape_index b = build_on_ranks(sources, o, 3, three);
+  EXPECT_EQ(saved_bytes(a, "one_rank"), saved_bytes(b, "three_ranks"));
+  EXPECT_EQ(one.sample, 8u);
+  EXPECT_EQ(one.trained_on, 8u);
+  EXPECT_EQ(one.indexed, sources.size());
+  EXPECT_EQ(three.ranks, 3u);
+  EXPECT_EQ(three.indexed, sources.size());
+  // a model outside the sample is encoded as a model never seen: its own nearest neighbour
+  const std::vector<std::size_t> sample = CGAL_bof::internal::build_index::training_sample(sources.size(), 8, 3);
+  std::size_t outside = 0;
+  while(std::binary_search(sample.begin(), sample.end(), outside)) ++outside;
+  const CGAL_bof::Shape_description d = CGAL_bof::describe_shape_file(sources[outside].file);
+  const auto top = a.query(d, 1, 0);
+  ASSERT_EQ(top.size(), 1u);
+  EXPECT_EQ(top[0].index, outside);
+  EXPECT_EQ(top[0].distance, 0.0);
+}
+
+TEST(BuildShapeIndex, AnUnusableMeshIsLeftOutAndNamedTheOthersAreIndexedAndTheCacheResumesTheRun)
+{
+  NEED_DATA();
+  const fs::path dir = temp_dir("build_bad");
+  std::vector<CGAL_bof::Index_source> sources;
+  const std::vector<CGAL_bof::Index_source> all = subset_sources();
+  for(std::size_t i = 0; i < 5; ++i) sources.push_back(all[i * 5]);
+  write_bytes(dir / "broken.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n");
+  write_bytes(dir / "flat.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  sources.insert(sources.begin() + 1, CGAL_bof::Index_source{(dir / "broken.off").string(), "broken", ""});
+  sources.push_back({(dir / "flat.off").string(), "flat", ""});
+  CGAL_bof::Index_build_options o;
+  o.methods = {"shapedna"};
+  o.train_sample = 3;
+  o.number_of_threads = 2;
+  o.cache = (dir / "cache").string();
+  for(std::size_t ranks : {std::size_t(1), std::size_t(2)})
+  {
+    CGAL_bof::Index_build_report rep;
+    const CGAL_bof::Shape_index index = build_on_ranks(sources, o, ranks, rep);
+    EXPECT_EQ(index.size(), 5u);
+    EXPECT_EQ(rep.indexed, 5u);
+    ASSERT_EQ(rep.failures.size(), 2u);
+    EXPECT_EQ(rep.failures[0].source, 1u);
+    EXPECT_NE(rep.failures[0].reason.find("broken.off"), std::string::npos) << rep.failures[0].reason;
+    EXPECT_EQ(rep.failures[1].file, (dir / "flat.off").string());
+    EXPECT_NE(rep.failures[1].reason.find("flat.off"), std::string::npos) << rep.failures[1].reason;
+    for(std::size_t i = 0; i < index.size(); ++i) EXPECT_NE(index.names()[i], "broken");
+    // the first run computed every description, the second (two ranks) read them all
+    EXPECT_EQ(rep.cache_reads, ranks == 1 ? 0u : 5u);
+  }
+  // nothing to train on: an error on every rank
+  o.train_sample = 0;
+  const std::vector<CGAL_bof::Index_source> bad(sources.begin() + 1, sources.begin() + 2);
+  CGAL_bof::Index_build_report rep;
+  bof_test::expect_invalid_input([&] { build_on_ranks(bad, o, 2, rep); }, {"no model of the training sample"});
+  o.methods = {"no-such-method"};
+  bof_test::expect_invalid_input([&] { build_on_ranks(sources, o, 2, rep); }, {"no-such-method"});
+}
+
+TEST(ShapeIndex, VersionOneFilesAreReadAndDescriptionOptionsAndSearchStructuresAreSaved)
+{
+  NEED_DATA();
+  CGAL_bof::Shape_index index = index_of_all_methods();
+  index.set_description_options(CGAL_bof::Description_options{700});
+  index.set_search_structure(1, "user-kind", std::string("\0\1\2", 3));
+  const std::string bytes = saved_bytes(index, "v2");
+  const fs::path f = fs::temp_directory_path() / "cgal_bof_test_index_v2.bofidx";
+  const CGAL_bof::Shape_index back = CGAL_bof::Shape_index::load(f.string());
+  EXPECT_EQ(back.description_options().target_vertices, 700u);
+  EXPECT_EQ(back.search_structure_kind(0), "");
+  EXPECT_EQ(back.search_structure_kind(1), "user-kind");
+  EXPECT_EQ(back.search_structure(1), std::string("\0\1\2", 3));
+  // the same file in format 1: without the DESC and SRCH sections
+  std::string v1 = bytes.substr(0, 16);
+  v1[8] = 1;
+  for(std::size_t at = 16; at < bytes.size();)
+  {
+    std::uint64_t n = 0;
+    std::memcpy(&n, bytes.data() + at + 4, 8);
+    const std::string tag = bytes.substr(at, 4);
+    if(tag != "DESC" && tag != "SRCH") v1 += bytes.substr(at, 20 + n);
+    at += 20 + n;
+  }
+  const fs::path g = fs::temp_directory_path() / "cgal_bof_test_index_v1.bofidx";
+  write_bytes(g, v1);
+  const CGAL_bof::Shape_index old = CGAL_bof::Shape_index::load(g.string());
+  EXPECT_EQ(old.size(), index.size());
+  EXPECT_EQ(old.description_options().target_vertices, 0u);
+  for(std::size_t m = 0; m < old.number_of_methods(); ++m)
+  {
+    EXPECT_EQ(old.search_structure_kind(m), "");
+    const std::size_t D = old.encoder(m).dimension();
+    EXPECT_TRUE(std::equal(old.vector(m, 3), old.vector(m, 3) + D, index.vector(m, 3)));
+  }
+  // an index assembled from parts checks them
+  std::vector<std::shared_ptr<const CGAL_bof::Shape_encoder>> enc{std::make_shared<Curve_count_encoder>(2.0)};
+  bof_test::expect_invalid_input([&] { CGAL_bof::Shape_index(enc, {{1.f, 2.f, 3.f}}, {"a", "b"}); }, {"3 values for 2 models"});
+  bof_test::expect_invalid_input([&] { CGAL_bof::Shape_index(enc, {{1.f, NAN}}, {"a", "b"}); }, {"not finite"});
+  EXPECT_EQ(CGAL_bof::Shape_index(enc, {{1.f, 2.f}}, {"a", "b"}).labels().size(), 2u);
+}
+
+#if CGAL_BOF_HAS_FAISS
+namespace {
+
+// An index of N clustered random vectors of dimension D under `metric` (a method that only has
+// vectors: it encodes nothing).
+class Vectors_only_encoder : public CGAL_bof::Shape_encoder
+{
+public:
+  Vectors_only_encoder(std::size_t D, CGAL_bof::Vector_metric metric) : m_D(D), m_metric(metric) {}
+  std::string method() const override { return "vectors"; }
+  std::string specification() const override { return "vectors"; }
+  CGAL_bof::Vector_metric metric() const override { return m_metric; }
+  std::size_t dimension() const override { return m_D; }
+  bool needs_curves() const override { return false; }
+  std::vector<float> encode(const CGAL_bof::Shape_description&) const override { return std::vector<float>(m_D, 0.f); }
+  void write(CGAL_bof::internal::Byte_writer& w) const override
+  {
+    w.put(std::uint64_t(m_D));
+    w.put(std::uint32_t(m_metric));
+  }
+  static void register_method()
+  {
+    CGAL_bof::Method_entry e;
+    e.train = [](const std::vector<const CGAL_bof::Shape_description*>&, const std::string&, const CGAL_bof::Training_options&)
+        -> std::shared_ptr<const CGAL_bof::Shape_encoder> { throw CGAL_bof::Invalid_input("vectors", "not trainable"); };
+    e.read = [](CGAL_bof::internal::Byte_reader& r, std::string& why) -> std::shared_ptr<const CGAL_bof::Shape_encoder> {
+      std::uint64_t D = 0;
+      std::uint32_t metric = 0;
+      if(!r.get(D) || !r.get(metric) || metric > 1) return (why = "bad state"), nullptr;
+      return std::make_shared<Vectors_only_encoder>(std::size_t(D), CGAL_bof::Vector_metric(metric));
+    };
+    e.summary = "test vectors";
+    CGAL_bof::Method_registry::instance().add("vectors", e);
+  }
+
+private:
+  std::size_t m_D;
+  CGAL_bof::Vector_metric m_metric;
+};
+
+std::vector<float> clustered_vectors(std::size_t N, std::size_t D, unsigned seed)
+{
+  std::mt19937 rng(seed);
+  std::normal_distribution<float> g(0.f, 1.f);
+  std::vector<float> centres(40 * D), out(N * D);
+  for(float& c : centres) c = 4.f * g(rng);
+  for(std::size_t i = 0; i < N; ++i)
+    for(std::size_t j = 0; j < D; ++j) out[i * D + j] = centres[(i % 40) * D + j] + g(rng);
+  return out;
+}
+
+CGAL_bof::Shape_index vector_index(std::size_t N, std::size_t D, CGAL_bof::Vector_metric metric)
+{
+  std::vector<std::string> names(N);
+  for(std::size_t i = 0; i < N; ++i) names[i] = "v" + std::to_string(i);
+  return CGAL_bof::Shape_index({std::make_shared<Vectors_only_encoder>(D, metric)}, {clustered_vectors(N, D, 1)}, names);
+}
+
+} // namespace
+
+TEST(HnswSearch, AtLargeEfSearchTheTopTenIsExactSearchsAndRecallIsHighAtTheDefault)
+{
+  for(CGAL_bof::Vector_metric metric : {CGAL_bof::Vector_metric::L1, CGAL_bof::Vector_metric::L2})
+  {
+    const std::size_t N = 3000, D = 48;
+    const CGAL_bof::Shape_index index = vector_index(N, D, metric);
+    const CGAL_bof::Hnsw_search h = CGAL_bof::Hnsw_search::build(index, 0);
+    EXPECT_EQ(h.size(), N);
+    const std::vector<float> queries = clustered_vectors(100, D, 2);
+    std::size_t found = 0;
+    for(std::size_t q = 0; q < 100; ++q)
+    {
+      const std::vector<float> x(queries.begin() + std::ptrdiff_t(q * D), queries.begin() + std::ptrdiff_t((q + 1) * D));
+      const auto exact = index.query_vector(x, 10, 0, 1);
+      const auto wide = h.query_vector(index, 0, x, 10, N);
+      ASSERT_EQ(wide.size(), 10u);
+      for(std::size_t j = 0; j < 10; ++j)
+      {
+        EXPECT_EQ(wide[j].index, exact[j].index) << "query " << q << ", rank " << j;
+        EXPECT_EQ(wide[j].distance, exact[j].distance);
+      }
+      const auto fast = h.query_vector(index, 0, x, 10);
+      for(const auto& a : fast)
+        for(const auto& e : exact) found += a.index == e.index;
+    }
+    // a hard case (40 clusters of 75 points with noise of the clusters' spread in 48 dimensions):
+    // 0.94 at the default efSearch here; a broken graph or metric gives far less
+    EXPECT_GE(found, 900u) << "recall@10 at the default efSearch: " << found / 1000.0;
+  }
+}
+
+TEST(HnswSearch, TheGraphIsDeterministicKeptWithTheIndexAndExtendedByAddedModels)
+{
+  const std::size_t N = 800, D = 16;
+  CGAL_bof::Shape_index index = vector_index(N, D, CGAL_bof::Vector_metric::L1);
+  const std::string a = CGAL_bof::Hnsw_search::build(index, 0).bytes(), b = CGAL_bof::Hnsw_search::build(index, 0).bytes();
+  EXPECT_EQ(a, b) << "the same vectors give the same graph";
+  index.set_search_structure(0, CGAL_bof::Hnsw_search::kind, a);
+  Vectors_only_encoder::register_method();
+  const std::string saved = saved_bytes(index, "hnsw");
+  const CGAL_bof::Shape_index back = CGAL_bof::Shape_index::load((fs::temp_directory_path() / "cgal_bof_test_index_hnsw.bofidx").string());
+  EXPECT_EQ(CGAL_bof::Hnsw_search::from_index(back, 0).bytes(), a);
+  // an index grown without its graph: the graph inserts the new models when read
+  std::vector<float> grown(index.vector(0, 0), index.vector(0, 0) + N * D);
+  std::vector<std::string> names = index.names();
+  for(std::size_t i = 0; i < 50; ++i)
+  {
+    for(std::size_t j = 0; j < D; ++j) grown.push_back(100.f + float(i) + float(j));
+    names.push_back("new" + std::to_string(i));
+  }
+  CGAL_bof::Shape_index bigger({std::make_shared<Vectors_only_encoder>(D, CGAL_bof::Vector_metric::L1)}, {grown}, names);
+  bigger.set_search_structure(0, CGAL_bof::Hnsw_search::kind, a);
+  const CGAL_bof::Hnsw_search h = CGAL_bof::Hnsw_search::from_index(bigger, 0);
+  EXPECT_EQ(h.size(), N + 50);
+  const std::vector<float> x(bigger.vector(0, N + 7), bigger.vector(0, N + 7) + D);
+  EXPECT_EQ(h.query_vector(bigger, 0, x, 1)[0].name, "new7");
+  // errors: no graph, another kind, damaged bytes, a vector of another length
+  bof_test::expect_invalid_input([&] { CGAL_bof::Hnsw_search::from_index(vector_index(10, D, CGAL_bof::Vector_metric::L1), 0); }, {"no faiss-hnsw"});
+  bigger.set_search_structure(0, CGAL_bof::Hnsw_search::kind, a.substr(0, a.size() / 2));
+  bof_test::expect_invalid_input([&] { CGAL_bof::Hnsw_search::from_index(bigger, 0); }, {"HNSW graph cannot be read"});
+  bof_test::expect_invalid_input([&] { h.query_vector(index, 0, std::vector<float>(3, 0.f), 1); }, {"3 values"});
+}
+#endif

@@ -2,9 +2,9 @@
 // once, keep it in a file, add models to it, query it with meshes it has never seen.
 //
 //   bof index DIR -o FILE [--methods M,...] [--labels FILE.cla] [--threads N] [--seed S] [--cache DIR]
-//             [--train-sample N] [--target-vertices N]      (also: mpirun -n R bof index ...)
+//             [--train-sample N] [--target-vertices N] [--search auto|exact|hnsw]   (also: mpirun -n R bof index ...)
 //   bof add FILE MESH... [--label L] [--cache DIR]
-//   bof query FILE MESH... [-k 10] [--method M] [--json] [--svg OUT.svg --meshes DIR]
+//   bof query FILE MESH... [-k 10] [--method M] [--search auto|exact|hnsw] [--json] [--svg OUT.svg --meshes DIR]
 //   bof info FILE [--json]
 //   bof describe MESH --out DIR
 //
@@ -22,6 +22,10 @@
 #include <CGAL_bof/IO/internal/simplify_for_drawing.h>
 #include <CGAL_bof/IO/write_mesh_svg_grid.h>
 #include <CGAL_bof/internal/parallel_for.h>
+#include <CGAL_bof/internal/seconds_since.h>
+#if CGAL_BOF_HAS_FAISS
+#include <CGAL_bof/Index/Hnsw_search.h>
+#endif
 #if CGAL_BOF_HAS_MPI
 #include <CGAL_bof/Index/Mpi_communicator.h>
 
@@ -101,6 +105,49 @@ std::vector<std::string> split_list(const std::string& s)
   return out;
 }
 
+// Which search: "exact", "hnsw" or "auto" (see the options of `bof index` and `bof query`).
+constexpr std::size_t hnsw_threshold = 20000; // models from which `bof index --search auto` builds HNSW graphs
+
+#if CGAL_BOF_HAS_FAISS
+constexpr bool have_faiss = true;
+#else
+constexpr bool have_faiss = false;
+#endif
+
+void require_faiss(const std::string& what)
+{
+  if(!have_faiss)
+    throw CGAL_bof::Invalid_input(what, "needs FAISS, and this bof was built without it (Debian libfaiss-dev, then configure again)");
+}
+
+// Builds (or extends) the HNSW graph of every method of `index` that should have one.
+void update_search_structures(CGAL_bof::Shape_index& index, const std::string& search, bool quiet)
+{
+  for(std::size_t m = 0; m < index.number_of_methods(); ++m)
+  {
+    const bool has = !index.search_structure_kind(m).empty();
+    const bool want = search == "hnsw" || (search == "auto" && (has || index.size() >= hnsw_threshold));
+    if(!want)
+    {
+      if(search == "exact") index.set_search_structure(m, std::string(), std::string());
+      continue;
+    }
+#if CGAL_BOF_HAS_FAISS
+    const auto t0 = std::chrono::steady_clock::now();
+    const CGAL_bof::Hnsw_search h = has ? CGAL_bof::Hnsw_search::from_index(index, m) : CGAL_bof::Hnsw_search::build(index, m);
+    index.set_search_structure(m, CGAL_bof::Hnsw_search::kind, h.bytes());
+    if(!quiet)
+      std::cerr << "HNSW graph of " << index.encoder(m).specification() << ": " << h.size() << " models ("
+                << std::fixed << std::setprecision(1) << CGAL_bof::internal::seconds_since(t0) << " s)" << std::endl;
+#else
+    if(search == "hnsw") require_faiss("--search hnsw");
+    std::cerr << "bof: the HNSW graph of " << index.encoder(m).specification()
+              << " is dropped (this bof was built without FAISS and cannot extend it)" << std::endl;
+    index.set_search_structure(m, std::string(), std::string());
+    (void)quiet;
+#endif
+  }
+}
 
 // The label of every file from a classification: a model id names the file whose stem is the id,
 // or a prefix without digits followed by the id (the rule of read_dataset()).
@@ -213,8 +260,10 @@ std::function<void(const std::string&, std::size_t, std::size_t)> index_progress
 
 template <class Communicator>
 int run_index(const std::string& dir, const std::string& file, const std::string& methods, const std::string& labels_file,
-              unsigned seed, std::size_t train_sample, std::size_t target_vertices, const Common& o, const Communicator& comm)
+              unsigned seed, std::size_t train_sample, std::size_t target_vertices, const std::string& search, const Common& o,
+              const Communicator& comm)
 {
+  if(search == "hnsw") require_faiss("--search hnsw");
   const bool root = comm.rank() == 0;
   const std::vector<std::string> files = CGAL_bof::find_mesh_files(dir);
   if(files.empty()) throw CGAL_bof::Invalid_input(dir, "holds no mesh file (.off .ply .obj .stl)");
@@ -239,11 +288,12 @@ int run_index(const std::string& dir, const std::string& file, const std::string
   const std::string rank = comm.size() > 1 ? " (rank 0 of " + std::to_string(comm.size()) + ")" : std::string();
   if(root) bo.progress = index_progress(o, rank);
   CGAL_bof::Index_build_report rep;
-  const CGAL_bof::Shape_index index = CGAL_bof::build_shape_index(sources, bo, &rep, comm);
+  CGAL_bof::Shape_index index = CGAL_bof::build_shape_index(sources, bo, &rep, comm);
   if(!root) return 0;
   for(const std::string& w : rep.warnings) std::cerr << "bof: " << w << std::endl;
   for(const auto& f : rep.failures) std::cerr << "bof: skipped " << f.reason << std::endl;
   if(index.size() == 0) throw CGAL_bof::Invalid_input(dir, "no mesh could be indexed");
+  update_search_structures(index, search, o.quiet);
   index.save(file);
   if(!o.quiet)
   {
@@ -278,7 +328,11 @@ int run_add(const std::string& file, const std::vector<std::string>& meshes, con
       ++failed;
     }
   }
-  if(added) index.save(file);
+  if(added)
+  {
+    update_search_structures(index, "auto", o.quiet);
+    index.save(file);
+  }
   if(!o.quiet) std::cerr << "added " << added << " models to " << file << " (now " << index.size() << ")" << std::endl;
   return failed ? 1 : 0;
 }
@@ -431,8 +485,10 @@ void write_query_svg(const std::string& svg, const std::vector<Figure_row>& rows
 }
 
 int run_query(const std::string& file, const std::vector<std::string>& meshes, std::size_t k, const std::string& method,
-              bool json, const std::string& svg, const std::string& meshes_dir, const Common& o)
+              const std::string& search, std::size_t ef_search, bool json, const std::string& svg, const std::string& meshes_dir,
+              const Common& o)
 {
+  if(search == "hnsw") require_faiss("--search hnsw");
   const auto t0 = std::chrono::steady_clock::now();
   const CGAL_bof::Shape_index index = CGAL_bof::Shape_index::load(file);
   const auto t1 = std::chrono::steady_clock::now();
@@ -450,6 +506,17 @@ int run_query(const std::string& file, const std::vector<std::string>& meshes, s
       throw CGAL_bof::Invalid_input(file, "has no method '" + method + "' (it has: " + known + ")");
     }
   }
+  const bool hnsw = search == "hnsw" || (search == "auto" && have_faiss && index.search_structure_kind(m) == "faiss-hnsw");
+#if CGAL_BOF_HAS_FAISS
+  std::unique_ptr<CGAL_bof::Hnsw_search> graph;
+  if(hnsw)
+  {
+    if(index.search_structure_kind(m).empty())
+      throw CGAL_bof::Invalid_input(file, "has no HNSW graph for " + index.encoder(m).specification() +
+                                              " (build it with `bof index --search hnsw`)");
+    graph = std::make_unique<CGAL_bof::Hnsw_search>(CGAL_bof::Hnsw_search::from_index(index, m));
+  }
+#endif
   std::vector<std::size_t> kept;
   std::size_t failed = 0;
   Common q = o;
@@ -462,6 +529,7 @@ int run_query(const std::string& file, const std::vector<std::string>& meshes, s
   };
   Json out = {{"index", file},
               {"method", index.encoder(m).specification()},
+              {"search", hnsw ? "hnsw" : "exact"},
               {"seconds", {{"load_index", seconds(t0, t1)}, {"describe", seconds(t2, t3)}}},
               {"queries", Json::array()}};
   for(std::size_t j = 0; j < d.size(); ++j)
@@ -473,7 +541,11 @@ int run_query(const std::string& file, const std::vector<std::string>& meshes, s
       const auto a = std::chrono::steady_clock::now();
       const std::vector<float> x = index.encoder(m).encode(d[j]);
       const auto b = std::chrono::steady_clock::now();
-      top = index.query_vector(x, k, m, o.threads);
+#if CGAL_BOF_HAS_FAISS
+      if(graph) top = graph->query_vector(index, m, x, k, ef_search);
+      else
+#endif
+        top = index.query_vector(x, k, m, o.threads);
       qj["seconds"] = {{"encode", seconds(a, b)}, {"search", seconds(b, std::chrono::steady_clock::now())}};
     }
     catch(const CGAL_bof::Invalid_input& e)
@@ -510,6 +582,7 @@ int run_info(const std::string& file, bool json)
   for(const auto& l : index.labels())
     if(!l.empty()) ++classes[l];
   Json j = {{"file", file}, {"format_version", CGAL_bof::Shape_index::format_version}, {"models", index.size()},
+            {"target_vertices", index.description_options().target_vertices},
             {"labelled", 0}, {"classes", classes.size()}, {"methods", Json::array()}};
   std::size_t labelled = 0;
   for(const auto& c : classes) labelled += c.second;
@@ -519,7 +592,8 @@ int run_info(const std::string& file, bool json)
     const auto& e = index.encoder(m);
     j["methods"].push_back({{"specification", e.specification()},
                             {"metric", e.metric() == CGAL_bof::Vector_metric::L1 ? "L1" : "L2"},
-                            {"dimension", e.dimension()}});
+                            {"dimension", e.dimension()},
+                            {"search", index.search_structure_kind(m).empty() ? "exact" : index.search_structure_kind(m)}});
   }
   if(json)
   {
@@ -532,7 +606,8 @@ int run_info(const std::string& file, bool json)
   {
     const auto& e = index.encoder(m);
     std::cout << "  " << e.specification() << ": " << e.dimension() << " floats, "
-              << (e.metric() == CGAL_bof::Vector_metric::L1 ? "L1" : "L2") << "\n";
+              << (e.metric() == CGAL_bof::Vector_metric::L1 ? "L1" : "L2")
+              << (index.search_structure_kind(m).empty() ? std::string() : ", search structure " + index.search_structure_kind(m)) << "\n";
   }
   return 0;
 }
@@ -659,6 +734,12 @@ int main(int argc, char** argv)
                     "index, so that `bof add` and `bof query` describe their meshes the same way")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
+  std::string index_search = "auto";
+  index->add_option("--search", index_search,
+                    "the search structures kept with the index: auto (an HNSW graph per method from " + std::to_string(hnsw_threshold) +
+                        " models on, when FAISS is built in), exact (none), hnsw (always; needs FAISS)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"auto", "exact", "hnsw"}));
   add_common(index);
   add_cache(index);
 
@@ -675,6 +756,16 @@ int main(int argc, char** argv)
   query->add_option("-k", k, "number of answers per mesh")->capture_default_str()->check(CLI::PositiveNumber);
   query->add_option("--method", method, "the method to search with (default: the index's first)");
   query->add_flag("--json", json, "JSON on stdout");
+  std::string query_search = "auto";
+  std::size_t ef_search = 0;
+  query->add_option("--search", query_search,
+                    "auto (the index's HNSW graph if it has one and FAISS is built in, else exact), exact (every model), hnsw")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"auto", "exact", "hnsw"}));
+  query->add_option("--ef-search", ef_search,
+                    "with HNSW: candidates taken from the graph and ranked by the exact distance (0: max(64, 2k))")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   CLI::Option* svg_option =
       query->add_option("--svg", svg,
                         "also draw the answers in this SVG file: one row per mesh, the mesh (prepared as the query is) then its k "
@@ -723,7 +814,7 @@ int main(int argc, char** argv)
         const CGAL_bof::Mpi_communicator comm;
         try
         {
-          return run_index(dir, file, methods, labels, seed, train_sample, index_target_vertices, common, comm);
+          return run_index(dir, file, methods, labels, seed, train_sample, index_target_vertices, index_search, common, comm);
         }
         catch(const std::exception& e)
         {
@@ -739,10 +830,10 @@ int main(int argc, char** argv)
                                                    "-DCGAL_BOF_WITH_MPI=ON and Debian's libboost-mpi-dev): every rank would build "
                                                    "the whole index; run it without mpirun or rebuild it");
 #endif
-      return run_index(dir, file, methods, labels, seed, train_sample, index_target_vertices, common, CGAL_bof::Single_process_communicator());
+      return run_index(dir, file, methods, labels, seed, train_sample, index_target_vertices, index_search, common, CGAL_bof::Single_process_communicator());
     }
     if(*add) return run_add(file, meshes, label, common);
-    if(*query) return run_query(file, meshes, k, method, json, svg, svg_meshes, common);
+    if(*query) return run_query(file, meshes, k, method, query_search, ef_search, json, svg, svg_meshes, common);
     if(*info) return run_info(file, json);
     if(*describe) return run_describe(file, out_dir, target_vertices);
   }

@@ -113,7 +113,7 @@ struct Index_build_report
 
 } // namespace CGAL_bof
 
-#include <CGAL_bof/Index/internal/build_shape_index_impl.h>
+#include <CGAL_bof/Index/internal/build_shape_index_steps.h>
 
 namespace CGAL_bof {
 

@@ -7,8 +7,8 @@
 // one float vector per method (step 3), else the reason — then the number of warnings and the
 // warnings. The trained states are: ok, then per method its name and `write()`'s bytes, or the
 // reason training failed.
-#ifndef CGAL_BOF_INDEX_INTERNAL_BUILD_SHAPE_INDEX_IMPL_H
-#define CGAL_BOF_INDEX_INTERNAL_BUILD_SHAPE_INDEX_IMPL_H
+#ifndef CGAL_BOF_INDEX_INTERNAL_BUILD_SHAPE_INDEX_STEPS_H
+#define CGAL_BOF_INDEX_INTERNAL_BUILD_SHAPE_INDEX_STEPS_H
 
 #include <CGAL_bof/Index/Description_cache.h>
 #include <CGAL_bof/Index/Method_registry.h>
@@ -436,4 +436,4 @@ private:
 } // namespace internal
 } // namespace CGAL_bof
 
-#endif // CGAL_BOF_INDEX_INTERNAL_BUILD_SHAPE_INDEX_IMPL_H
+#endif // CGAL_BOF_INDEX_INTERNAL_BUILD_SHAPE_INDEX_STEPS_H
