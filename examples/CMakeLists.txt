@@ -30,6 +30,14 @@ bof_add_example(shapedna_spectra TEST_ARGS --svg synthetic)
 bof_add_example(shape_index)
 bof_add_example(user_curve_aligner)
 bof_add_example(user_curve_quantizer)
+bof_add_example(large_index)
+if(CGAL_BOF_HAS_FAISS)
+  target_link_libraries(large_index PRIVATE CGAL_bof::FAISS_support)
+endif()
+if(CGAL_BOF_BUILD_TESTS)
+  # a model outside the training sample is its own nearest, exactly and through the graph
+  set_tests_properties(example_large_index PROPERTIES PASS_REGULAR_EXPRESSION "query: (S[0-9]+) [^\n]*\nexact:  S[0-9]+ \\([a-z]+\\)  0\n")
+endif()
 if(CGAL_BOF_BUILD_TESTS)
   # a pliers never seen finds pliers first, with the library's quantiser and with VLAD
   set_tests_properties(example_user_curve_quantizer PROPERTIES PASS_REGULAR_EXPRESSION

@@ -530,14 +530,15 @@ PYBIND11_MODULE(cgal_bof, m)
             {
               const std::string path = model.cast<std::string>();
               py::gil_scoped_release release;
-              d = CGAL_bof::describe_shape_file(path);
+              d = CGAL_bof::describe_shape_file(path, i.index.description_options());
             }
             else if(py::isinstance<py::sequence>(model) && py::len(model) == 2)
             {
               if(name.empty()) bad("name", "is needed for a (V, F) model");
               const py::sequence vf = model.cast<py::sequence>();
-              const Mesh tm = prepared_mesh(vf[0].cast<py::array>(), vf[1].cast<py::array>(), nullptr, name);
+              Mesh tm = prepared_mesh(vf[0].cast<py::array>(), vf[1].cast<py::array>(), nullptr, name);
               py::gil_scoped_release release;
+              CGAL_bof::simplify_triangle_mesh(tm, i.index.description_options().target_vertices);
               d = CGAL_bof::describe_shape(tm, name);
             }
             else
@@ -550,6 +551,18 @@ PYBIND11_MODULE(cgal_bof, m)
           py::arg("model"), py::arg("name") = std::string(), py::arg("label") = std::string(),
           "Encodes a model (a mesh file path or a (V, F) pair) with the trained methods and appends it (the "
           "trained state is unchanged). A name already in the index is refused.")
+      .def(
+          "distance_matrix",
+          [](const Index& i, std::size_t method, std::size_t threads) {
+            if(method >= i.index.number_of_methods())
+              bad("method", std::to_string(method) + " but the index has " + std::to_string(i.index.number_of_methods()) + " methods");
+            py::gil_scoped_release release;
+            return i.index.distance_matrix(method, threads);
+          },
+          py::arg("method") = 0, py::arg("threads") = 0,
+          "The N x N distances of the index's models under a method (for evaluate()).")
+      .def_property_readonly("target_vertices", [](const Index& i) { return i.index.description_options().target_vertices; },
+                             "The vertex count the index's meshes were simplified to (0: as read); added and queried meshes are too.")
       .def_property_readonly("names", [](const Index& i) { return i.index.names(); })
       .def_property_readonly("labels", [](const Index& i) { return i.index.labels(); })
       .def("__len__", [](const Index& i) { return i.index.size(); })
@@ -564,10 +577,11 @@ PYBIND11_MODULE(cgal_bof, m)
           [](const Index& i, const py::array& V, const py::array& F, std::size_t k, std::size_t method, std::size_t threads) {
             if(method >= i.index.number_of_methods())
               bad("method", std::to_string(method) + " but the index has " + std::to_string(i.index.number_of_methods()) + " methods");
-            const Mesh tm = prepared_mesh(V, F);
+            Mesh tm = prepared_mesh(V, F);
             std::vector<CGAL_bof::Index_match> r;
             {
               py::gil_scoped_release release;
+              CGAL_bof::simplify_triangle_mesh(tm, i.index.description_options().target_vertices);
               r = i.index.query(CGAL_bof::describe_shape(tm, "(V, F)"), k, method, threads);
             }
             py::list out;

@@ -7,7 +7,7 @@ bof=$1 mpirun=$2 data=$3/shrec10_subset25 work=$4
 if [[ ! -d $data/meshes ]]; then echo "data not found: $data (skipped)"; exit 0; fi
 rm -rf "$work" && mkdir -p "$work"
 # Open MPI refuses root without these, and 3 ranks on fewer cores without --oversubscribe
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1 OMPI_MCA_hwloc_base_binding_policy=none
 args=(--methods bof:dp=0,shapedna --train-sample 8 --seed 4 --labels "$data/shrec10_subset25.cla" --quiet)
 "$bof" index "$data/meshes" -o "$work/one.bofidx" --threads 2 "${args[@]}"
 "$mpirun" -n 3 "$bof" index "$data/meshes" -o "$work/three.bofidx" --threads 1 "${args[@]}"

@@ -298,7 +298,7 @@ int run_index(const std::string& dir, const std::string& file, const std::string
   if(!o.quiet)
   {
     std::cerr << std::fixed << std::setprecision(1) << "wrote " << file << ": " << index.size() << " models, " << index.number_of_methods()
-              << " methods, trained on " << rep.trained_on << (rep.trained_on < rep.indexed ? " (a sample)" : "") << " (sample "
+              << (index.number_of_methods() == 1 ? " method" : " methods") << ", trained on " << rep.trained_on << (rep.trained_on < rep.indexed ? " (a sample)" : "") << " (sample "
               << rep.sample_seconds << " s, training " << rep.training_seconds << " s, describing and encoding " << rep.encoding_seconds
               << " s" << (comm.size() > 1 ? ", " + std::to_string(comm.size()) + " ranks" : std::string()) << ")";
     if(!o.cache.empty()) std::cerr << ", " << rep.cache_reads << " descriptions read from " << o.cache;
@@ -779,6 +779,7 @@ int main(int argc, char** argv)
   svg_option->needs(meshes_option);
   meshes_option->needs(svg_option);
   add_common(query);
+  add_cache(query);
 
   CLI::App* info = app.add_subcommand("info", "what an index holds");
   info->add_option("FILE", file, "the index file")->required();
@@ -814,7 +815,9 @@ int main(int argc, char** argv)
         const CGAL_bof::Mpi_communicator comm;
         try
         {
-          return run_index(dir, file, methods, labels, seed, train_sample, index_target_vertices, index_search, common, comm);
+          const int code = run_index(dir, file, methods, labels, seed, train_sample, index_target_vertices, index_search, common, comm);
+          comm.barrier(); // the other ranks wait for rank 0's writing asleep, not spinning in MPI_Finalize
+          return code;
         }
         catch(const std::exception& e)
         {

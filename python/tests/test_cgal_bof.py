@@ -157,6 +157,15 @@ def test_index_round_trip_and_closed_curves_on_real_meshes():
         back = cgal_bof.Index.load(f)
         assert back.query(V, F, k=3) == first
         assert back.query(V, F, k=3, method=1) == index.query(V, F, k=3, method=1)
+        assert back.target_vertices == 0
+        D = back.distance_matrix(method=1)
+        assert D.shape == (10, 10) and np.allclose(D, D.T) and np.all(np.diag(D) == 0)
+        Db = back.distance_matrix()  # bof: the first answer of model 3 is its nearest other model
+        others = [j for j in range(10) if j != 3]
+        assert back.names[min(others, key=lambda j: Db[3, j])] == first[1][0]
+        assert Db[3, back.names.index(first[1][0])] == pytest.approx(first[1][1], rel=1e-2)  # encoded again: within 1e-4 of the median
+        with pytest.raises(ValueError, match="method"):
+            back.distance_matrix(method=2)
         with open(f, "r+b") as h:  # a byte flipped in the middle: detected
             h.seek(os.path.getsize(f) // 2)
             b = h.read(1)

@@ -101,6 +101,8 @@ struct Index_build_report
   std::size_t indexed = 0;
   /// Size of the drawn training sample, and how many of it were described and trained on.
   std::size_t sample = 0, trained_on = 0;
+  /// The positions of the sample among the sources, increasing.
+  std::vector<std::size_t> sample_models;
   /// Descriptions read from the cache (all ranks).
   std::size_t cache_reads = 0;
   /// The models left out, in source order.
@@ -132,8 +134,8 @@ Shape_index build_shape_index(const std::vector<Index_source>& sources, const In
   namespace bi = internal::build_index;
   using bi::Item;
   typedef std::chrono::steady_clock Clock;
-  Index_build_report local;
-  Index_build_report& rep = report ? *report : local;
+  Index_build_report unused;
+  Index_build_report& rep = report ? *report : unused;
   rep = Index_build_report();
   rep.ranks = comm.size();
   rep.models = sources.size();
@@ -147,6 +149,7 @@ Shape_index build_shape_index(const std::vector<Index_source>& sources, const In
   bi::Context<Index_build_options, Index_source, Index_build_report> ctx(sources, options, comm.rank(), comm.size());
   const std::vector<std::size_t> sample = bi::training_sample(sources.size(), options.train_sample, options.seed);
   rep.sample = sample.size();
+  rep.sample_models = sample;
   std::vector<bool> in_sample(sources.size(), false);
   for(std::size_t i : sample) in_sample[i] = true;
 
@@ -154,9 +157,10 @@ Shape_index build_shape_index(const std::vector<Index_source>& sources, const In
   auto t0 = Clock::now();
   std::vector<Item> sample_items;
   {
-    std::string mine = ctx.describe_share(sample, "describing the training sample");
+    std::vector<Item> local;
+    std::string mine = ctx.describe_share(sample, "describing the training sample", root ? &local : nullptr);
     std::vector<std::string> all = comm.gather(mine);
-    if(root) sample_items = bi::collect(all, options.methods.size(), true, rep);
+    if(root) sample_items = bi::collect(std::move(local), all, options.methods.size(), true, rep);
   }
   rep.sample_seconds = internal::seconds_since(t0);
 
@@ -175,10 +179,11 @@ Shape_index build_shape_index(const std::vector<Index_source>& sources, const In
   std::vector<std::size_t> rest;
   for(std::size_t i = 0; i < sources.size(); ++i)
     if(!in_sample[i]) rest.push_back(i);
-  std::string mine = ctx.encode_share(rest, encoders, "describing and encoding");
+  std::vector<Item> mine_kept;
+  std::string mine = ctx.encode_share(rest, encoders, "describing and encoding", root ? &mine_kept : nullptr);
   std::vector<std::string> all = comm.gather(mine);
   if(!root) return Shape_index();
-  std::vector<Item> encoded = bi::collect(all, options.methods.size(), false, rep);
+  std::vector<Item> encoded = bi::collect(std::move(mine_kept), all, options.methods.size(), false, rep);
   all.clear();
   Shape_index index = ctx.assemble(encoders, encoded, rep);
   rep.encoding_seconds = internal::seconds_since(t0);

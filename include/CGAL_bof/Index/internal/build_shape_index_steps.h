@@ -42,7 +42,7 @@ struct Item
   bool ok = false;
   bool from_cache = false;
   std::string reason;
-  Shape_description description;           // step 1
+  std::unique_ptr<Shape_description> description; // step 1 (a pointer: step 3's many items stay small)
   std::vector<std::vector<float>> vectors; // step 3 (and the sample's, after training), per method
 };
 
@@ -64,24 +64,19 @@ inline std::vector<std::size_t> training_sample(std::size_t n, std::size_t count
   return p;
 }
 
-inline void put_item_head(Byte_writer& w, const Item& it)
+// An item: source, ok, read from the cache, then its description (step 1) or its vectors (step 3)
+// if ok, else the reason.
+inline void put_item(Byte_writer& w, const Item& it)
 {
   w.put(std::uint64_t(it.source));
   w.put(std::uint8_t(it.ok));
   w.put(std::uint8_t(it.from_cache));
-  if(!it.ok) w.put_string(it.reason);
-}
-
-inline std::string message(const std::vector<std::string>& items, const std::vector<std::string>& warnings)
-{
-  Byte_writer w;
-  w.put(std::uint64_t(items.size()));
-  std::string out = w.bytes();
-  for(const std::string& s : items) out += s;
-  Byte_writer t;
-  t.put(std::uint64_t(warnings.size()));
-  for(const std::string& s : warnings) t.put_string(s);
-  return out + t.bytes();
+  if(!it.ok)
+    w.put_string(it.reason);
+  else if(it.description)
+    put_description(w, *it.description, 0);
+  else
+    for(const auto& v : it.vectors) w.put_vector(v);
 }
 
 [[noreturn]] inline void bad_message(const std::string& why)
@@ -89,12 +84,13 @@ inline std::string message(const std::vector<std::string>& items, const std::vec
   throw Invalid_input("index", "a message between the processes is damaged (" + why + ")");
 }
 
-// Decodes every rank's message (each released once read), items sorted by source position;
-// adds the warnings and cache reads to the report.
+// Rank 0's own items and every rank's message decoded (each message released once read), sorted
+// by source position; adds the warnings and cache reads to the report.
 template <class Report>
-std::vector<Item> collect(std::vector<std::string>& all, std::size_t methods, bool descriptions, Report& rep)
+std::vector<Item> collect(std::vector<Item>&& local, std::vector<std::string>& all, std::size_t methods, bool descriptions, Report& rep)
 {
-  std::vector<Item> out;
+  std::vector<Item> out = std::move(local);
+  for(const Item& it : out) rep.cache_reads += it.from_cache ? 1 : 0;
   for(std::string& bytes : all)
   {
     Byte_reader r(bytes.data(), bytes.size());
@@ -117,7 +113,8 @@ std::vector<Item> collect(std::vector<std::string>& all, std::size_t methods, bo
       }
       else if(descriptions)
       {
-        if(!get_description(r, 0, it.description, why)) bad_message(why);
+        it.description = std::make_unique<Shape_description>();
+        if(!get_description(r, 0, *it.description, why)) bad_message(why);
       }
       else
       {
@@ -174,34 +171,11 @@ public:
     if(!o.cache.empty()) m_cache = std::make_unique<Description_cache>(o.cache);
   }
 
-  // Step 1: this rank's share of `positions` described; the message.
-  std::string describe_share(const std::vector<std::size_t>& positions, const std::string& stage)
+  // Step 1: this rank's share of `positions` described: rank 0 keeps them in `local`, the
+  // others return them as their message.
+  std::string describe_share(const std::vector<std::size_t>& positions, const std::string& stage, std::vector<Item>* local)
   {
-    const std::vector<std::size_t> share = my_share(positions);
-    std::vector<std::string> items(share.size());
-    Progress progress(m_options, stage, share.size());
-    internal::parallel_for(share.size(), m_options.number_of_threads, [&](std::size_t j) {
-      Item it;
-      it.source = share[j];
-      Byte_writer w;
-      try
-      {
-        Shape_description d = describe(it.source, it.from_cache);
-        it.ok = true;
-        put_item_head(w, it);
-        put_description(w, d, 0);
-      }
-      catch(const std::exception& e)
-      {
-        it.ok = false;
-        it.reason = e.what();
-        w = Byte_writer();
-        put_item_head(w, it);
-      }
-      items[j] = w.bytes();
-      progress.step();
-    });
-    return message(items, take_warnings());
+    return run_share(positions, stage, local, [&](Item& it) { it.description = std::make_unique<Shape_description>(describe(it.source, it.from_cache)); });
   }
 
   // Step 2 on rank 0: trains the methods on the described sample, keeps the sample's outcome
@@ -215,8 +189,8 @@ public:
       for(Item& it : sample)
         if(it.ok)
         {
-          it.description.name = m_sources[it.source].name;
-          training.push_back(&it.description);
+          it.description->name = m_sources[it.source].name;
+          training.push_back(it.description.get());
           trained.push_back(&it);
         }
       rep.trained_on = training.size();
@@ -242,8 +216,8 @@ public:
           if(!it.ok) return;
           try
           {
-            it.vectors[m] = tv.size() == trained.size() ? tv[j] : enc->encode(it.description);
-            if(it.vectors[m].size() != D) throw Invalid_input(it.description.name, spec + ": a vector of another dimension");
+            it.vectors[m] = tv.size() == trained.size() ? tv[j] : enc->encode(*it.description);
+            if(it.vectors[m].size() != D) throw Invalid_input(it.description->name, spec + ": a vector of another dimension");
           }
           catch(const std::exception& e)
           {
@@ -259,7 +233,7 @@ public:
       }
       for(Item& it : sample)
       {
-        it.description = Shape_description();
+        it.description.reset();
         m_sample.push_back(std::move(it));
       }
       sample.clear();
@@ -272,50 +246,29 @@ public:
     }
   }
 
-  // Step 3: this rank's share of `positions` described, encoded and dropped; the message.
+  // Step 3: this rank's share of `positions` described, encoded and dropped (the vectors kept in
+  // `local` on rank 0, returned as the message by the others).
   std::string encode_share(const std::vector<std::size_t>& positions, const std::vector<std::shared_ptr<const Shape_encoder>>& encoders,
-                           const std::string& stage)
+                           const std::string& stage, std::vector<Item>* local)
   {
-    const std::vector<std::size_t> share = my_share(positions);
-    std::vector<std::string> items(share.size());
-    Progress progress(m_options, stage, share.size());
-    internal::parallel_for(share.size(), m_options.number_of_threads, [&](std::size_t j) {
-      Item it;
-      it.source = share[j];
-      Byte_writer w;
-      try
+    return run_share(positions, stage, local, [&](Item& it) {
+      Shape_description d = describe(it.source, it.from_cache);
+      d.name = m_sources[it.source].name;
+      it.vectors.resize(encoders.size());
+      for(std::size_t m = 0; m < encoders.size(); ++m)
       {
-        Shape_description d = describe(it.source, it.from_cache);
-        d.name = m_sources[it.source].name;
-        std::vector<std::vector<float>> v(encoders.size());
-        for(std::size_t m = 0; m < encoders.size(); ++m)
+        try
         {
-          try
-          {
-            v[m] = encoders[m]->encode(d);
-          }
-          catch(const std::exception& e)
-          {
-            throw Invalid_input(m_sources[it.source].file, encoders[m]->specification() + ": " + e.what());
-          }
-          if(v[m].size() != encoders[m]->dimension())
-            throw Invalid_input(m_sources[it.source].file, encoders[m]->specification() + ": a vector of another dimension");
+          it.vectors[m] = encoders[m]->encode(d);
         }
-        it.ok = true;
-        put_item_head(w, it);
-        for(const auto& x : v) w.put_vector(x);
+        catch(const std::exception& e)
+        {
+          throw Invalid_input(m_sources[it.source].file, encoders[m]->specification() + ": " + e.what());
+        }
+        if(it.vectors[m].size() != encoders[m]->dimension())
+          throw Invalid_input(m_sources[it.source].file, encoders[m]->specification() + ": a vector of another dimension");
       }
-      catch(const std::exception& e)
-      {
-        it.ok = false;
-        it.reason = e.what();
-        w = Byte_writer();
-        put_item_head(w, it);
-      }
-      items[j] = w.bytes();
-      progress.step();
     });
-    return message(items, take_warnings());
   }
 
   // On rank 0: the sample's and the others' outcomes merged in source order.
@@ -351,6 +304,53 @@ public:
   }
 
 private:
+  // Runs `fill(item)` on this rank's share of `positions` on the threads (what it throws is the
+  // item's failure). With `local` (rank 0) the items are kept there as they are; otherwise each is
+  // appended to the message as it is done (the message's items are in completion order: the
+  // receiver sorts them), so that a rank never holds its share twice.
+  template <class Fill>
+  std::string run_share(const std::vector<std::size_t>& positions, const std::string& stage, std::vector<Item>* local, const Fill& fill)
+  {
+    const std::vector<std::size_t> share = my_share(positions);
+    if(local) local->resize(share.size());
+    Byte_writer head;
+    head.put(std::uint64_t(local ? 0 : share.size()));
+    std::string out = head.bytes();
+    std::mutex mutex;
+    Progress progress(m_options, stage, share.size());
+    internal::parallel_for(share.size(), m_options.number_of_threads, [&](std::size_t j) {
+      Item it;
+      it.source = share[j];
+      try
+      {
+        fill(it);
+        it.ok = true;
+      }
+      catch(const std::exception& e)
+      {
+        it.ok = false;
+        it.reason = e.what();
+        it.description.reset();
+        it.vectors.clear();
+      }
+      if(local)
+        (*local)[j] = std::move(it);
+      else
+      {
+        Byte_writer w;
+        put_item(w, it);
+        std::lock_guard<std::mutex> lock(mutex);
+        out += w.bytes();
+      }
+      progress.step();
+    });
+    Byte_writer tail;
+    const std::vector<std::string> warnings = take_warnings();
+    tail.put(std::uint64_t(warnings.size()));
+    for(const std::string& x : warnings) tail.put_string(x);
+    return out + tail.bytes();
+  }
+
   // Serialised progress calls.
   class Progress
   {
