@@ -11,7 +11,8 @@
 #
 #   benchmark/scaling_run.sh [N ...]          (default: 100 1000 10000)
 #   env: WORK (default /tmp/bof_scaling), OUT (default results/scaling), Q (default 50),
-#        RANKS_UP_TO (sizes above it are built on 2 ranks only; default 1000), BUILD (build/release)
+#        RANKS_UP_TO (sizes above it are built on 2 ranks only; default 1000), RANKS (the rank counts,
+#        default "1 2"), BUILD (build/release)
 # Writes $OUT/scaling.tsv (one row per size and rank count) and prints a Markdown table.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -36,8 +37,8 @@ mapfile -t queries < <(ls "$data"/meshes/*.off | sort | head -n "$Q")
 for n in "${sizes[@]}"; do
   col=$WORK/c$n
   [[ -f $col/collection.cla ]] || "$BUILD/benchmark/bof_jitter_collection" "$data" "$n" "$col" >/dev/null
-  rank_counts=(1 2)
-  (( n > RANKS_UP_TO )) && rank_counts=(2)
+  read -r -a rank_counts <<< "${RANKS:-1 2}"
+  (( n > RANKS_UP_TO )) && [[ -z ${RANKS:-} ]] && rank_counts=(2)
   for r in "${rank_counts[@]}"; do
     idx=$WORK/c$n.r$r.bofidx
     t=2 # per rank: training runs on rank 0 alone, on its threads
@@ -51,7 +52,9 @@ for n in "${sizes[@]}"; do
     peak=$(cat "$WORK"/rss.* | sort -n | tail -n 1)
     size=$(stat -c %s "$idx")
     ident=-
-    if (( r > 1 )) && [[ -f $WORK/c$n.r1.bofidx ]]; then cmp -s "$WORK/c$n.r1.bofidx" "$idx" && ident=yes || ident=no; fi
+    other=$WORK/c$n.r1.bofidx
+    (( r == 1 )) && other=$WORK/c$n.r2.bofidx
+    if [[ -f $other ]]; then cmp -s "$other" "$idx" && ident=yes || ident=no; fi
     "$bof" query "$idx" "${queries[@]}" -k 10 --search exact --threads 1 --json --cache "$WORK/qcache" > "$WORK/exact.$n.json" 2>/dev/null || true
     "$bof" query "$idx" "${queries[@]}" -k 10 --search hnsw --threads 1 --json --cache "$WORK/qcache" > "$WORK/hnsw.$n.json" 2>/dev/null || true
     read -r hb ex hn rec < <(/usr/bin/python3 - "$WORK/exact.$n.json" "$WORK/hnsw.$n.json" "$WORK/log.$n.$r" <<'EOF'
@@ -76,7 +79,7 @@ EOF
   done
 done
 echo
-echo "| models | ranks × threads | build (s) | of which HNSW (s) | peak memory (MB) | index (MB) | = 1 rank | exact search (ms) | HNSW search (ms) | recall@10 |"
+echo "| models | ranks × threads | build (s) | of which HNSW (s) | peak memory (MB) | index (MB) | = other rank count | exact search (ms) | HNSW search (ms) | recall@10 |"
 echo "|---|---|---|---|---|---|---|---|---|---|"
 tail -n +2 "$tsv" | while IFS=$'\t' read -r n r t b hb p s i ex hn rec; do
   echo "| $n | $r × $t | $b | $hb | $p | $s | $i | $ex | $hn | $rec |"

@@ -114,6 +114,16 @@ void write_bytes(const fs::path& p, const std::string& b)
   f.write(b.data(), std::streamsize(b.size()));
 }
 
+// Whether the bof command was built with FAISS (its tests' builds match: CGAL_BOF_HAS_FAISS).
+bool have_faiss()
+{
+#if CGAL_BOF_HAS_FAISS
+  return true;
+#else
+  return false;
+#endif
+}
+
 fs::path temp_dir(const std::string& name)
 {
   const fs::path d = fs::temp_directory_path() / ("cgal_bof_test_index_" + name);
@@ -723,6 +733,8 @@ TEST(BofCommand, IndexInfoQueryAddAndDescribeWorkAndBadInputIsNamed)
   ASSERT_EQ(r.code, 0) << r.output;
   const auto info = nlohmann::json::parse(r.output);
   EXPECT_EQ(info.at("models").get<int>(), 25);
+  EXPECT_EQ(info.at("target_vertices").get<int>(), 0);
+  EXPECT_EQ(info.at("methods").at(0).at("search").get<std::string>(), "exact");
   EXPECT_EQ(info.at("labelled").get<int>(), 25);
   EXPECT_EQ(info.at("classes").get<int>(), 5);
   EXPECT_EQ(info.at("methods").size(), 2u);
@@ -755,6 +767,32 @@ TEST(BofCommand, IndexInfoQueryAddAndDescribeWorkAndBadInputIsNamed)
   ASSERT_EQ(r.code, 0) << r.output;
   for(const char* suffix : {"_prepared.off", "_mapping.ply", "_curves.obj", "_description.json"})
     EXPECT_TRUE(fs::exists(d / "desc" / (ds.models[7].name + suffix))) << suffix;
+
+  // an index of simplified meshes, trained on a sample, with HNSW graphs: recorded, and a query
+  // is simplified the same way (a model of the index is found at distance 0 only then)
+  const std::string small = (d / "small.bofidx").string();
+  r = bof("index " + shell_quote(dir + "/meshes") + " -o " + shell_quote(small) +
+          " --methods shapedna --target-vertices 400 --train-sample 10 --search " + (have_faiss() ? "hnsw" : "exact") + " --threads 2");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("trained on 10 (a sample)"), std::string::npos) << r.output;
+  const auto small_info = nlohmann::json::parse(bof("info " + shell_quote(small) + " --json").output);
+  EXPECT_EQ(small_info.at("target_vertices").get<int>(), 400);
+  EXPECT_EQ(small_info.at("methods").at(0).at("search").get<std::string>(), have_faiss() ? "faiss-hnsw" : "exact");
+  for(const char* search : {"exact", "auto"})
+  {
+    r = bof_test::run_program(BOF_EXE, "query " + shell_quote(small) + " " + shell_quote(q) + " -k 2 --json --search " + search, false);
+    ASSERT_EQ(r.code, 0) << r.output;
+    const auto a = nlohmann::json::parse(r.output);
+    EXPECT_EQ(a.at("search").get<std::string>(), std::string(search) == "auto" && have_faiss() ? "hnsw" : "exact");
+    EXPECT_EQ(a.at("queries").at(0).at("matches").at(0).at("name").get<std::string>(), ds.models[7].name);
+    EXPECT_EQ(a.at("queries").at(0).at("matches").at(0).at("distance").get<double>(), 0.0);
+  }
+  if(!have_faiss())
+  {
+    r = bof("query " + shell_quote(small) + " " + shell_quote(q) + " --search hnsw");
+    EXPECT_EQ(r.code, 1);
+    EXPECT_NE(r.output.find("without it"), std::string::npos) << r.output;
+  }
 
   // errors: a usage error is 2, a bad index or method names the file
   EXPECT_EQ(bof("query").code, 2);

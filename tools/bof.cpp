@@ -106,7 +106,7 @@ std::vector<std::string> split_list(const std::string& s)
 }
 
 // Which search: "exact", "hnsw" or "auto" (see the options of `bof index` and `bof query`).
-constexpr std::size_t hnsw_threshold = 20000; // models from which `bof index --search auto` builds HNSW graphs
+constexpr std::size_t hnsw_threshold = 10000; // models from which `bof index --search auto` builds HNSW graphs
 
 #if CGAL_BOF_HAS_FAISS
 constexpr bool have_faiss = true;
@@ -301,9 +301,9 @@ int run_index(const std::string& dir, const std::string& file, const std::string
               << (index.number_of_methods() == 1 ? " method" : " methods") << ", trained on " << rep.trained_on << (rep.trained_on < rep.indexed ? " (a sample)" : "") << " (sample "
               << rep.sample_seconds << " s, training " << rep.training_seconds << " s, describing and encoding " << rep.encoding_seconds
               << " s" << (comm.size() > 1 ? ", " + std::to_string(comm.size()) + " ranks" : std::string()) << ")";
-    if(!o.cache.empty()) std::cerr << ", " << rep.cache_reads << " descriptions read from " << o.cache;
     if(!rep.failures.empty()) std::cerr << ", " << rep.failures.size() << " meshes skipped";
     std::cerr << std::endl;
+    if(!o.cache.empty()) std::cerr << "description cache " << o.cache << ": " << rep.cache_reads << " of " << rep.models << " read" << std::endl;
   }
   return rep.failures.empty() ? 0 : 1;
 }
