@@ -13,6 +13,6 @@ targets=(test_preparation test_curve_distance test_retrieval "$@")
 [[ -f test/test_fuzz_regressions.cpp ]] && targets+=(test_fuzz_regressions)
 cmake --preset sanitize >/dev/null
 cmake --build --preset sanitize -j "$(nproc)" --target "${targets[@]}"
-# Tests of executables outside the subset show up as *_NOT_BUILT: skip them, the examples (not
-# built here) and the package test.
-ctest --preset sanitize -j "$(nproc)" -E "_NOT_BUILT|InstalledPackageBuildsConsumer|^example_"
+# Tests of executables outside the subset show up as *_NOT_BUILT: skip them, the examples and the
+# bof command (not built here: the MPI test runs it) and the package test.
+ctest --preset sanitize -j "$(nproc)" -E "_NOT_BUILT|InstalledPackageBuildsConsumer|^example_|^BofIndexOnThreeMpiRanks"
