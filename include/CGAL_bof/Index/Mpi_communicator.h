@@ -37,9 +37,13 @@ public:
   /// The processes of `comm` (by default every process of the run).
   explicit Mpi_communicator(const boost::mpi::communicator& comm = boost::mpi::communicator()) : m_comm(comm) {}
 
+  /// This process's rank.
   std::size_t rank() const { return static_cast<std::size_t>(m_comm.rank()); }
+  /// The number of processes.
   std::size_t size() const { return static_cast<std::size_t>(m_comm.size()); }
 
+  /// Rank 0 receives every rank's `bytes` in rank order (its own moved from); the others an
+  /// empty vector.
   std::vector<std::string> gather(std::string& bytes) const
   {
     std::vector<std::string> out;
@@ -55,6 +59,7 @@ public:
     return out;
   }
 
+  /// Every rank's `bytes` receives rank 0's.
   void broadcast(std::string& bytes) const
   {
     std::uint64_t n = bytes.size();

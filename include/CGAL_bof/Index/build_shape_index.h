@@ -51,8 +51,11 @@ namespace CGAL_bof {
 /// A model to index: its mesh file, the name the index gives it, its label (may be empty).
 struct Index_source
 {
+  /// The mesh file (OFF, PLY, OBJ, STL).
   std::string file;
+  /// The model's name in the index.
   std::string name;
+  /// Its label (empty: none).
   std::string label;
 };
 
@@ -99,8 +102,10 @@ struct Index_build_report
   std::size_t models = 0;
   /// Number of models in the index.
   std::size_t indexed = 0;
-  /// Size of the drawn training sample, and how many of it were described and trained on.
-  std::size_t sample = 0, trained_on = 0;
+  /// Size of the drawn training sample.
+  std::size_t sample = 0;
+  /// How many models of the sample were described and trained on.
+  std::size_t trained_on = 0;
   /// The positions of the sample among the sources, increasing.
   std::vector<std::size_t> sample_models;
   /// Descriptions read from the cache (all ranks).
@@ -109,8 +114,12 @@ struct Index_build_report
   std::vector<Index_build_failure> failures;
   /// Cache entries that were damaged or stale (described again) or could not be written.
   std::vector<std::string> warnings;
-  /// Wall-clock seconds of the three steps on rank 0.
-  double sample_seconds = 0, training_seconds = 0, encoding_seconds = 0;
+  /// Wall-clock seconds of step 1 (describing the sample) on rank 0.
+  double sample_seconds = 0;
+  /// Wall-clock seconds of step 2 (training) on rank 0.
+  double training_seconds = 0;
+  /// Wall-clock seconds of step 3 (describing and encoding the other models) on rank 0.
+  double encoding_seconds = 0;
 };
 
 } // namespace CGAL_bof
