@@ -189,37 +189,12 @@ std::vector<CGAL_bof::Shape_description> describe_files(const std::vector<std::s
   CGAL_bof::internal::parallel_for(files.size(), o.threads, [&](std::size_t i) {
     try
     {
-      std::uint64_t key = 0;
-      std::string why;
-      if(cache)
-      {
-        key = CGAL_bof::Description_cache::key_of_file(files[i], fs::path(files[i]).stem().string(), how.key());
-        const auto status = cache->load(key, d[i], &why);
-        if(status == CGAL_bof::Eigenbasis_cache_status::LOADED)
-        {
-          ++loaded;
-          progress.step(fs::path(files[i]).filename().string());
-          return;
-        }
-        if(status != CGAL_bof::Eigenbasis_cache_status::MISSING)
-        {
-          std::lock_guard<std::mutex> lock(warn);
-          std::cerr << "bof: " << cache->path(key) << ": " << why << " (described again)" << std::endl;
-        }
-      }
-      d[i] = CGAL_bof::describe_shape_file(files[i], how);
-      if(cache)
-      {
-        try
-        {
-          cache->store(key, d[i]);
-        }
-        catch(const CGAL_bof::Invalid_input& e)
-        {
-          std::lock_guard<std::mutex> lock(warn);
-          std::cerr << "bof: " << e.what() << " (the description is used, not cached)" << std::endl;
-        }
-      }
+      bool from_cache = false;
+      d[i] = CGAL_bof::internal::build_index::describe_file_with_cache(files[i], how, cache.get(), from_cache, [&](const std::string& w) {
+        std::lock_guard<std::mutex> lock(warn);
+        std::cerr << "bof: " << w << std::endl;
+      });
+      if(from_cache) ++loaded;
     }
     catch(const std::exception& e)
     {

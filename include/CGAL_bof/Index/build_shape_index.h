@@ -38,6 +38,7 @@
 #include <CGAL_bof/Index/Shape_index.h>
 #include <CGAL_bof/Index/Single_process_communicator.h>
 #include <CGAL_bof/Index/describe_shape.h>
+#include <CGAL_bof/internal/seconds_since.h>
 
 #include <chrono>
 #include <cstddef>

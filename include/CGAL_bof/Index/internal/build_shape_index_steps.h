@@ -18,10 +18,8 @@
 #include <CGAL_bof/exceptions.h>
 #include <CGAL_bof/internal/binary_io.h>
 #include <CGAL_bof/internal/parallel_for.h>
-#include <CGAL_bof/internal/seconds_since.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cstdint>
 #include <filesystem>
 #include <memory>
@@ -158,6 +156,44 @@ inline std::vector<std::shared_ptr<const Shape_encoder>> read_states(const std::
     out.push_back(e);
   }
   return out;
+}
+
+// Describes `file` with `options` through `cache` (may be null): an entry is read if it is there
+// and good (`from_cache`), else the mesh is described and stored; a damaged or stale entry and a
+// failed store are passed to `warn` (the description is still returned). Throws what describing
+// throws.
+template <class Warn>
+Shape_description describe_file_with_cache(const std::string& file, const Description_options& options, const Description_cache* cache,
+                                           bool& from_cache, const Warn& warn)
+{
+  from_cache = false;
+  std::uint64_t key = 0;
+  if(cache)
+  {
+    key = Description_cache::key_of_file(file, std::filesystem::path(file).stem().string(), options.key());
+    Shape_description d;
+    std::string why;
+    const Eigenbasis_cache_status status = cache->load(key, d, &why);
+    if(status == Eigenbasis_cache_status::LOADED)
+    {
+      from_cache = true;
+      return d;
+    }
+    if(status != Eigenbasis_cache_status::MISSING) warn(cache->path(key) + ": " + why + " (described again)");
+  }
+  Shape_description d = describe_shape_file(file, options);
+  if(cache)
+  {
+    try
+    {
+      cache->store(key, d);
+    }
+    catch(const std::exception& e)
+    {
+      warn(std::string(e.what()) + " (the description is used, not cached)");
+    }
+  }
+  return d;
 }
 
 // What one process does (see build_shape_index()).
@@ -379,35 +415,8 @@ private:
 
   Shape_description describe(std::size_t i, bool& from_cache)
   {
-    const std::string& file = m_sources[i].file;
-    from_cache = false;
-    std::uint64_t key = 0;
-    if(m_cache)
-    {
-      key = Description_cache::key_of_file(file, std::filesystem::path(file).stem().string(), m_options.description.key());
-      Shape_description d;
-      std::string why;
-      const Eigenbasis_cache_status status = m_cache->load(key, d, &why);
-      if(status == Eigenbasis_cache_status::LOADED)
-      {
-        from_cache = true;
-        return d;
-      }
-      if(status != Eigenbasis_cache_status::MISSING) warn(m_cache->path(key) + ": " + why + " (described again)");
-    }
-    Shape_description d = describe_shape_file(file, m_options.description);
-    if(m_cache)
-    {
-      try
-      {
-        m_cache->store(key, d);
-      }
-      catch(const std::exception& e)
-      {
-        warn(std::string(e.what()) + " (the description is used, not cached)");
-      }
-    }
-    return d;
+    return describe_file_with_cache(m_sources[i].file, m_options.description, m_cache.get(), from_cache,
+                                    [this](const std::string& w) { warn(w); });
   }
 
   void warn(const std::string& s)
