@@ -17,6 +17,7 @@ bof_add_program(bof_robustness_sweep)
 bof_add_program(export_laplacian)
 bof_add_program(bof_refine_mesh)
 bof_add_program(bof_jitter_collection)
+bof_add_program(export_curve_features)
 
 find_package(benchmark QUIET)
 if(benchmark_FOUND)

@@ -673,6 +673,47 @@ TEST(BofStages, AUserQuantizerReplacesTheWordsAndTheVotes)
   EXPECT_NE(why.find("quantiser"), std::string::npos) << why;
 }
 
+// The library's other curve encodings (enc=): trained by the encoder, their state kept in the
+// index file and read back from the specification alone; a training model encodes to its
+// training vector; a quantiser of one's own and enc= together are refused.
+TEST(BofEncodings, AnEncodingOtherThanTheWordsIsSavedWithTheIndexAndReadFromItsSpecification)
+{
+  NEED_DATA();
+  std::vector<const CGAL_bof::Shape_description*> training;
+  for(const auto& d : collection().descriptions) training.push_back(&d);
+  const CGAL_bof::Shape_description& query = collection().others.front();
+  CGAL_bof::Training_options o;
+  o.seed = 3;
+  o.number_of_threads = 2;
+  CGAL_bof::Bof_shared_work shared;
+  const auto words = CGAL_bof::Bof_encoder::train(training, "bof:dp=0", o, &shared);
+  for(const std::string spec : {"bof:dp=0:enc=words+fisher:enck=4", "bof:dp=0:hks=0:enc=vlad:enck=4:encbands=5"})
+  {
+    const auto e = CGAL_bof::Bof_encoder::train(training, spec, o, &shared);
+    ASSERT_TRUE(e->quantizer()) << spec;
+    const std::size_t d = std::size_t(words->vocabulary().dimension());
+    const bool stacked = spec.find("words+") != std::string::npos;
+    EXPECT_EQ(e->quantizer().dimension(), stacked ? 25 * 32 + 2 * 4 * d : 5 * 4 * d) << spec;
+    const std::vector<float> x0 = e->encode(*training[0]);
+    ASSERT_EQ(x0.size(), e->training_vectors()[0].size());
+    for(std::size_t k = 0; k < x0.size(); ++k) ASSERT_NEAR(x0[k], e->training_vectors()[0][k], 1e-5) << spec << ", " << k;
+    CGAL_bof::internal::Byte_writer w;
+    e->write(w);
+    const std::string bytes = w.finish();
+    std::string why;
+    CGAL_bof::internal::Byte_reader r(bytes.data(), bytes.size());
+    const auto back = CGAL_bof::Bof_encoder::read(r, why);
+    ASSERT_TRUE(back) << why;
+    EXPECT_EQ(back->encode(query), e->encode(query)) << spec;
+    EXPECT_EQ(back->specification(), spec);
+  }
+  CGAL_bof::Bof_stages own;
+  own.method = "bof-own";
+  own.quantizer = CGAL_bof::Curve_quantizer(CGAL_bof::Keyshape_quantizer());
+  bof_test::expect_invalid_input([&] { CGAL_bof::Bof_encoder::train(training, "bof:dp=0:enc=fisher", o, nullptr, own); },
+                                 {"replaces the encoding"});
+}
+
 TEST(MethodRegistry, AUserMethodIsTrainedSavedAndLoadedLikeTheLibrarysOwn)
 {
   NEED_DATA();

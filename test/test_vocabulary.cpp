@@ -1,4 +1,7 @@
 // Stages 6-8: keyshape vocabulary, bags of features, the collection-level distances.
+#include <CGAL_bof/Bag_of_features/Fisher_vector_quantizer.h>
+#include <CGAL_bof/Bag_of_features/Stacked_curve_quantizer.h>
+#include <CGAL_bof/Bag_of_features/Vlad_quantizer.h>
 #include <CGAL_bof/Bag_of_features/compute_bag_of_features.h>
 #include <CGAL_bof/Curve_distance/internal/synthetic_closed_curves.h>
 #include <CGAL_bof/Datasets/read_dataset.h>
@@ -20,6 +23,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 namespace bp = CGAL_bof::parameters;
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
@@ -290,6 +294,184 @@ TEST(BagOfClosedCurves, ConfigurationsParseDescribeThemselvesAndAreUnchangedByAB
   EXPECT_NE(c.apply_overrides("hscale=inf"), "");
   EXPECT_NE(c.apply_overrides("htol=1.5"), "");
   EXPECT_NE(CGAL_bof::Bof_configuration::library_default().describe(), CGAL_bof::Bof_configuration::paper().describe());
+  EXPECT_EQ(c.apply_overrides("enc=words+fisher:enck=8:encbands=5:encw=0.5"), "");
+  EXPECT_EQ(c.encoding, CGAL_bof::Curve_encoding::WORDS_AND_FISHER);
+  EXPECT_EQ(c.encoding_components, 8);
+  EXPECT_EQ(c.encoding_level_bands, 5u);
+  EXPECT_DOUBLE_EQ(c.encoding_weight, 0.5);
+  EXPECT_NE(c.describe().find("words + Fisher vectors (8 components, 5 band(s)"), std::string::npos) << c.describe();
+  for(const char* bad : {"enc=fisher2", "enck=0", "encbands=0", "encw=0", "encw=nan"}) EXPECT_NE(c.apply_overrides(bad), "") << bad;
+  EXPECT_EQ(c.encoding, CGAL_bof::Curve_encoding::WORDS_AND_FISHER);
+  for(const char* e : {"words", "vlad", "fisher", "words+vlad"}) EXPECT_EQ(c.apply_overrides(std::string("enc=") + e), "") << e;
+  EXPECT_EQ(c.encoding, CGAL_bof::Curve_encoding::WORDS_AND_VLAD);
+}
+
+// Rows of word-space coordinates: `per` points around each of `centres` (Gaussian, spread s),
+// level 1 + (i mod 25).
+CGAL_bof::internal::Row_matrix blobs(const std::vector<Eigen::RowVectorXd>& centres, int per, double s, unsigned seed,
+                                     std::vector<int>& levels)
+{
+  CGAL_bof::internal::Random rng(seed);
+  CGAL_bof::internal::Row_matrix X(Eigen::Index(centres.size()) * per, centres[0].size());
+  levels.clear();
+  for(std::size_t c = 0; c < centres.size(); ++c)
+    for(int i = 0; i < per; ++i)
+    {
+      for(Eigen::Index j = 0; j < X.cols(); ++j) X(Eigen::Index(c) * per + i, j) = centres[c][j] + s * rng.normal();
+      levels.push_back(1 + int(levels.size() % 25));
+    }
+  return X;
+}
+
+Eigen::RowVectorXd row(std::initializer_list<double> v)
+{
+  Eigen::RowVectorXd r(Eigen::Index(v.size()));
+  Eigen::Index i = 0;
+  for(double x : v) r[i++] = x;
+  return r;
+}
+
+TEST(CurveEncodings, VladSumsEachCurvesResidualToItsNearestWordThenNormalises)
+{
+  std::vector<int> levels;
+  const auto X = blobs({row({0, 0, 0}), row({10, 0, 0})}, 200, 0.5, 3, levels);
+  CGAL_bof::Quantizer_training how;
+  how.seed = 1;
+  CGAL_bof::Vlad_quantizer q(2, 1, 1.0); // power 1: the plain normalised residual sums
+  q.train(X, levels, how);
+  ASSERT_EQ(q.dimension(), 6u);
+  const auto& w = q.words();
+  const int near_origin = w(0, 0) < w(1, 0) ? 0 : 1;
+  EXPECT_NEAR(w(near_origin, 0), 0, 0.15);
+  EXPECT_NEAR(w(1 - near_origin, 0), 10, 0.15);
+  // three curves: two near the origin's word, one near the other
+  CGAL_bof::internal::Row_matrix c(3, 3);
+  c << 1, 0, 0, 0, 2, 0, 9, 0, 1;
+  const std::vector<int> l = {1, 2, 3};
+  Eigen::VectorXd expected = Eigen::VectorXd::Zero(6);
+  expected.segment(3 * near_origin, 3) = (c.row(0) + c.row(1) - 2 * w.row(near_origin)).transpose();
+  expected.segment(3 * (1 - near_origin), 3) = (c.row(2) - w.row(1 - near_origin)).transpose();
+  expected.normalize();
+  const Eigen::VectorXd v = q.histogram(c, l);
+  EXPECT_LT((v - expected).norm(), 1e-12);
+  // the order of the curves does not matter; the power keeps signs and the unit norm
+  CGAL_bof::internal::Row_matrix p(3, 3);
+  p << c.row(2), c.row(0), c.row(1);
+  EXPECT_LT((q.histogram(p, {3, 1, 2}) - v).norm(), 1e-12);
+  CGAL_bof::Vlad_quantizer sq(2, 5);
+  sq.train(X, levels, how);
+  const Eigen::VectorXd vs = sq.histogram(c, l);
+  EXPECT_EQ(vs.size(), 5 * 6);
+  EXPECT_NEAR(vs.norm(), 1, 1e-12);
+  EXPECT_EQ(vs.segment(6, 24).norm(), 0) << "levels 1-3 are all in the first of 5 bands";
+  bof_test::expect_invalid_input([&] { q.histogram(c, {1, 2}); }, {"VLAD", "one level per curve"});
+  bof_test::expect_invalid_input([&] { q.histogram(c.leftCols(2), l); }, {"VLAD", "2 coordinates", "trained on 3"});
+  bof_test::expect_invalid_input([] { CGAL_bof::Vlad_quantizer(0); }, {"VLAD"});
+}
+
+TEST(CurveEncodings, FisherVectorOfOneGaussianIsTheWhitenedGradientOfItsLogLikelihood)
+{
+  // One component: EM gives the sample mean and variance, and the Fisher vector is
+  // G_mu = 1/N sum u_i, G_sigma = 1/(N sqrt 2) sum (u_i^2 - 1), u = (x - mu)/sigma per coordinate.
+  std::vector<int> levels;
+  const auto X = blobs({row({1, -2})}, 500, 0.7, 5, levels);
+  CGAL_bof::Quantizer_training how;
+  CGAL_bof::Fisher_vector_quantizer q(1, 1, 1.0);
+  q.train(X, levels, how);
+  const Eigen::RowVectorXd mu = X.colwise().mean();
+  const Eigen::RowVectorXd var = (X.rowwise() - mu).colwise().squaredNorm() / double(X.rows());
+  EXPECT_LT((q.means().row(0) - mu).norm(), 1e-12);
+  EXPECT_LT((q.variances().row(0) - var).norm(), 1e-12);
+  EXPECT_DOUBLE_EQ(q.weights()[0], 1);
+  CGAL_bof::internal::Row_matrix c(2, 2);
+  c << 2, -2, 1, 0;
+  Eigen::VectorXd g = Eigen::VectorXd::Zero(4);
+  for(Eigen::Index i = 0; i < 2; ++i)
+    for(Eigen::Index j = 0; j < 2; ++j)
+    {
+      const double u = (c(i, j) - mu[j]) / std::sqrt(var[j]);
+      g[j] += u / 2;
+      g[2 + j] += (u * u - 1) / (2 * std::sqrt(2.0));
+    }
+  g.normalize();
+  EXPECT_LT((q.histogram(c, {1, 7}) - g).norm(), 1e-12);
+}
+
+TEST(CurveEncodings, FisherMixtureFindsSeparatedBlobsAndDoesNotDependOnTheThreads)
+{
+  std::vector<int> levels;
+  const auto X = blobs({row({0, 0, 0}), row({8, 0, 0}), row({0, 8, 4})}, 3000, 1.0, 9, levels);
+  CGAL_bof::Quantizer_training how;
+  how.seed = 4;
+  how.number_of_threads = 1;
+  CGAL_bof::Fisher_vector_quantizer a(3);
+  a.train(X, levels, how);
+  how.number_of_threads = 2;
+  CGAL_bof::Fisher_vector_quantizer b(3);
+  b.train(X, levels, how);
+  EXPECT_EQ(a.means(), b.means());
+  EXPECT_EQ(a.variances(), b.variances());
+  EXPECT_EQ(a.weights(), b.weights());
+  for(Eigen::Index k = 0; k < 3; ++k)
+  {
+    EXPECT_NEAR(a.weights()[k], 1.0 / 3, 0.01);
+    for(Eigen::Index j = 0; j < 3; ++j) EXPECT_NEAR(a.variances()(k, j), 1.0, 0.1) << k << ", " << j;
+  }
+  // the mean log-likelihood of the fit: that of the true mixture of three far unit Gaussians of
+  // equal weights, E[log N(x; mu, I)] + log 1/3 = -3/2 log(2 pi e) - log 3 per point
+  EXPECT_NEAR(a.log_likelihood(), -1.5 * std::log(2 * pi * std::exp(1.0)) - std::log(3.0), 0.05);
+  // write / read gives the same vectors; a truncated state is refused
+  std::ostringstream out(std::ios::binary);
+  a.write(out);
+  CGAL_bof::Fisher_vector_quantizer c;
+  std::istringstream in(out.str(), std::ios::binary);
+  c.read(in);
+  const std::vector<int> l(50, 3);
+  EXPECT_EQ(c.histogram(X.topRows(50), l), a.histogram(X.topRows(50), l));
+  EXPECT_EQ(a.histogram(X.topRows(50), l).size(), 2 * 3 * 3);
+  std::istringstream cut(out.str().substr(0, out.str().size() - 9), std::ios::binary);
+  bof_test::expect_invalid_input([&] { c.read(cut); }, {"Fisher", "truncated"});
+}
+
+TEST(CurveEncodings, StackedPartsAreScaledToAMedianTrainingDistanceOfTheirWeight)
+{
+  std::vector<int> levels;
+  const auto X = blobs({row({0, 0}), row({6, 0}), row({0, 6})}, 120, 1.0, 2, levels);
+  CGAL_bof::Quantizer_training how;
+  how.number_of_words = 3;
+  how.histogram.soft_assignment = true;
+  for(Eigen::Index i = 0; i < X.rows(); ++i) how.models.push_back(std::size_t(i / 12)); // 30 models of 12 curves
+  CGAL_bof::Stacked_curve_quantizer s;
+  s.add(CGAL_bof::Curve_quantizer(CGAL_bof::Keyshape_quantizer())).add(CGAL_bof::Curve_quantizer(CGAL_bof::Vlad_quantizer(3)), 0.5);
+  s.train(X, levels, how);
+  ASSERT_EQ(s.size(), 2u);
+  EXPECT_EQ(s.dimension(), 3u + 6u);
+  std::vector<Eigen::VectorXd> parts[2];
+  for(std::size_t m = 0; m < 30; ++m)
+  {
+    const std::vector<int> l(levels.begin() + std::ptrdiff_t(12 * m), levels.begin() + std::ptrdiff_t(12 * m + 12));
+    const Eigen::VectorXd h = s.histogram(X.middleRows(Eigen::Index(12 * m), 12), l);
+    EXPECT_EQ(h.head(3), s.scale(0) * s.part(0).histogram(X.middleRows(Eigen::Index(12 * m), 12), l));
+    parts[0].push_back(h.head(3));
+    parts[1].push_back(h.tail(6));
+  }
+  EXPECT_NEAR(CGAL_bof::internal::median_pairwise_l1_distance(parts[0]), 1.0, 1e-12);
+  EXPECT_NEAR(CGAL_bof::internal::median_pairwise_l1_distance(parts[1]), 0.5, 1e-12);
+  std::ostringstream out(std::ios::binary);
+  s.write(out);
+  CGAL_bof::Stacked_curve_quantizer back;
+  back.add(CGAL_bof::Curve_quantizer(CGAL_bof::Keyshape_quantizer())).add(CGAL_bof::Curve_quantizer(CGAL_bof::Vlad_quantizer(3)));
+  std::istringstream in(out.str(), std::ios::binary);
+  back.read(in);
+  EXPECT_EQ(back.histogram(X.topRows(12), std::vector<int>(12, 1)), s.histogram(X.topRows(12), std::vector<int>(12, 1)));
+  CGAL_bof::Stacked_curve_quantizer one;
+  one.add(CGAL_bof::Curve_quantizer(CGAL_bof::Keyshape_quantizer()));
+  std::istringstream again(out.str(), std::ios::binary);
+  bof_test::expect_invalid_input([&] { one.read(again); }, {"stacked", "2 parts"});
+  // without the models the scale is the weight
+  how.models.clear();
+  s.train(X, levels, how);
+  EXPECT_EQ(s.scale(1), 0.5);
 }
 
 TEST(BagOfClosedCurves, RegressionFloorsOnTheSubsetOfTwentyFiveModels)

@@ -32,10 +32,13 @@
 /// The model must be copyable; `histogram()` is called from several threads at once. The index
 /// compares histograms with the L1 distance (`Vector_metric::L1`), so a quantiser whose
 /// histograms are meant for another metric should make L1 meaningful on them. `Keyshape_quantizer`
-/// is the library's model: the K-means words and the soft or hard votes per level band that
+/// is the library's model of the K-means words and the soft or hard votes per level band that
 /// `bof` and `bof-paper` use (`Bof_stages::quantizer` empty means exactly this, computed inside
-/// the vocabulary). A user's quantiser (e.g. VLAD or Fisher vectors on the coordinates) is
-/// wrapped in a `Curve_quantizer` and given to `Bof_stages`.
+/// the vocabulary). The library's other models: `Vlad_quantizer` and `Fisher_vector_quantizer`
+/// (first- and second-order statistics of the coordinates instead of counts, `enc=vlad|fisher`
+/// of `Bof_configuration`) and `Stacked_curve_quantizer` (several quantisers side by side,
+/// `enc=words+fisher`). A user's quantiser is wrapped in a `Curve_quantizer` and given to
+/// `Bof_stages`.
 
 #include <CGAL_bof/config.h>
 #include <CGAL_bof/Bag_of_features/compute_bag_of_features.h>
@@ -73,6 +76,10 @@ struct Quantizer_training
   int number_of_iterations = 100;
   /// The histogram options of the configuration (soft votes, level bands, normalisation).
   Bag_of_features_options histogram;
+  /// The model of each training row (its position in the training set, the rows of a model
+  /// contiguous), when the method knows it; empty otherwise. `Stacked_curve_quantizer` balances
+  /// its parts by the distances between the training models' vectors.
+  std::vector<std::size_t> models;
 };
 
 /// \ingroup PkgCGAL_bofBagOfFeatures

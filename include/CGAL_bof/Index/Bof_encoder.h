@@ -102,7 +102,7 @@ public:
   /// The keyshape vocabulary (without its training data; without words when a quantiser of one's
   /// own is used).
   const Keyshape_vocabulary& vocabulary() const { return m_vocabulary; }
-  /// The trained quantiser of one's own (empty with the library's words).
+  /// The trained quantiser: a method's own or that of `enc=` (empty with the library's words).
   const Curve_quantizer& quantizer() const { return m_quantizer; }
   /// The scale 1/m_c of the curve half and w/m_h of the HKS half (see the file documentation).
   double curve_scale() const { return m_curve_scale; }

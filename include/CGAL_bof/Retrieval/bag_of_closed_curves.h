@@ -24,6 +24,7 @@
 
 #include <CGAL_bof/config.h>
 #include <CGAL_bof/Bag_of_features/Curve_quantizer.h>
+#include <CGAL_bof/internal/median_off_diagonal.h>
 #include <CGAL_bof/Bag_of_features/compute_bag_of_features.h>
 #include <CGAL_bof/Bag_of_features/histogram_distances.h>
 #include <CGAL_bof/Baselines/hks_bag_of_features.h>
@@ -40,6 +41,18 @@
 #include <vector>
 
 namespace CGAL_bof {
+
+/// \ingroup PkgCGAL_bofRetrieval
+/// How a bag of closed curves encodes a model's curves (`enc=` of `Bof_configuration`). Every
+/// encoding sees the curves' word-space coordinates (`Keyshape_vocabulary::features()`) and levels.
+enum class Curve_encoding
+{
+  WORDS,           ///< `words`: the histogram of the K keyshapes (`Keyshape_quantizer`, the default)
+  VLAD,            ///< `vlad`: VLAD vectors (`Vlad_quantizer`)
+  FISHER,          ///< `fisher`: Fisher vectors (`Fisher_vector_quantizer`)
+  WORDS_AND_VLAD,  ///< `words+vlad`: both, stacked by medians (`Stacked_curve_quantizer`)
+  WORDS_AND_FISHER ///< `words+fisher`: both, stacked by medians
+};
 
 /// \ingroup PkgCGAL_bofRetrieval
 /// A configuration of the bag of closed curves (see the file documentation).
@@ -73,6 +86,16 @@ struct Bof_configuration
   double hks_partial_tolerance = 0;
   /// Histogram distance: chi-squared instead of L1.
   bool chi_squared = false;
+  /// The encoding of the curves (`enc`): the words' histogram, VLAD or Fisher vectors, or the
+  /// words' histogram stacked with either (see `Curve_encoding`).
+  Curve_encoding encoding = Curve_encoding::WORDS;
+  /// Words of the VLAD or mixture components of the Fisher encoding (`enck`).
+  int encoding_components = 16;
+  /// Level bands of the VLAD or Fisher vectors (`encbands`).
+  std::size_t encoding_level_bands = 1;
+  /// Weight of the VLAD or Fisher vectors stacked with the words' histogram (`encw`), each part
+  /// divided by the median distance of the training models (`Stacked_curve_quantizer`).
+  double encoding_weight = 1;
 
   /// bof-paper: the paper as read.
   static Bof_configuration paper() { return Bof_configuration(); }
@@ -85,7 +108,8 @@ struct Bof_configuration
 
   /// Applies `key=value` overrides separated by ':' (keys: `k`, `pca`, `restarts`, `dp`, `bands`,
   /// `soft`, `norm` (`l1`|`none`), `tfidf`, `size`, `level`, `hks`, `hscale`, `htol`, `dist` (`l1`|`chi2`),
-  /// `clustering` (`tangent`|`literal`)). Returns an empty string, or what is wrong.
+  /// `clustering` (`tangent`|`literal`), `enc` (`words`|`vlad`|`fisher`|`words+vlad`|`words+fisher`),
+  /// `enck`, `encbands`, `encw`). Returns an empty string, or what is wrong.
   /// On an error the configuration is left as it was.
   std::string apply_overrides(const std::string& overrides);
 
@@ -121,8 +145,6 @@ struct Bof_timings
 /// \cond SKIP_IN_MANUAL
 namespace internal {
 
-CGAL_BOF_INLINE double median_off_diagonal(const Eigen::MatrixXd& D);
-
 // The named parameters of `compute_bof_distance_matrix()`.
 struct Bof_distance_matrix_options
 {
@@ -142,6 +164,10 @@ struct Bof_curve_training
   std::vector<Eigen::VectorXd> histograms;
   Eigen::VectorXd tf_idf_weights;
 };
+
+// The quantiser of a configuration's encoding (empty for `Curve_encoding::WORDS`: the words of
+// the vocabulary and its votes).
+CGAL_BOF_INLINE Curve_quantizer encoding_quantizer(const Bof_configuration& configuration);
 
 // The vocabulary and the histograms of the shapes whose curves are `curves[i]` (shared by
 // `compute_bof_distance_matrix()` and the index's `Bof_encoder`).

@@ -7,6 +7,7 @@
 // header-only mode, compiled once into CGAL_bof::compiled with CGAL_BOF_SEPARATE_COMPILATION.
 
 #include <CGAL_bof/Bag_of_features/Curve_quantizer.h>
+#include <CGAL_bof/Bag_of_features/internal/quantizer_state_io.h>
 #include <CGAL_bof/exceptions.h>
 #include <CGAL_bof/internal/check_finite.h>
 #include <CGAL_bof/internal/kmeans.h>
@@ -53,21 +54,6 @@ CGAL_BOF_INLINE Eigen::VectorXd Keyshape_quantizer::histogram(const Curve_coordi
   return bag_of_features_from_word_distances(d, levels, m_words, m_histogram);
 }
 
-namespace internal {
-
-template <class T>
-void put_raw(std::ostream& out, const T& v)
-{
-  out.write(reinterpret_cast<const char*>(&v), sizeof(T));
-}
-
-template <class T>
-void get_raw(std::istream& in, T& v)
-{
-  if(!in.read(reinterpret_cast<char*>(&v), sizeof(T))) throw Invalid_input("keyshape quantiser", "truncated state");
-}
-
-} // namespace internal
 
 CGAL_BOF_INLINE void Keyshape_quantizer::write(std::ostream& out) const
 {
@@ -84,22 +70,23 @@ CGAL_BOF_INLINE void Keyshape_quantizer::write(std::ostream& out) const
 
 CGAL_BOF_INLINE void Keyshape_quantizer::read(std::istream& in)
 {
+  const char* what = "keyshape quantiser";
   std::uint64_t k = 0, d = 0, bands = 0, levels = 0;
   std::uint8_t soft = 0, l1 = 0;
-  internal::get_raw(in, k);
-  internal::get_raw(in, d);
+  internal::get_raw(in, k, what);
+  internal::get_raw(in, d, what);
   if(k < 1 || d < 1 || k > (std::uint64_t(1) << 20) || d > (std::uint64_t(1) << 20) || k * d > (std::uint64_t(1) << 26))
     throw Invalid_input("keyshape quantiser", "implausible word count or dimension (" + std::to_string(k) + " x " + std::to_string(d) + ")");
   Keyshape_vocabulary w;
   w.centers.resize(Eigen::Index(k), Eigen::Index(d));
   if(!in.read(reinterpret_cast<char*>(w.centers.data()), std::streamsize(k * d * sizeof(double))))
     throw Invalid_input("keyshape quantiser", "truncated state");
-  internal::get_raw(in, w.soft_bandwidth);
-  internal::get_raw(in, w.dispersion);
-  internal::get_raw(in, soft);
-  internal::get_raw(in, bands);
-  internal::get_raw(in, levels);
-  internal::get_raw(in, l1);
+  internal::get_raw(in, w.soft_bandwidth, what);
+  internal::get_raw(in, w.dispersion, what);
+  internal::get_raw(in, soft, what);
+  internal::get_raw(in, bands, what);
+  internal::get_raw(in, levels, what);
+  internal::get_raw(in, l1, what);
   if(!w.centers.allFinite() || !(w.soft_bandwidth > 0) || !std::isfinite(w.soft_bandwidth) || soft > 1 || l1 > 1 || bands < 1 ||
      levels < 1 || bands > 4096 || levels > 4096)
     throw Invalid_input("keyshape quantiser", "inconsistent state (words, bandwidth or histogram options)");

@@ -81,8 +81,8 @@ CGAL_BOF_INLINE std::shared_ptr<const Bof_encoder> Bof_encoder::train(const std:
   e->m_vocabulary = std::move(t.vocabulary);
   e->m_quantizer = std::move(t.quantizer);
   if(e->m_quantizer && internal::raw_dimension(e->m_vocabulary) < 3)
-    throw Invalid_input(specification, "a quantiser of one's own needs the tangent embedding or a PCA (pca > 0): without "
-                                       "either the index could not check the number of samples of a curve");
+    throw Invalid_input(specification, "a quantiser other than the words (enc=, or one's own) needs the tangent embedding or a "
+                                       "PCA (pca > 0): without either the index could not check the number of samples of a curve");
   e->m_tf_idf = std::move(t.tf_idf_weights);
   // What the vocabulary keeps only for training: not needed to encode.
   e->m_vocabulary.training_features = internal::Row_matrix();
@@ -172,7 +172,8 @@ CGAL_BOF_INLINE void Bof_encoder::write(internal::Byte_writer& w) const
   internal::put_hks_vocabulary(w, m_hks);
   if(m_quantizer)
   {
-    // Only a method of one's own has it; its read function passes the quantiser to read().
+    // A method of one's own (its read function passes the quantiser to read()) or enc= other
+    // than words (read() makes the quantiser from the configuration).
     std::ostringstream q(std::ios::binary);
     m_quantizer.write(q);
     w.put_string(q.str());
@@ -235,14 +236,16 @@ CGAL_BOF_INLINE std::shared_ptr<const Bof_encoder> Bof_encoder::read(internal::B
      !internal::get_finite(r, e->m_curve_scale, "curve scale", why) || !internal::get_finite(r, e->m_hks_scale, "HKS scale", why))
     return nullptr;
   if(!internal::get_hks_vocabulary(r, e->m_hks, !e->fused(), why)) return nullptr;
-  if(stages.quantizer)
+  // The prototype the state is read into: the method's own, or that of the configuration's enc=.
+  const Curve_quantizer prototype = stages.quantizer ? stages.quantizer : internal::encoding_quantizer(e->m_configuration);
+  if(prototype)
   {
     std::string state;
     if(!r.get_string(state)) return (why = "truncated quantiser state"), nullptr;
     try
     {
       std::istringstream q(state, std::ios::binary);
-      e->m_quantizer = stages.quantizer.read(q);
+      e->m_quantizer = prototype.read(q);
     }
     catch(const std::exception& x)
     {
@@ -255,7 +258,7 @@ CGAL_BOF_INLINE std::shared_ptr<const Bof_encoder> Bof_encoder::read(internal::B
   const Bof_configuration& cfg = e->m_configuration;
   const Eigen::Index extra = internal::extra_coordinates(v), raw = internal::raw_dimension(v);
   const Eigen::Index shape_dim = v.pca_axes.size() ? v.pca_axes.cols() : raw;
-  const bool words = !e->m_quantizer; // a quantiser of one's own holds the words
+  const bool words = !e->m_quantizer; // a quantiser holds its own words
   if(raw < 3 || raw % 3 != 0 || (v.pca_axes.size() && (v.pca_axes.rows() != raw || v.pca_mean.size() != raw)) ||
      (words && (v.centers.rows() < 1 || v.centers.cols() != shape_dim + extra)) || (!words && v.centers.size() != 0))
     return (why = "the vocabulary's dimensions do not agree"), nullptr;

@@ -8,6 +8,9 @@
 
 #include <CGAL_bof/Retrieval/bag_of_closed_curves.h>
 
+#include <CGAL_bof/Bag_of_features/Fisher_vector_quantizer.h>
+#include <CGAL_bof/Bag_of_features/Stacked_curve_quantizer.h>
+#include <CGAL_bof/Bag_of_features/Vlad_quantizer.h>
 #include <CGAL_bof/exceptions.h>
 #include <CGAL_bof/internal/parallel_for.h>
 #include <CGAL_bof/internal/seconds_since.h>
@@ -40,6 +43,10 @@ CGAL_BOF_INLINE std::string Bof_configuration::describe() const
     << (histogram.normalization == Histogram_normalization::L1 ? "L1-normalised" : "raw counts") << (tf_idf ? ", tf-idf" : "")
     << ", size weight " << size_weight << ", level weight " << level_weight << "; " << (chi_squared ? "chi2" : "L1")
     << " distance";
+  static const char* const encodings[] = {"words", "VLAD", "Fisher vectors", "words + VLAD", "words + Fisher vectors"};
+  if(encoding != Curve_encoding::WORDS)
+    s << "; curves encoded by " << encodings[int(encoding)] << " (" << encoding_components << " components, "
+      << encoding_level_bands << " band(s)" << (encoding == Curve_encoding::WORDS_AND_VLAD || encoding == Curve_encoding::WORDS_AND_FISHER ? ", weight " + std::to_string(encoding_weight) : std::string()) << ")";
   if(hks_fusion > 0) s << "; late fusion with the HKS bag of features (weight " << hks_fusion << ")";
   if(hks_fusion > 0 && hks_time_scale_range > 1) s << ", time scales searched up to " << hks_time_scale_range;
   if(hks_fusion > 0 && hks_partial_tolerance > 0) s << ", partial tolerance " << hks_partial_tolerance;
@@ -82,6 +89,14 @@ CGAL_BOF_INLINE std::string Bof_configuration::apply_overrides_in_place(const st
       else if(k == "hscale") hks_time_scale_range = std::stod(v);
       else if(k == "htol") hks_partial_tolerance = std::stod(v);
       else if(k == "dist" && (v == "l1" || v == "chi2")) chi_squared = v == "chi2";
+      else if(k == "enc" && v == "words") encoding = Curve_encoding::WORDS;
+      else if(k == "enc" && v == "vlad") encoding = Curve_encoding::VLAD;
+      else if(k == "enc" && v == "fisher") encoding = Curve_encoding::FISHER;
+      else if(k == "enc" && v == "words+vlad") encoding = Curve_encoding::WORDS_AND_VLAD;
+      else if(k == "enc" && v == "words+fisher") encoding = Curve_encoding::WORDS_AND_FISHER;
+      else if(k == "enck") encoding_components = std::stoi(v);
+      else if(k == "encbands") encoding_level_bands = std::stoul(v);
+      else if(k == "encw") encoding_weight = std::stod(v);
       else if(k == "clustering" && (v == "tangent" || v == "literal"))
         clustering = v == "literal" ? Clustering_method::LITERAL_KMEANS : Clustering_method::TANGENT_KMEANS;
       else return "unknown key or value '" + item + "'";
@@ -92,6 +107,8 @@ CGAL_BOF_INLINE std::string Bof_configuration::apply_overrides_in_place(const st
     }
   }
   if(keyshapes < 1 || histogram.number_of_level_bands < 1) return "k and bands must be positive";
+  if(encoding_components < 1 || encoding_level_bands < 1) return "enck and encbands must be positive";
+  if(!(encoding_weight > 0) || !std::isfinite(encoding_weight)) return "encw must be a positive number";
   if(!(hks_time_scale_range >= 1) || !std::isfinite(hks_time_scale_range)) return "hscale must be a finite number >= 1";
   if(!(hks_partial_tolerance >= 0 && hks_partial_tolerance <= 1)) return "htol must be in [0, 1]";
   return std::string();
@@ -99,14 +116,20 @@ CGAL_BOF_INLINE std::string Bof_configuration::apply_overrides_in_place(const st
 
 namespace internal {
 
-CGAL_BOF_INLINE double median_off_diagonal(const Eigen::MatrixXd& D)
+CGAL_BOF_INLINE Curve_quantizer encoding_quantizer(const Bof_configuration& cfg)
 {
-  std::vector<double> v;
-  for(Eigen::Index i = 0; i < D.rows(); ++i)
-    for(Eigen::Index j = i + 1; j < D.cols(); ++j) v.push_back(D(i, j));
-  if(v.empty()) return 1;
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
-  return v[v.size() / 2] > 0 ? v[v.size() / 2] : 1;
+  const Curve_quantizer vlad(Vlad_quantizer(cfg.encoding_components, cfg.encoding_level_bands));
+  const Curve_quantizer fisher(Fisher_vector_quantizer(cfg.encoding_components, cfg.encoding_level_bands));
+  switch(cfg.encoding)
+  {
+  case Curve_encoding::VLAD: return vlad;
+  case Curve_encoding::FISHER: return fisher;
+  case Curve_encoding::WORDS_AND_VLAD:
+    return Curve_quantizer(Stacked_curve_quantizer().add(Curve_quantizer(Keyshape_quantizer())).add(vlad, cfg.encoding_weight));
+  case Curve_encoding::WORDS_AND_FISHER:
+    return Curve_quantizer(Stacked_curve_quantizer().add(Curve_quantizer(Keyshape_quantizer())).add(fisher, cfg.encoding_weight));
+  default: return Curve_quantizer();
+  }
 }
 
 CGAL_BOF_INLINE Bof_curve_training train_bof_curves(const std::vector<const std::vector<Closed_curve_3>*>& curves,
@@ -125,10 +148,13 @@ CGAL_BOF_INLINE Bof_curve_training train_bof_curves(const std::vector<const std:
   }
   first[curves.size()] = all.size();
 
-  if(o.quantizer && cfg.clustering == Clustering_method::ELASTIC_KMEDOIDS)
+  if(o.quantizer && cfg.encoding != Curve_encoding::WORDS)
+    throw Invalid_input("bag of closed curves", "a quantiser of one's own replaces the encoding: enc= must stay words");
+  const Curve_quantizer quantizer = o.quantizer ? o.quantizer : encoding_quantizer(cfg);
+  if(quantizer && cfg.clustering == Clustering_method::ELASTIC_KMEDOIDS)
     throw Invalid_input("bag of closed curves", "a quantiser of one's own works on word-space coordinates, which the elastic "
                                                 "k-medoids do not have");
-  const auto voc_np = parameters::number_of_keyshapes(o.quantizer ? 0 : cfg.keyshapes)
+  const auto voc_np = parameters::number_of_keyshapes(quantizer ? 0 : cfg.keyshapes)
                           .pca_dimension(cfg.pca_dimension)
                           .number_of_restarts(cfg.restarts)
                           .clustering_method(cfg.clustering)
@@ -164,17 +190,20 @@ CGAL_BOF_INLINE Bof_curve_training train_bof_curves(const std::vector<const std:
   else
     voc = build_keyshape_vocabulary(all, voc_np);
 
-  if(o.quantizer)
+  if(quantizer)
   {
     std::vector<int> levels;
     for(const Closed_curve_3* c : all) levels.push_back(c->level);
+    std::vector<std::size_t> models(all.size());
+    for(std::size_t m = 0; m < curves.size(); ++m) std::fill(models.begin() + std::ptrdiff_t(first[m]), models.begin() + std::ptrdiff_t(first[m + 1]), m);
     Quantizer_training how;
     how.seed = seed;
     how.number_of_threads = threads;
     how.number_of_words = cfg.keyshapes;
     how.number_of_restarts = cfg.restarts;
     how.histogram = cfg.histogram;
-    out.quantizer = o.quantizer.trained(voc.training_features, levels, how);
+    how.models = std::move(models);
+    out.quantizer = quantizer.trained(voc.training_features, levels, how);
   }
   std::vector<Eigen::VectorXd>& h = out.histograms;
   h.resize(curves.size());
