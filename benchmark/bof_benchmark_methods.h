@@ -537,7 +537,7 @@ inline Method_output run_bof(const std::string& spec, const Collection& col, con
   if(!parse_bof_configuration(spec, cfg, &error)) throw std::runtime_error("bad method '" + spec + "': " + error);
   Method_output out;
   out.notes = cfg.describe();
-  if(cfg.clustering == CGAL_bof::Clustering_method::TANGENT_KMEANS && shared.embeddings.count(cfg.reparametrization))
+  if(cfg.clustering == CGAL_bof::Clustering_method::TANGENT_KMEANS && shared.embeddings.count(cfg.embedding_key()))
     out.notes += " (tangent embedding shared with an earlier method of this run)";
   if(cfg.hks_fusion > 0 && shared.hks_distances.count({cfg.hks_time_scale_range, cfg.hks_partial_tolerance}))
     out.notes += " (HKS distances shared with an earlier method of this run)";
@@ -593,15 +593,15 @@ inline Method_output run_icc(const std::string& spec, const Collection& col, con
   const CGAL_bof::Curve_tangent_embedding* embedding = nullptr;
   if(icc.mode == CGAL_bof::Icc_distance_mode::TANGENT_APPROXIMATION)
   {
-    const bool reparametrization = true; // the key of the default alignment in Bof_shared_work
-    auto it = shared.embeddings.find(reparametrization);
+    const CGAL_bof::Bof_configuration alignment; // the default alignment, as bof's
+    auto it = shared.embeddings.find(alignment.embedding_key());
     if(it == shared.embeddings.end())
     {
       Progress progress("alignment to the mean shape", all.size(), opt.quiet);
       const auto t0 = std::chrono::steady_clock::now();
-      const CGAL_bof::Elastic_closed_curve_distance distance(bp::use_reparametrization(reparametrization));
+      const CGAL_bof::Elastic_closed_curve_distance distance = alignment.embedding_aligner();
       it = shared.embeddings
-               .emplace(reparametrization,
+               .emplace(alignment.embedding_key(),
                         CGAL_bof::compute_curve_tangent_embedding(
                             all, bp::curve_distance(distance).random_seed(seed).number_of_threads(opt.threads).progress_callback(
                                      std::function<void(std::size_t, std::size_t)>(

@@ -73,6 +73,25 @@ const Collection& collection()
   return c;
 }
 
+// The collection's descriptions as a training set, its first other model as the query, and the
+// encoder tests' training options (seed 3, 2 threads).
+struct Encoder_setup
+{
+  std::vector<const CGAL_bof::Shape_description*> training;
+  const CGAL_bof::Shape_description* query = nullptr;
+  CGAL_bof::Training_options options;
+};
+
+Encoder_setup encoder_setup()
+{
+  Encoder_setup e;
+  for(const auto& d : collection().descriptions) e.training.push_back(&d);
+  e.query = &collection().others.front();
+  e.options.seed = 3;
+  e.options.number_of_threads = 2;
+  return e;
+}
+
 #define NEED_DATA()                                                                                           \
   if(collection().descriptions.empty()) GTEST_SKIP() << "data not found: " << bof_test::data_dir() << "/shrec10_subset25"
 
@@ -617,12 +636,10 @@ struct Band_mean_quantizer // per level band: the number of curves and the mean 
 TEST(BofStages, AUserQuantizerReplacesTheWordsAndTheVotes)
 {
   NEED_DATA();
-  std::vector<const CGAL_bof::Shape_description*> training;
-  for(const auto& d : collection().descriptions) training.push_back(&d);
-  const CGAL_bof::Shape_description& query = collection().others.front();
-  CGAL_bof::Training_options o;
-  o.seed = 3;
-  o.number_of_threads = 2;
+  const Encoder_setup setup = encoder_setup();
+  const std::vector<const CGAL_bof::Shape_description*>& training = setup.training;
+  const CGAL_bof::Shape_description& query = *setup.query;
+  const CGAL_bof::Training_options& o = setup.options;
   std::size_t curves = 0;
   for(const auto* d : training) curves += d->curves.size();
   for(const std::string options : {":dp=0", ":dp=0:soft=0:bands=1", ":dp=0:hks=0:k=12"})
@@ -679,12 +696,10 @@ TEST(BofStages, AUserQuantizerReplacesTheWordsAndTheVotes)
 TEST(BofEncodings, AnEncodingOtherThanTheWordsIsSavedWithTheIndexAndReadFromItsSpecification)
 {
   NEED_DATA();
-  std::vector<const CGAL_bof::Shape_description*> training;
-  for(const auto& d : collection().descriptions) training.push_back(&d);
-  const CGAL_bof::Shape_description& query = collection().others.front();
-  CGAL_bof::Training_options o;
-  o.seed = 3;
-  o.number_of_threads = 2;
+  const Encoder_setup setup = encoder_setup();
+  const std::vector<const CGAL_bof::Shape_description*>& training = setup.training;
+  const CGAL_bof::Shape_description& query = *setup.query;
+  const CGAL_bof::Training_options& o = setup.options;
   CGAL_bof::Bof_shared_work shared;
   const auto words = CGAL_bof::Bof_encoder::train(training, "bof:dp=0", o, &shared);
   for(const std::string spec : {"bof:dp=0:enc=words+fisher:enck=4", "bof:dp=0:hks=0:enc=vlad:enck=4:encbands=5"})
@@ -699,7 +714,7 @@ TEST(BofEncodings, AnEncodingOtherThanTheWordsIsSavedWithTheIndexAndReadFromItsS
     for(std::size_t k = 0; k < x0.size(); ++k) ASSERT_NEAR(x0[k], e->training_vectors()[0][k], 1e-5) << spec << ", " << k;
     CGAL_bof::internal::Byte_writer w;
     e->write(w);
-    const std::string bytes = w.finish();
+    const std::string bytes = w.bytes();
     std::string why;
     CGAL_bof::internal::Byte_reader r(bytes.data(), bytes.size());
     const auto back = CGAL_bof::Bof_encoder::read(r, why);
@@ -712,6 +727,51 @@ TEST(BofEncodings, AnEncodingOtherThanTheWordsIsSavedWithTheIndexAndReadFromItsS
   own.quantizer = CGAL_bof::Curve_quantizer(CGAL_bof::Keyshape_quantizer());
   bof_test::expect_invalid_input([&] { CGAL_bof::Bof_encoder::train(training, "bof:dp=0:enc=fisher", o, nullptr, own); },
                                  {"replaces the encoding"});
+}
+
+// The alignment to the mean shape is part of the trained state: bof refines the best seed
+// candidate (polish=best), bof-paper every candidate; a state without the flag (written before
+// it existed) is read as it was trained, every candidate refined; the two alignments give
+// different vectors.
+TEST(BofEncodings, TheAlignmentOfTheCurvesIsRecordedAndOlderStatesKeepTheirs)
+{
+  NEED_DATA();
+  const Encoder_setup setup = encoder_setup();
+  const std::vector<const CGAL_bof::Shape_description*>& training = setup.training;
+  const CGAL_bof::Shape_description& query = *setup.query;
+  const CGAL_bof::Training_options& o = setup.options;
+  EXPECT_FALSE(CGAL_bof::Bof_configuration::library_default().polish_every_candidate);
+  EXPECT_TRUE(CGAL_bof::Bof_configuration::paper().polish_every_candidate);
+  const auto best = CGAL_bof::Bof_encoder::train(training, "bof:hks=0", o);
+  const auto each = CGAL_bof::Bof_encoder::train(training, "bof:hks=0:polish=each", o);
+  EXPECT_NE(best->encode(query), each->encode(query));
+  CGAL_bof::internal::Byte_writer w;
+  each->write(w);
+  std::string bytes = w.bytes();
+  std::string why;
+  {
+    CGAL_bof::internal::Byte_reader r(bytes.data(), bytes.size());
+    const auto back = CGAL_bof::Bof_encoder::read(r, why);
+    ASSERT_TRUE(back) << why;
+    EXPECT_TRUE(back->configuration().polish_every_candidate);
+    EXPECT_EQ(back->encode(query), each->encode(query));
+  }
+  // the same state without its last byte, as written before the flag, under the spec "bof:hks=0"
+  CGAL_bof::internal::Byte_writer w2;
+  best->write(w2);
+  const std::string best_bytes = w2.bytes();
+  ASSERT_EQ(best_bytes.back(), '\0');
+  std::string old = best_bytes.substr(0, best_bytes.size() - 1);
+  CGAL_bof::internal::Byte_reader r(old.data(), old.size());
+  const auto back = CGAL_bof::Bof_encoder::read(r, why);
+  ASSERT_TRUE(back) << why;
+  EXPECT_EQ(back->specification(), "bof:hks=0");
+  EXPECT_TRUE(back->configuration().polish_every_candidate) << "an older state was trained refining every candidate";
+  std::string bad = best_bytes;
+  bad.back() = 7;
+  CGAL_bof::internal::Byte_reader rb(bad.data(), bad.size());
+  EXPECT_FALSE(CGAL_bof::Bof_encoder::read(rb, why));
+  EXPECT_NE(why.find("alignment"), std::string::npos) << why;
 }
 
 TEST(MethodRegistry, AUserMethodIsTrainedSavedAndLoadedLikeTheLibrarysOwn)

@@ -47,7 +47,8 @@
 ///    near-circular loop and a shift of its start point are nearly the same motion, and
 ///    alternating between them crawls). This removes the half-sample quantisation of the DP and
 ///    the seed quantisation (the 4-sample step of the exhaustive search). FAST refines every
-///    candidate; EXHAUSTIVE refines the reference winner only.
+///    candidate (unless `polish_every_candidate` is false: then the best DP candidate only);
+///    EXHAUSTIVE refines the reference winner only.
 /// 4. Projection onto C (`use_closure_projection`), the angle. In FAST mode without the warp
 ///    refinement the rotation is re-solved after the warp; EXHAUSTIVE without it and with linear
 ///    interpolation (`Elastic_curve_distance_options::reference()`) is the literal reference
@@ -149,6 +150,10 @@ struct Elastic_curve_distance_options
   int number_of_seed_candidates = 3;
   /// Extra rounds of (rotation on the warped curve, DP again) per candidate.
   int alignment_refinements = 0;
+  /// FAST mode: refine the warp of every candidate and keep the best refined one (default), or
+  /// keep the best DP candidate and refine it alone (as EXHAUSTIVE does): about half the cost of
+  /// an alignment, the same optimum unless refining changes which candidate is best.
+  bool polish_every_candidate = true;
   /// Maximal number of accepted Levenberg–Marquardt steps of the continuous warp refinement
   /// (0: none, the DP warp is used as is). It stops earlier when a step decreases the distance by
   /// less than 0.1% of itself: 3 to 6 steps for similar curves, more for dissimilar ones (large
@@ -256,6 +261,7 @@ public:
 /// | `dp_neighborhood` | DP step neighbourhood nb (1..20) | `int` | `3` (FAST), `10` (EXHAUSTIVE) |
 /// | `dp_band_width` | DP band half-width as a fraction of T (≥ 1: full grid) | `double` | `0.25` (FAST), `1` (EXHAUSTIVE) |
 /// | `number_of_seed_candidates` | local maxima of the shift score that get a DP in FAST mode (plus 2 neighbours of the best) | `int` | `3` |
+/// | `polish_every_candidate` | FAST mode: refine the warp of every candidate (true) or of the best DP candidate only (false, about half the cost) | `bool` | `true` |
 /// | `alignment_refinements` | extra (rotation, DP) rounds per candidate | `int` | `0` |
 /// | `warp_refinement_iterations` | accepted steps of the continuous warp refinement (0: off) | `int` | `30` |
 /// | `warp_interpolation` | interpolation of the moving curve when it is warped | `Warp_interpolation` | `CUBIC` |
@@ -306,6 +312,8 @@ public:
         choose_parameter(get_parameter(np, internal_np::alignment_refinements), o.alignment_refinements);
     o.warp_refinement_iterations =
         choose_parameter(get_parameter(np, internal_np::warp_refinement_iterations), o.warp_refinement_iterations);
+    o.polish_every_candidate =
+        choose_parameter(get_parameter(np, internal_np::polish_every_candidate), o.polish_every_candidate);
     o.warp_interpolation = choose_parameter(get_parameter(np, internal_np::warp_interpolation), o.warp_interpolation);
     o.use_closure_projection =
         choose_parameter(get_parameter(np, internal_np::use_closure_projection), o.use_closure_projection);

@@ -21,6 +21,11 @@
 /// are not embedded a second time); a model outside the training set has its curves aligned to the
 /// trained mean shape and projected on the trained PCA basis.
 ///
+/// The alignment of a model's curves to the mean shape is that of the configuration
+/// (`Bof_configuration::embedding_aligner()`), recorded in the trained state; a state written
+/// before the `polish` option existed (2026-12-22) is read with the alignment it was trained
+/// with, every seed candidate refined, whatever the specification's default is today.
+///
 /// Not representable as a vector metric, hence refused with a clear error: `dist=chi2`, and the
 /// HKS scale search of the fusion (`hscale` > 1, `htol` > 0), which are pairwise distances.
 

@@ -19,25 +19,28 @@
 ///   strongest cue, is kept), the curve size relative to √area as a coordinate of the curve's word
 ///   (`size_weight` 0.35), L1 distance; then a late fusion with the bag of heat kernel signatures:
 ///   `D = D_curves / median(D_curves) + D_hks / median(D_hks)` (each distance normalised by the
-///   median of its off-diagonal entries; no label is used).
+///   median of its off-diagonal entries; no label is used). Its curves are aligned to the mean
+///   shape with the warp of the best seed candidate refined (`polish=best`) instead of every
+///   candidate (bof-paper's): half the encoding time, scores within 0.001.
 /// Every field of the configuration is also a switch of the ablation study.
 
 #include <CGAL_bof/config.h>
 #include <CGAL_bof/Bag_of_features/Curve_quantizer.h>
-#include <CGAL_bof/internal/median_off_diagonal.h>
 #include <CGAL_bof/Bag_of_features/compute_bag_of_features.h>
 #include <CGAL_bof/Bag_of_features/histogram_distances.h>
 #include <CGAL_bof/Baselines/hks_bag_of_features.h>
 #include <CGAL_bof/Curve_distance/Curve_aligner.h>
+#include <CGAL_bof/Curve_distance/Elastic_closed_curve_distance.h>
 #include <CGAL_bof/Retrieval/distance_matrix.h>
 #include <CGAL_bof/Vocabulary/build_keyshape_vocabulary.h>
+#include <CGAL_bof/internal/median_off_diagonal.h>
 #include <CGAL_bof/parameters.h>
 
 #include <cstddef>
 #include <functional>
 #include <map>
-#include <utility>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace CGAL_bof {
@@ -68,6 +71,9 @@ struct Bof_configuration
       k-means restarts (the one of lowest within-cluster dispersion is kept). */
   /// DP reparametrisation in the alignment of the curves to the mean shape.
   bool reparametrization = true;
+  /// Refine the warp of every seed candidate of the alignment to the mean shape (`polish=each`,
+  /// default) or of the best DP candidate only (`polish=best`; `Elastic_curve_distance_options::polish_every_candidate`).
+  bool polish_every_candidate = true;
   /// Histogram options (assignment, level bands, normalisation).
   Bag_of_features_options histogram;
   /// Inverse-document-frequency reweighting of the histograms.
@@ -106,7 +112,13 @@ struct Bof_configuration
   /// A one-line description.
   std::string describe() const;
 
-  /// Applies `key=value` overrides separated by ':' (keys: `k`, `pca`, `restarts`, `dp`, `bands`,
+  /// The alignment of the curves to the mean shape: the aligner of the tangent embedding and
+  /// its key in `Bof_shared_work::embeddings`.
+  Elastic_closed_curve_distance embedding_aligner() const;
+  /// See `embedding_aligner()`.
+  std::pair<bool, bool> embedding_key() const { return {reparametrization, polish_every_candidate}; }
+
+  /// Applies `key=value` overrides separated by ':' (keys: `k`, `pca`, `restarts`, `dp`, `polish` (`each`|`best`), `bands`,
   /// `soft`, `norm` (`l1`|`none`), `tfidf`, `size`, `level`, `hks`, `hscale`, `htol`, `dist` (`l1`|`chi2`),
   /// `clustering` (`tangent`|`literal`), `enc` (`words`|`vlad`|`fisher`|`words+vlad`|`words+fisher`),
   /// `enck`, `encbands`, `encw`). Returns an empty string, or what is wrong.
@@ -123,8 +135,9 @@ private:
 /// to several calls of `compute_bof_distance_matrix()` to compute them once.
 struct Bof_shared_work
 {
-  /// Key: DP reparametrisation on/off.
-  std::map<bool, Curve_tangent_embedding> embeddings;
+  /// Key: (DP reparametrisation, warp of every candidate refined) of the alignment
+  /// (`Bof_configuration::embedding_key()`).
+  std::map<std::pair<bool, bool>, Curve_tangent_embedding> embeddings;
   /// The HKS bag-of-features distance matrices computed so far; key: (time-scale range, partial
   /// tolerance).
   std::map<std::pair<double, double>, Eigen::MatrixXd> hks_distances;

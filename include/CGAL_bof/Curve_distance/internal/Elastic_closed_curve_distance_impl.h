@@ -84,7 +84,7 @@ CGAL_BOF_INLINE void Elastic_closed_curve_distance::align_to(const Srv_matrix& t
     fast_candidates(ws);
 
   // 2.-4. Evaluate the candidates, keep the best.
-  const bool polish_each = m_options.seed_search == Seed_search::FAST;
+  const bool polish_each = m_options.seed_search == Seed_search::FAST && m_options.polish_every_candidate;
   double best = -2;
   int best_k = 0;
   Eigen::Matrix3d best_R = Eigen::Matrix3d::Identity();

@@ -178,6 +178,9 @@ CGAL_BOF_INLINE void Bof_encoder::write(internal::Byte_writer& w) const
     m_quantizer.write(q);
     w.put_string(q.str());
   }
+  // Last, so that a state written before it existed ends here: the warp refinement of the
+  // alignment to the mean shape (1: every seed candidate, the only alignment before 2026-12-22).
+  w.put(std::uint8_t(m_configuration.polish_every_candidate ? 1 : 0));
 }
 
 CGAL_BOF_INLINE void Bof_encoder::name(const Bof_stages& stages)
@@ -223,7 +226,6 @@ CGAL_BOF_INLINE std::shared_ptr<const Bof_encoder> Bof_encoder::read(internal::B
      method == std::uint32_t(Clustering_method::ELASTIC_KMEDOIDS))
     return (why = "bad clustering method"), nullptr;
   v.method = Clustering_method(method);
-  v.embedding.distance = Elastic_closed_curve_distance(parameters::use_reparametrization(e->m_configuration.reparametrization));
   v.embedding.aligner = stages.aligner;
   if(!internal::get_matrix(r, v.embedding.mean, "mean shape", why) || !internal::get_matrix(r, v.pca_mean, "PCA mean", why) ||
      !internal::get_matrix(r, v.pca_axes, "PCA axes", why))
@@ -252,6 +254,13 @@ CGAL_BOF_INLINE std::shared_ptr<const Bof_encoder> Bof_encoder::read(internal::B
       return (why = std::string("bad quantiser state: ") + x.what()), nullptr;
     }
   }
+
+  // The alignment the model was trained with: recorded last; absent from states written before
+  // the choice existed, which all refined every candidate.
+  std::uint8_t polish_every = 1;
+  if(r.remaining() > 0 && (!r.get(polish_every) || polish_every > 1)) return (why = "bad alignment flag"), nullptr;
+  e->m_configuration.polish_every_candidate = polish_every == 1;
+  v.embedding.distance = e->m_configuration.embedding_aligner();
 
   // Consistency of the sizes (a damaged file that passed its checksum would be a bug, a file
   // written by other code a mistake: both end here rather than in an out-of-bounds read).

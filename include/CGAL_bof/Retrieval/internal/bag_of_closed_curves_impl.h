@@ -31,6 +31,7 @@ CGAL_BOF_INLINE Bof_configuration Bof_configuration::library_default()
   c.histogram.normalization = Histogram_normalization::NONE;
   c.size_weight = 0.35;
   c.hks_fusion = 1;
+  c.polish_every_candidate = false; // since 2026-12-22: half the encoding time, scores within 0.001 (README, Speed)
   return c;
 }
 
@@ -38,7 +39,8 @@ CGAL_BOF_INLINE std::string Bof_configuration::describe() const
 {
   std::ostringstream s;
   s << (clustering == Clustering_method::LITERAL_KMEANS ? "literal k-means" : "tangent k-means") << ", K=" << keyshapes
-    << ", PCA " << pca_dimension << ", " << restarts << " restarts, DP " << (reparametrization ? "on" : "off") << "; "
+    << ", PCA " << pca_dimension << ", " << restarts << " restarts, DP " << (reparametrization ? "on" : "off")
+    << (polish_every_candidate ? "" : " (warp of the best candidate refined)") << "; "
     << (histogram.soft_assignment ? "soft" : "hard") << ", " << histogram.number_of_level_bands << " level band(s), "
     << (histogram.normalization == Histogram_normalization::L1 ? "L1-normalised" : "raw counts") << (tf_idf ? ", tf-idf" : "")
     << ", size weight " << size_weight << ", level weight " << level_weight << "; " << (chi_squared ? "chi2" : "L1")
@@ -51,6 +53,12 @@ CGAL_BOF_INLINE std::string Bof_configuration::describe() const
   if(hks_fusion > 0 && hks_time_scale_range > 1) s << ", time scales searched up to " << hks_time_scale_range;
   if(hks_fusion > 0 && hks_partial_tolerance > 0) s << ", partial tolerance " << hks_partial_tolerance;
   return s.str();
+}
+
+CGAL_BOF_INLINE Elastic_closed_curve_distance Bof_configuration::embedding_aligner() const
+{
+  return Elastic_closed_curve_distance(
+      parameters::use_reparametrization(reparametrization).polish_every_candidate(polish_every_candidate));
 }
 
 CGAL_BOF_INLINE std::string Bof_configuration::apply_overrides(const std::string& overrides)
@@ -78,6 +86,7 @@ CGAL_BOF_INLINE std::string Bof_configuration::apply_overrides_in_place(const st
       else if(k == "pca") pca_dimension = std::stoi(v);
       else if(k == "restarts") restarts = std::stoi(v);
       else if(k == "dp") reparametrization = on;
+      else if(k == "polish" && (v == "each" || v == "best")) polish_every_candidate = v == "each";
       else if(k == "bands") histogram.number_of_level_bands = std::stoul(v);
       else if(k == "soft") histogram.soft_assignment = on;
       else if(k == "norm" && (v == "l1" || v == "none"))
@@ -173,12 +182,12 @@ CGAL_BOF_INLINE Bof_curve_training train_bof_curves(const std::vector<const std:
                                     voc_np);
   else if(cfg.clustering == Clustering_method::TANGENT_KMEANS)
   {
-    auto it = work.embeddings.find(cfg.reparametrization);
+    auto it = work.embeddings.find(cfg.embedding_key());
     if(it == work.embeddings.end())
     {
-      const Elastic_closed_curve_distance distance(parameters::use_reparametrization(cfg.reparametrization));
+      const Elastic_closed_curve_distance distance = cfg.embedding_aligner();
       it = work.embeddings
-               .emplace(cfg.reparametrization,
+               .emplace(cfg.embedding_key(),
                         compute_curve_tangent_embedding(all, parameters::curve_distance(distance)
                                                                  .random_seed(seed)
                                                                  .number_of_threads(threads)
