@@ -184,6 +184,23 @@ def test_index_round_trip_and_closed_curves_on_real_meshes():
         assert abs(np.linalg.norm(np.diff(np.vstack([c, c[:1]]), axis=0), axis=1).sum() - 1) < 1e-6
 
 
+@pytest.mark.skipif(not SUBSET.exists(), reason="shrec10_subset25 not found")
+def test_a_curve_encoding_other_than_the_words_is_kept_by_the_saved_index():
+    paths = sorted(str(p) for p in (SUBSET / "meshes").glob("*.off"))[:6]
+    spec = "bof:hks=0:enc=words+fisher:enck=4"
+    index = cgal_bof.Index.build(paths, methods=[spec], threads=2)
+    assert index.methods == [spec]
+    V, F = read_off(paths[2])
+    first = index.query(V, F, k=2)
+    assert first[0][0] == pathlib.Path(paths[2]).stem and first[0][1] < 1e-4
+    with tempfile.TemporaryDirectory() as d:
+        f = os.path.join(d, "e.bofidx")
+        index.save(f)
+        assert cgal_bof.Index.load(f).query(V, F, k=2) == first
+    with pytest.raises(ValueError, match="enc"):
+        cgal_bof.Index.build(paths, methods=["bof:enc=fisher3"], threads=2)
+
+
 def test_hks_and_commute_time_on_the_sphere():
     V, F = icosphere(2)
     evals, evecs, mass = cgal_bof.eigenbasis(V, F, k=20)
