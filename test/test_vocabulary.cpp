@@ -299,7 +299,7 @@ TEST(BagOfClosedCurves, ConfigurationsParseDescribeThemselvesAndAreUnchangedByAB
   EXPECT_EQ(c.encoding_components, 8);
   EXPECT_EQ(c.encoding_level_bands, 5u);
   EXPECT_DOUBLE_EQ(c.encoding_weight, 0.5);
-  EXPECT_NE(c.describe().find("words + Fisher vectors (8 components, 5 band(s)"), std::string::npos) << c.describe();
+  EXPECT_NE(c.describe().find("words + Fisher vectors (8 components, 5 band(s), weight 0.5)"), std::string::npos) << c.describe();
   for(const char* bad : {"enc=fisher2", "enck=0", "encbands=0", "encw=0", "encw=nan"}) EXPECT_NE(c.apply_overrides(bad), "") << bad;
   EXPECT_EQ(c.encoding, CGAL_bof::Curve_encoding::WORDS_AND_FISHER);
   for(const char* e : {"words", "vlad", "fisher", "words+vlad"}) EXPECT_EQ(c.apply_overrides(std::string("enc=") + e), "") << e;

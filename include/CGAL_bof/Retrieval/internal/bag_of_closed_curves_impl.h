@@ -47,8 +47,12 @@ CGAL_BOF_INLINE std::string Bof_configuration::describe() const
     << " distance";
   static const char* const encodings[] = {"words", "VLAD", "Fisher vectors", "words + VLAD", "words + Fisher vectors"};
   if(encoding != Curve_encoding::WORDS)
+  {
     s << "; curves encoded by " << encodings[int(encoding)] << " (" << encoding_components << " components, "
-      << encoding_level_bands << " band(s)" << (encoding == Curve_encoding::WORDS_AND_VLAD || encoding == Curve_encoding::WORDS_AND_FISHER ? ", weight " + std::to_string(encoding_weight) : std::string()) << ")";
+      << encoding_level_bands << " band(s)";
+    if(encoding == Curve_encoding::WORDS_AND_VLAD || encoding == Curve_encoding::WORDS_AND_FISHER) s << ", weight " << encoding_weight;
+    s << ")";
+  }
   if(hks_fusion > 0) s << "; late fusion with the HKS bag of features (weight " << hks_fusion << ")";
   if(hks_fusion > 0 && hks_time_scale_range > 1) s << ", time scales searched up to " << hks_time_scale_range;
   if(hks_fusion > 0 && hks_partial_tolerance > 0) s << ", partial tolerance " << hks_partial_tolerance;
