@@ -16,15 +16,15 @@
 // Usage: export_curve_features DATASET OUT_DIR [--cla FILE] [--cache DIR] [--threads N] [--seed S]
 #include <CGAL_bof/Datasets/read_dataset.h>
 #include <CGAL_bof/Index/Description_cache.h>
-#include <CGAL_bof/Index/describe_shape.h>
+#include <CGAL_bof/Index/internal/build_shape_index_steps.h>
 #include <CGAL_bof/Vocabulary/Curve_tangent_embedding.h>
 #include <CGAL_bof/internal/parallel_for.h>
 
 #include <atomic>
 #include <filesystem>
-#include <memory>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -64,13 +64,10 @@ int main(int argc, char** argv)
     }
     std::atomic<std::size_t> done(0);
     CGAL_bof::internal::parallel_for(n, threads, [&](std::size_t m) {
-      const std::string& file = ds.models[m].mesh_file;
-      const std::uint64_t key = CGAL_bof::Description_cache::key_of_file(file, ds.models[m].name, CGAL_bof::Description_options().key());
-      if(!cache || cache->load(key, d[m]) != CGAL_bof::Eigenbasis_cache_status::LOADED)
-      {
-        d[m] = CGAL_bof::describe_shape_file(file);
-        if(cache) cache->store(key, d[m]);
-      }
+      bool from_cache = false;
+      d[m] = CGAL_bof::internal::build_index::describe_file_with_cache(
+          ds.models[m].mesh_file, CGAL_bof::Description_options(), cache.get(), from_cache,
+          [](const std::string& warning) { std::cerr << "export_curve_features: " << warning << '\n'; });
       const std::size_t k = ++done;
       if(k % 20 == 0 || k == n) std::cerr << "described " << k << " / " << n << '\n';
     });

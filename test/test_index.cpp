@@ -78,18 +78,18 @@ const Collection& collection()
 struct Encoder_setup
 {
   std::vector<const CGAL_bof::Shape_description*> training;
-  const CGAL_bof::Shape_description* query = nullptr;
+  const CGAL_bof::Shape_description& query;
   CGAL_bof::Training_options options;
 };
 
 Encoder_setup encoder_setup()
 {
-  Encoder_setup e;
-  for(const auto& d : collection().descriptions) e.training.push_back(&d);
-  e.query = &collection().others.front();
-  e.options.seed = 3;
-  e.options.number_of_threads = 2;
-  return e;
+  std::vector<const CGAL_bof::Shape_description*> training;
+  for(const auto& d : collection().descriptions) training.push_back(&d);
+  CGAL_bof::Training_options o;
+  o.seed = 3;
+  o.number_of_threads = 2;
+  return Encoder_setup{training, collection().others.front(), o};
 }
 
 #define NEED_DATA()                                                                                           \
@@ -636,10 +636,7 @@ struct Band_mean_quantizer // per level band: the number of curves and the mean 
 TEST(BofStages, AUserQuantizerReplacesTheWordsAndTheVotes)
 {
   NEED_DATA();
-  const Encoder_setup setup = encoder_setup();
-  const std::vector<const CGAL_bof::Shape_description*>& training = setup.training;
-  const CGAL_bof::Shape_description& query = *setup.query;
-  const CGAL_bof::Training_options& o = setup.options;
+  const auto& [training, query, o] = encoder_setup();
   std::size_t curves = 0;
   for(const auto* d : training) curves += d->curves.size();
   for(const std::string options : {":dp=0", ":dp=0:soft=0:bands=1", ":dp=0:hks=0:k=12"})
@@ -696,10 +693,7 @@ TEST(BofStages, AUserQuantizerReplacesTheWordsAndTheVotes)
 TEST(BofEncodings, AnEncodingOtherThanTheWordsIsSavedWithTheIndexAndReadFromItsSpecification)
 {
   NEED_DATA();
-  const Encoder_setup setup = encoder_setup();
-  const std::vector<const CGAL_bof::Shape_description*>& training = setup.training;
-  const CGAL_bof::Shape_description& query = *setup.query;
-  const CGAL_bof::Training_options& o = setup.options;
+  const auto& [training, query, o] = encoder_setup();
   CGAL_bof::Bof_shared_work shared;
   const auto words = CGAL_bof::Bof_encoder::train(training, "bof:dp=0", o, &shared);
   for(const std::string spec : {"bof:dp=0:enc=words+fisher:enck=4", "bof:dp=0:hks=0:enc=vlad:enck=4:encbands=5"})
@@ -736,10 +730,7 @@ TEST(BofEncodings, AnEncodingOtherThanTheWordsIsSavedWithTheIndexAndReadFromItsS
 TEST(BofEncodings, TheAlignmentOfTheCurvesIsRecordedAndOlderStatesKeepTheirs)
 {
   NEED_DATA();
-  const Encoder_setup setup = encoder_setup();
-  const std::vector<const CGAL_bof::Shape_description*>& training = setup.training;
-  const CGAL_bof::Shape_description& query = *setup.query;
-  const CGAL_bof::Training_options& o = setup.options;
+  const auto& [training, query, o] = encoder_setup();
   EXPECT_FALSE(CGAL_bof::Bof_configuration::library_default().polish_every_candidate);
   EXPECT_TRUE(CGAL_bof::Bof_configuration::paper().polish_every_candidate);
   const auto best = CGAL_bof::Bof_encoder::train(training, "bof:hks=0", o);

@@ -146,17 +146,23 @@ def test_evaluate_gives_one_for_a_perfect_matrix():
 @pytest.mark.skipif(not SUBSET.exists(), reason="shrec10_subset25 not found")
 def test_index_round_trip_and_closed_curves_on_real_meshes():
     paths = sorted(str(p) for p in (SUBSET / "meshes").glob("*.off"))[:10]
-    index = cgal_bof.Index.build(paths, methods=["bof", "shapedna"], threads=2)
-    assert len(index) == 10 and index.methods == ["bof", "shapedna"]
+    encoded = "bof:hks=0:enc=words+fisher:enck=4"  # a curve encoding other than the words
+    index = cgal_bof.Index.build(paths, methods=["bof", "shapedna", encoded], threads=2)
+    assert len(index) == 10 and index.methods == ["bof", "shapedna", encoded]
     V, F = read_off(paths[3])
     first = index.query(V, F, k=3)
     assert first[0][0] == pathlib.Path(paths[3]).stem and first[0][1] < 1e-6
+    by_encoding = index.query(V, F, k=2, method=2)
+    assert by_encoding[0][0] == pathlib.Path(paths[3]).stem and by_encoding[0][1] < 1e-4
+    with pytest.raises(ValueError, match="enc"):
+        cgal_bof.Index.build(paths[:4], methods=["bof:enc=fisher3"], threads=2)
     with tempfile.TemporaryDirectory() as d:
         f = os.path.join(d, "i.bofidx")
         index.save(f)
         back = cgal_bof.Index.load(f)
         assert back.query(V, F, k=3) == first
         assert back.query(V, F, k=3, method=1) == index.query(V, F, k=3, method=1)
+        assert back.query(V, F, k=2, method=2) == by_encoding  # its trained quantiser came back
         assert back.target_vertices == 0
         D = back.distance_matrix(method=1)
         assert D.shape == (10, 10) and np.allclose(D, D.T) and np.all(np.diag(D) == 0)
@@ -165,7 +171,7 @@ def test_index_round_trip_and_closed_curves_on_real_meshes():
         assert back.names[min(others, key=lambda j: Db[3, j])] == first[1][0]
         assert Db[3, back.names.index(first[1][0])] == pytest.approx(first[1][1], rel=1e-2)  # encoded again: within 1e-4 of the median
         with pytest.raises(ValueError, match="method"):
-            back.distance_matrix(method=2)
+            back.distance_matrix(method=3)
         with open(f, "r+b") as h:  # a byte flipped in the middle: detected
             h.seek(os.path.getsize(f) // 2)
             b = h.read(1)
@@ -182,23 +188,6 @@ def test_index_round_trip_and_closed_curves_on_real_meshes():
     for _, c in curves:
         assert c.shape == (100, 3)
         assert abs(np.linalg.norm(np.diff(np.vstack([c, c[:1]]), axis=0), axis=1).sum() - 1) < 1e-6
-
-
-@pytest.mark.skipif(not SUBSET.exists(), reason="shrec10_subset25 not found")
-def test_a_curve_encoding_other_than_the_words_is_kept_by_the_saved_index():
-    paths = sorted(str(p) for p in (SUBSET / "meshes").glob("*.off"))[:6]
-    spec = "bof:hks=0:enc=words+fisher:enck=4"
-    index = cgal_bof.Index.build(paths, methods=[spec], threads=2)
-    assert index.methods == [spec]
-    V, F = read_off(paths[2])
-    first = index.query(V, F, k=2)
-    assert first[0][0] == pathlib.Path(paths[2]).stem and first[0][1] < 1e-4
-    with tempfile.TemporaryDirectory() as d:
-        f = os.path.join(d, "e.bofidx")
-        index.save(f)
-        assert cgal_bof.Index.load(f).query(V, F, k=2) == first
-    with pytest.raises(ValueError, match="enc"):
-        cgal_bof.Index.build(paths, methods=["bof:enc=fisher3"], threads=2)
 
 
 def test_hks_and_commute_time_on_the_sphere():

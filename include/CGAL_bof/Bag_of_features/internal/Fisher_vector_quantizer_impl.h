@@ -186,19 +186,16 @@ CGAL_BOF_INLINE Eigen::VectorXd Fisher_vector_quantizer::histogram(const Curve_c
       }
     }
   }
-  if(curves.rows() > 0)
-    for(std::size_t b = 0; b < m_bands.number_of_level_bands; ++b)
-      for(Eigen::Index k = 0; k < K; ++k)
-      {
-        double* block = v.data() + Eigen::Index(b) * 2 * K * d;
-        const double n = double(curves.rows());
-        const double am = 1 / (n * std::sqrt(m_weights[k])), as = 1 / (n * std::sqrt(2 * m_weights[k]));
-        for(Eigen::Index j = 0; j < d; ++j)
-        {
-          block[k * d + j] *= am;
-          block[(K + k) * d + j] *= as;
-        }
-      }
+  const double n = double(std::max<Eigen::Index>(1, curves.rows()));
+  for(std::size_t b = 0; b < m_bands.number_of_level_bands; ++b)
+  {
+    auto block = v.segment(Eigen::Index(b) * 2 * K * d, 2 * K * d);
+    for(Eigen::Index k = 0; k < K; ++k)
+    {
+      block.segment(k * d, d) /= n * std::sqrt(m_weights[k]);
+      block.segment((K + k) * d, d) /= n * std::sqrt(2 * m_weights[k]);
+    }
+  }
   internal::power_l2_normalize(v, m_power);
   return v;
 }

@@ -34,27 +34,29 @@ CGAL_BOF_INLINE void Stacked_curve_quantizer::train(const Curve_coordinates& tra
   if(m_parts.empty()) throw Invalid_input("stacked quantiser", "no part to train");
   if(!how.models.empty() && how.models.size() != std::size_t(training.rows()))
     throw Invalid_input("stacked quantiser", "one model index per training row is needed");
-  // The rows of each training model, for the medians.
+  // The rows and levels of each training model (gathered once for every part's median).
   std::map<std::size_t, std::vector<Eigen::Index>> rows_of;
   for(std::size_t i = 0; i < how.models.size(); ++i) rows_of[how.models[i]].push_back(Eigen::Index(i));
+  std::vector<internal::Row_matrix> model_rows;
+  std::vector<std::vector<int>> model_levels;
+  for(const auto& m : rows_of)
+  {
+    model_rows.emplace_back(Eigen::Index(m.second.size()), training.cols());
+    model_levels.emplace_back();
+    for(std::size_t r = 0; r < m.second.size(); ++r)
+    {
+      model_rows.back().row(Eigen::Index(r)) = training.row(m.second[r]);
+      model_levels.back().push_back(levels[std::size_t(m.second[r])]);
+    }
+  }
   for(Part& p : m_parts)
   {
     p.quantizer = p.quantizer.trained(training, levels, how);
     p.scale = p.weight;
-    if(rows_of.size() < 2) continue;
-    std::vector<const std::vector<Eigen::Index>*> models;
-    for(const auto& m : rows_of) models.push_back(&m.second);
-    std::vector<Eigen::VectorXd> h(models.size());
-    internal::parallel_for(models.size(), how.number_of_threads, [&](std::size_t m) {
-      internal::Row_matrix x(Eigen::Index(models[m]->size()), training.cols());
-      std::vector<int> l;
-      for(std::size_t r = 0; r < models[m]->size(); ++r)
-      {
-        x.row(Eigen::Index(r)) = training.row((*models[m])[r]);
-        l.push_back(levels[std::size_t((*models[m])[r])]);
-      }
-      h[m] = p.quantizer.histogram(x, l);
-    });
+    if(model_rows.size() < 2) continue;
+    std::vector<Eigen::VectorXd> h(model_rows.size());
+    internal::parallel_for(model_rows.size(), how.number_of_threads,
+                           [&](std::size_t m) { h[m] = p.quantizer.histogram(model_rows[m], model_levels[m]); });
     p.scale = p.weight / internal::median_pairwise_l1_distance(h);
   }
 }
