@@ -143,7 +143,7 @@ int main(int argc, char** argv)
   std::cout << report.method << " b=" << report.block_size << " m=" << report.subspace_dimension << ": " << t_ours
             << " s (factor " << report.factorization_seconds << ", solves " << report.solve_seconds << ", orth "
             << report.orthogonalization_seconds << ", RR " << report.rayleigh_ritz_seconds << "), " << report.operations
-            << " vectors, " << report.iterations << " restarts, " << report.second_passes << "/" << report.expansions << " second passes\n";
+            << " vectors, " << report.iterations << " restarts, " << report.second_passes << "/" << report.expansions << " second passes, inertia " << report.inertia_count << " below " << report.inertia_threshold << " (" << report.inertia_seconds << " s)\n";
   if(spectra)
   {
     Eigen::VectorXd sv;

@@ -5,6 +5,7 @@
 #include <CGAL_bof/Spectral/Spectra_traits.h>
 #include <CGAL_bof/Spectral/internal/block_kernels.h>
 #include <CGAL_bof/Spectral/internal/block_lanczos.h>
+#include <CGAL_bof/Spectral/internal/tridiagonal_eigen.h>
 #include <CGAL_bof/internal/random.h>
 #include <CGAL_bof/Spectral/compute_laplace_beltrami_eigenbasis.h>
 #include <CGAL_bof/Spectral/spectral_distances.h>
@@ -39,8 +40,8 @@ double max_rel_diff(const Eigen::VectorXd& a, const Eigen::VectorXd& b, Eigen::I
   return m;
 }
 
-// The block method at any size (below its threshold of 5,000 vertices). With a basis of
-// 2 (k + margin) it is restarted on these spectra, so the restart is exercised; 4 is the default
+// The block method at any size (below its thresholds of 5,000 vertices and 80 pairs). With a
+// basis of 2 k it is restarted on these spectra, so the restart is exercised; 4 is the default
 // (convergence checks, no restart).
 CGAL_bof::Block_lanczos_traits forced_block(int block_size = 4, double subspace_factor = 2.0)
 {
@@ -460,6 +461,113 @@ TEST(BlockLanczos, FindsEveryCopyOfTheRepeatedEigenvaluesOfASymmetricSphere)
   {
     const auto block = CGAL_bof::compute_laplace_beltrami_eigenbasis(tm, bp::number_of_eigenpairs(k).spectral_traits(forced_block(b)));
     EXPECT_LT(max_rel_diff(block.eigenvalues(), dense.eigenvalues(), 1), 1e-8) << "block " << b;
+    // Certified: as many eigenvalues of the pencil below the threshold as the result has there.
+    // With blocks of 2 the first solve (30 pairs) lacks a copy of a repeated eigenvalue: the
+    // inertia check finds it and the solve is repeated with 40 pairs.
+    const CGAL_bof::Eigensolver_report& r = block.solver_report();
+    ASSERT_EQ(r.method, "block Lanczos") << "block " << b;
+    if(b == 2) EXPECT_GT(r.computed, k);
+    std::ptrdiff_t below = 0;
+    for(Eigen::Index i = 0; i < dense.eigenvalues().size(); ++i) below += dense.eigenvalue(std::size_t(i)) < r.inertia_threshold;
+    EXPECT_EQ(r.inertia_count, below) << "block " << b;
+    EXPECT_GT(r.inertia_count, 0) << "block " << b;
+    std::cout << "block " << b << ": " << r.computed << " pairs computed, " << r.inertia_count << " eigenvalues below "
+              << r.inertia_threshold << std::endl;
+  }
+}
+
+TEST(BlockLanczos, TheInertiaCountIsTheNumberOfEigenvaluesBelowTheThreshold)
+{
+  const Mesh tm = bof_test::to_mesh<Mesh>(bof_test::perturbed(bof_test::icosphere(2), 0.05, 3));
+  Eigen::SparseMatrix<double> S, M;
+  const double area = CGAL_bof::cotangent_laplacian(tm, S, M);
+  M /= area;
+  const auto dense = CGAL_bof::compute_laplace_beltrami_eigenbasis(
+      tm, bp::number_of_eigenpairs(100).spectral_traits(CGAL_bof::Dense_eigen_traits()));
+  const Eigen::VectorXd mass = M.diagonal();
+  CGAL_bof::internal::Ldlt_block_shift_invert op;
+  ASSERT_TRUE(op.factorize(S, mass, -1e-3));
+  for(Eigen::Index j : {1, 2, 17, 60, 99})
+  {
+    const double tau = 0.5 * (dense.eigenvalue(std::size_t(j - 1)) + dense.eigenvalue(std::size_t(j)));
+    EXPECT_EQ(op.count_eigenvalues_below(S, mass, tau), j) << "tau = " << tau;
+  }
+  EXPECT_EQ(op.count_eigenvalues_below(S, mass, -1.0), 0);
+  // The operator of factorize() is not changed by the counts: the constant mode ψ = M^{1/2} 1
+  // has θ = 1/(0 − σ) = 1000.
+  Eigen::MatrixXd X = mass.cwiseSqrt(), Y;
+  op.apply(X, Y);
+  EXPECT_LT((Y.col(0).cwiseQuotient(X.col(0)).array() - 1e3).abs().maxCoeff(), 1e-6);
+}
+
+TEST(TridiagonalEigen, QrGivesTheEigenvaluesAndTheLastRowsOfTheEigenvectors)
+{
+  CGAL_bof::internal::Random rng(5);
+  const Eigen::Index m = 80;
+  Eigen::VectorXd d(m), e(m - 1);
+  for(Eigen::Index i = 0; i < m; ++i) d[i] = rng.uniform(-1, 1);
+  for(Eigen::Index i = 0; i + 1 < m; ++i) e[i] = rng.uniform(-1, 1);
+  Eigen::MatrixXd T = Eigen::MatrixXd::Zero(m, m);
+  T.diagonal() = d;
+  T.diagonal(1) = e;
+  T.diagonal(-1) = e;
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(T);
+  Eigen::VectorXd ev = d;
+  Eigen::MatrixXd E = Eigen::MatrixXd::Zero(3, m);
+  E.rightCols(3).setIdentity();
+  ASSERT_TRUE(CGAL_bof::internal::tridiagonal_qr(ev, e, E));
+  std::vector<Eigen::Index> order(static_cast<std::size_t>(m));
+  for(Eigen::Index i = 0; i < m; ++i) order[std::size_t(i)] = i;
+  std::sort(order.begin(), order.end(), [&ev](Eigen::Index a, Eigen::Index b) { return ev[a] < ev[b]; });
+  for(Eigen::Index i = 0; i < m; ++i)
+  {
+    const Eigen::Index j = order[std::size_t(i)];
+    EXPECT_NEAR(ev[j], es.eigenvalues()[i], 1e-13);
+    // The last three rows of eigenvector i, up to its sign.
+    const Eigen::Vector3d ours = E.col(j), ref = es.eigenvectors().col(i).tail(3);
+    EXPECT_LT(std::min((ours - ref).norm(), (ours + ref).norm()), 1e-10) << "eigenvalue " << i;
+  }
+  // Already diagonal: nothing to do, E unchanged.
+  Eigen::VectorXd dd = d, zero = Eigen::VectorXd::Zero(m - 1);
+  Eigen::MatrixXd E2 = E;
+  ASSERT_TRUE(CGAL_bof::internal::tridiagonal_qr(dd, zero, E2));
+  EXPECT_EQ(dd, d);
+  EXPECT_EQ(E2, E);
+}
+
+TEST(TridiagonalEigen, InverseIterationGivesOrthonormalEigenvectorsEvenForRepeatedEigenvalues)
+{
+  // Wilkinson's W21+ (pairs of eigenvalues equal to 14 digits) and two copies of a random
+  // block side by side (every eigenvalue exactly double).
+  std::vector<std::pair<Eigen::VectorXd, Eigen::VectorXd>> cases;
+  {
+    Eigen::VectorXd d(21), e = Eigen::VectorXd::Ones(20);
+    for(int i = 0; i < 21; ++i) d[i] = std::abs(10 - i);
+    cases.emplace_back(d, e);
+  }
+  {
+    CGAL_bof::internal::Random rng(9);
+    Eigen::VectorXd d(40), e(39);
+    for(int i = 0; i < 20; ++i) d[i] = d[i + 20] = rng.uniform(0, 1);
+    for(int i = 0; i < 19; ++i) e[i] = e[i + 20] = rng.uniform(0.1, 1);
+    e[19] = 0;
+    cases.emplace_back(d, e);
+  }
+  for(std::size_t c = 0; c < cases.size(); ++c)
+  {
+    const Eigen::VectorXd& d = cases[c].first;
+    const Eigen::VectorXd& e = cases[c].second;
+    const Eigen::Index m = d.size();
+    Eigen::VectorXd ev = d;
+    Eigen::MatrixXd none(0, m);
+    ASSERT_TRUE(CGAL_bof::internal::tridiagonal_qr(ev, e, none));
+    std::sort(ev.data(), ev.data() + m, std::greater<double>());
+    const Eigen::Index p = m - 3;
+    Eigen::MatrixXd Z;
+    CGAL_bof::internal::tridiagonal_eigenvectors(d, e, ev.head(p), Z);
+    EXPECT_LT((Z.transpose() * Z - Eigen::MatrixXd::Identity(p, p)).cwiseAbs().maxCoeff(), 1e-13) << "case " << c;
+    EXPECT_LT(CGAL_bof::internal::tridiagonal_residuals(d, e, ev.head(p), Z).maxCoeff(), 1e-12 * ev.cwiseAbs().maxCoeff())
+        << "case " << c;
   }
 }
 
@@ -469,12 +577,22 @@ TEST(BlockLanczos, IsDeterministicAndFallsBackToSpectraWhereItDoesNotPay)
   const std::string file = bof_test::data_dir() + "/shrec10_subset25/meshes/T8.off";
   if(!bof_test::file_exists(file)) GTEST_SKIP() << "data not found (" << file << ")";
   CGAL_bof::read_triangle_mesh(file, tm);
-  // Below the size threshold the default is Spectra_traits (the previous default), bit for bit.
+  // Below both size thresholds (5,000 vertices, 80 pairs) the default is Spectra_traits (the
+  // previous default), bit for bit.
+  const auto few = CGAL_bof::compute_laplace_beltrami_eigenbasis(tm, bp::number_of_eigenpairs(40));
+  const auto few_spectra = CGAL_bof::compute_laplace_beltrami_eigenbasis(
+      tm, bp::number_of_eigenpairs(40).spectral_traits(CGAL_bof::Spectra_traits()));
+  EXPECT_EQ(few.eigenvalues(), few_spectra.eigenvalues());
+  EXPECT_EQ(few.eigenvectors(), few_spectra.eigenvectors());
+  EXPECT_NE(few.solver_report().method.find("Spectra"), std::string::npos) << few.solver_report().method;
+  // 100 pairs: the block method, certified, equal to Spectra's to 1e-10.
   const auto by_default = CGAL_bof::compute_laplace_beltrami_eigenbasis(tm);
   const auto spectra = CGAL_bof::compute_laplace_beltrami_eigenbasis(tm, bp::spectral_traits(CGAL_bof::Spectra_traits()));
-  EXPECT_EQ(by_default.eigenvalues(), spectra.eigenvalues());
-  EXPECT_EQ(by_default.eigenvectors(), spectra.eigenvectors());
-  EXPECT_NE(by_default.solver_report().method.find("Spectra"), std::string::npos) << by_default.solver_report().method;
+  EXPECT_EQ(by_default.solver_report().method, "block Lanczos");
+  EXPECT_LT(max_rel_diff(by_default.eigenvalues(), spectra.eigenvalues(), 1), 1e-10);
+  EXPECT_EQ(by_default.solver_report().computed, 100u);
+  EXPECT_EQ(by_default.solver_report().inertia_count, 100);
+  EXPECT_GT(by_default.solver_report().inertia_threshold, by_default.eigenvalue(99));
   // The block method twice: the same bits (seeded start block).
   const auto a = CGAL_bof::compute_laplace_beltrami_eigenbasis(tm, bp::spectral_traits(forced_block()));
   const auto b = CGAL_bof::compute_laplace_beltrami_eigenbasis(tm, bp::spectral_traits(forced_block()));
@@ -483,12 +601,18 @@ TEST(BlockLanczos, IsDeterministicAndFallsBackToSpectraWhereItDoesNotPay)
   EXPECT_LT(max_rel_diff(a.eigenvalues(), spectra.eigenvalues(), 1), 1e-10);
   const CGAL_bof::Eigensolver_report& r = a.solver_report();
   EXPECT_EQ(r.block_size, 4u);
-  EXPECT_EQ(r.computed, 120u);
-  EXPECT_GE(r.operations, 240u);
-  EXPECT_GE(r.iterations, 1u); // the test's basis (2 (k + margin)) is restarted
+  EXPECT_EQ(r.computed, 100u);
+  EXPECT_GE(r.operations, 200u);
+  EXPECT_GE(r.iterations, 1u); // the test's basis (2 k) is restarted
   EXPECT_GT(r.solve_seconds, 0.0);
   EXPECT_GT(r.orthogonalization_seconds, 0.0);
   EXPECT_GE(r.total_seconds, r.factorization_seconds + r.solve_seconds + r.orthogonalization_seconds);
+  // A margin given: k + margin pairs, certified too.
+  const auto margin = CGAL_bof::compute_laplace_beltrami_eigenbasis(
+      tm, bp::spectral_traits(CGAL_bof::Block_lanczos_traits(1e-3, 20, 1e-10, 1000, 4, 4.0, 0)));
+  EXPECT_EQ(margin.solver_report().computed, 120u);
+  EXPECT_EQ(margin.solver_report().inertia_count, 100);
+  EXPECT_LT(max_rel_diff(margin.eigenvalues(), spectra.eigenvalues(), 1), 1e-10);
   // A full (non-diagonal) mass matrix: Spectra's generalised mode.
   const auto full = CGAL_bof::compute_laplace_beltrami_eigenbasis(
       tm, bp::number_of_eigenpairs(20).mass_matrix_type(CGAL_bof::Mass_matrix_type::FULL_FEM).spectral_traits(forced_block()));

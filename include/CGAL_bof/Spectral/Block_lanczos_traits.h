@@ -14,25 +14,33 @@
 ///   unit-area mesh by default), so that `S − σM` is positive definite and λ₁ = 0 is not at the
 ///   pole. `M` diagonal (the lumped mass): the standard form `A = M^{1/2} (S − σM)^{-1} M^{1/2}`,
 ///   whose largest eigenvalues θ give `λ = σ + 1/θ` and `φ = M^{-1/2} ψ`.
-/// - `k + margin` pairs are computed and the `k` smallest kept (margin `max(10, k/5)` by
-///   default, as `Spectra_traits`: the copies of a repeated eigenvalue at the end of the wanted
-///   range are not missed);
-///   a pair is converged when `‖A ψ − θ ψ‖ ≤ tolerance · θ` (tolerance 1e-10: the eigenvalues are
+/// - By default exactly `k` pairs are computed, and the result is **certified by inertia**: with
+///   τ between the k-th eigenvalue and the next Ritz value, the number of negative pivots of the
+///   LDLᵀ of `S − τM` (Sylvester's law of inertia: the number of eigenvalues below τ) must equal
+///   the number of computed eigenvalues below τ (`Eigensolver_report::inertia_count`). If an
+///   eigenvalue was missed (e.g. a copy of a repeated eigenvalue beyond the block size), the
+///   solve is repeated with `k + max(10, k/5)`, then `k + 2 max(10, k/5)` pairs, then handed to
+///   `Spectra_traits`. When the k-th eigenvalue and the next are within 1e-7 relative of each
+///   other τ is placed in the widest gap below them (a cluster at the end of the range is then
+///   not covered). A `margin ≥ 0` computes `k + margin` pairs, certified the same way.
+///   A pair is converged when `‖A ψ − θ ψ‖ ≤ tolerance · θ` (tolerance 1e-10: the eigenvalues are
 ///   then exact to far below 1e-8 relative). Eigenvalues ascending, eigenvectors `M`-orthonormal.
-/// - From `min_block_vertices` vertices (5,000 by default): thick-restart block Lanczos
-///   (`internal/block_lanczos.h`), blocks of `block_size` vectors (4), full reorthogonalisation
-///   (the three-term step, one full block Gram–Schmidt pass, a second one only when the first
-///   lost more than 1 − 1/√2 of a vector's norm), convergence checked from 2.5 (k + margin) basis
-///   vectors on, every (k + margin)/4, a restart at `subspace_factor` (k + margin) (4). The dense
-///   kernels run on AVX2 when the CPU has it, with the same bits either way. The start block is
-///   seeded: the result is deterministic.
-/// - Below it: `Spectra_traits` with the same shift, margin, tolerance and restarts — one vector
-///   at a time, bit for bit the library's previous default. A block Krylov space needs more
-///   vectors than a single-vector one (k = 100: 364 instead of 303), and on small meshes the
-///   single-vector orthogonalisation runs from the cache: measured on one core (portable build,
-///   Loop/√3-refined SHREC meshes, k = 100), block / single-vector time is about 2 at 1,002
-///   vertices, 1 at 4,002, and the block method is 1.6× faster at 16,000 vertices, 2.4× at
-///   48,000 (the README's speed table).
+/// - From `min_block_vertices` vertices (5,000) or `min_block_pairs` wanted pairs (80) on:
+///   thick-restart block Lanczos (`internal/block_lanczos.h`), blocks of `block_size` vectors
+///   (4), full reorthogonalisation (the three-term step, one full block Gram–Schmidt pass, a
+///   second one only when the first lost more than 1 − 1/√2 of a vector's norm), convergence
+///   checked from 2.5 k basis vectors on, every k/4, a restart at `subspace_factor` k (4). The
+///   Rayleigh–Ritz steps tridiagonalise the projected matrix and take its eigenvalues and the
+///   last rows of its eigenvectors by implicit QR, the wanted eigenvectors by inverse iteration
+///   (`internal/tridiagonal_eigen.h`; Eigen's dense solver if a check fails). The dense kernels
+///   run on AVX2 when the CPU has it, with the same bits either way. The start block is seeded:
+///   the result is deterministic.
+/// - Below both: `Spectra_traits` with the same shift, tolerance and restarts and its margin
+///   (`max(10, k/5)` unless given) — one vector at a time, bit for bit the library's previous
+///   default. Measured on one core (portable build, k = 100 on Loop/√3-refined SHREC meshes, k
+///   = 10–200 on 1,002 and 4,002 vertices): the block method is 1.5× faster than Spectra at
+///   1,002 vertices and k = 100, 2.4× at 4,002, 3× at 16,000 and 3.8× at 48,000, and slower
+///   (0.8×) below about 70 pairs on small meshes (the README's speed table).
 /// - Also `Spectra_traits` when `M` is not diagonal, when the block basis does not fit, and when
 ///   the block iteration does not converge or the factorisation fails;
 ///   `Eigensolver_report::method` says which ran and why.
@@ -71,13 +79,15 @@ public:
   /// \param block_size vectors per block (1 to 16)
   /// \param subspace_factor basis size at a restart of the block method, as a multiple of
   ///        `k + margin` (at least 1.2)
-  /// \param min_block_vertices meshes with fewer vertices are solved one vector at a time
-  ///        (`Spectra_traits`); 0 forces the block method whenever it fits
+  /// \param min_block_vertices, min_block_pairs problems with fewer vertices and fewer wanted
+  ///        pairs than these are solved one vector at a time (`Spectra_traits`);
+  ///        `min_block_vertices = 0` forces the block method whenever it fits
   explicit Block_lanczos_traits(double shift_factor = 1e-3, int margin = -1, double tolerance = 1e-10,
                                 int max_restarts = 1000, int block_size = 4, double subspace_factor = 4.0,
-                                std::size_t min_block_vertices = 5000)
+                                std::size_t min_block_vertices = 5000, std::size_t min_block_pairs = 80)
     : m_shift_factor(shift_factor), m_margin(margin), m_tolerance(tolerance), m_max_restarts(max_restarts),
-      m_block_size(block_size), m_subspace_factor(subspace_factor), m_min_block_vertices(min_block_vertices)
+      m_block_size(block_size), m_subspace_factor(subspace_factor), m_min_block_vertices(min_block_vertices),
+      m_min_block_pairs(min_block_pairs)
   {}
 
   /// Computes the `k` smallest eigenpairs of `S φ = λ M φ` (`S` symmetric positive semi-definite,
@@ -95,6 +105,7 @@ private:
   int m_block_size;
   double m_subspace_factor;
   std::size_t m_min_block_vertices;
+  std::size_t m_min_block_pairs;
 };
 
 } // namespace CGAL_bof

@@ -57,6 +57,14 @@ struct Eigensolver_report
   double orthogonalization_seconds = 0;
   /** Seconds of the Rayleigh–Ritz steps and restarts. */
   double rayleigh_ritz_seconds = 0;
+  /// The inertia check of a method that makes one: the number of eigenvalues of the pencil
+  /// below `inertia_threshold` τ, the negative pivots of the LDLᵀ of `S − τM` (Sylvester's law
+  /// of inertia; −1 when not checked). The result has as many eigenvalues below τ.
+  std::ptrdiff_t inertia_count = -1;
+  /** The threshold τ of the inertia check. */
+  double inertia_threshold = 0;
+  /** Seconds of the inertia check (a numeric factorisation). */
+  double inertia_seconds = 0;
 };
 
 } // namespace CGAL_bof

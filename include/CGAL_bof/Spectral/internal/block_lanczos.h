@@ -36,6 +36,7 @@
 #include <CGAL_bof/config.h>
 
 #include <Eigen/Core>
+#include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 
 #include <cstddef>
@@ -60,8 +61,14 @@ public:
   // Non-zeros of the strictly lower factor.
   std::size_t factor_nonzeros() const { return m_Lx.size(); }
   void apply(const Eigen::Ref<const Eigen::MatrixXd>& X, Eigen::MatrixXd& Y) const;
+  // The number of eigenvalues of S φ = λ M φ below tau (any real tau): the negative pivots of the
+  // LDLᵀ of S − tau M (Sylvester's law of inertia), on the ordering and symbolic factorisation of
+  // factorize(), without pivoting. −1 when that factorisation meets a zero pivot. The operator
+  // of factorize() is not changed.
+  std::ptrdiff_t count_eigenvalues_below(const Eigen::SparseMatrix<double>& S, const Eigen::VectorXd& mass, double tau);
 
 private:
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::AMDOrdering<int>> m_ldlt;
   Eigen::Index m_n = 0;
   std::vector<int> m_perm; // row i of the problem is row m_perm[i] of the factor
   std::vector<int> m_Lp, m_Li;
@@ -89,6 +96,9 @@ struct Block_lanczos_outcome
   std::size_t applications = 0; // vectors the operator was applied to
   std::size_t expansions = 0, second_passes = 0; // blocks added; of which orthogonalised twice
   double apply_seconds = 0, orthogonalization_seconds = 0, rayleigh_ritz_seconds = 0;
+  // The largest Ritz value after the wanted ones at convergence (not converged itself), NaN when
+  // the basis had no more.
+  double next_ritz_value = 0;
   std::string message;
 };
 

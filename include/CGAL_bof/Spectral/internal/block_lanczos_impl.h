@@ -8,6 +8,7 @@
 
 #include <CGAL_bof/Spectral/internal/block_kernels.h>
 #include <CGAL_bof/Spectral/internal/block_lanczos.h>
+#include <CGAL_bof/Spectral/internal/tridiagonal_eigen.h>
 #include <CGAL_bof/internal/random.h>
 #include <CGAL_bof/internal/seconds_since.h>
 
@@ -17,9 +18,16 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
+#include <new>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <vector>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 
 namespace CGAL_bof {
 namespace internal {
@@ -30,7 +38,8 @@ CGAL_BOF_INLINE bool Ldlt_block_shift_invert::factorize(const Eigen::SparseMatri
   m_n = S.rows();
   Eigen::SparseMatrix<double> A = S;
   for(Eigen::Index i = 0; i < m_n; ++i) A.coeffRef(i, i) -= sigma * mass[i];
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::AMDOrdering<int>> ldlt(A);
+  auto& ldlt = m_ldlt;
+  ldlt.compute(A);
   if(ldlt.info() != Eigen::Success) return false;
   const Eigen::VectorXd d = ldlt.vectorD();
   if(!(d.array() > 0).all()) return false;
@@ -43,6 +52,8 @@ CGAL_BOF_INLINE bool Ldlt_block_shift_invert::factorize(const Eigen::SparseMatri
   m_Lp.assign(std::size_t(m_n) + 1, 0);
   m_Li.clear();
   m_Lx.clear();
+  m_Li.reserve(std::size_t(L.nonZeros()));
+  m_Lx.reserve(std::size_t(L.nonZeros()));
   for(Eigen::Index j = 0; j < m_n; ++j)
   {
     for(Eigen::SparseMatrix<double>::InnerIterator it(L, j); it; ++it)
@@ -54,6 +65,18 @@ CGAL_BOF_INLINE bool Ldlt_block_shift_invert::factorize(const Eigen::SparseMatri
     m_Lp[std::size_t(j) + 1] = int(m_Li.size());
   }
   return true;
+}
+
+CGAL_BOF_INLINE std::ptrdiff_t Ldlt_block_shift_invert::count_eigenvalues_below(const Eigen::SparseMatrix<double>& S,
+                                                                                const Eigen::VectorXd& mass, double tau)
+{
+  Eigen::SparseMatrix<double> A = S;
+  for(Eigen::Index i = 0; i < A.rows(); ++i) A.coeffRef(i, i) -= tau * mass[i];
+  m_ldlt.factorize(A);
+  if(m_ldlt.info() != Eigen::Success) return -1;
+  const Eigen::VectorXd d = m_ldlt.vectorD();
+  if(!d.allFinite()) return -1;
+  return std::ptrdiff_t((d.array() < 0).count());
 }
 
 CGAL_BOF_INLINE void Ldlt_block_shift_invert::apply(const Eigen::Ref<const Eigen::MatrixXd>& X, Eigen::MatrixXd& Y) const
@@ -85,6 +108,50 @@ CGAL_BOF_INLINE void Ldlt_block_shift_invert::apply(const Eigen::Ref<const Eigen
 
 namespace block_lanczos {
 
+// The basis: n × cap doubles, column-major. Large bases (from 8 MiB) are allocated on 2 MiB
+// boundaries and, on Linux, advised to transparent huge pages: the first write of a 4 KiB page is
+// a page fault, and at 50k vertices (a basis of 150 MB, 38,000 pages) the faults cost about a
+// tenth of the solve.
+class Basis_storage
+{
+public:
+  Basis_storage(Eigen::Index n, Eigen::Index cap)
+  {
+    const std::size_t bytes = std::size_t(n) * std::size_t(cap) * sizeof(double);
+    const std::size_t huge = std::size_t(2) << 20;
+#if defined(__linux__)
+    if(bytes >= 4 * huge)
+    {
+      const std::size_t rounded = (bytes + huge - 1) / huge * huge;
+      void* p = nullptr;
+      if(posix_memalign(&p, huge, rounded) == 0)
+      {
+        m_data = static_cast<double*>(p);
+        m_free = [](double* q) { std::free(q); };
+        madvise(p, rounded, MADV_HUGEPAGE); // advice only: the result does not depend on it
+      }
+    }
+#endif
+    if(!m_data)
+    {
+      m_data = static_cast<double*>(Eigen::internal::aligned_malloc(bytes == 0 ? sizeof(double) : bytes));
+      m_free = [](double* q) { Eigen::internal::aligned_free(q); };
+    }
+    new(&m_map) Eigen::Map<Eigen::MatrixXd>(m_data, n, cap);
+  }
+  ~Basis_storage() { m_free(m_data); }
+  Basis_storage(const Basis_storage&) = delete;
+  Basis_storage& operator=(const Basis_storage&) = delete;
+  Eigen::Map<Eigen::MatrixXd>& matrix() { return m_map; }
+
+private:
+  double* m_data = nullptr;
+  void (*m_free)(double*) = nullptr;
+  Eigen::Map<Eigen::MatrixXd> m_map{nullptr, 0, 0};
+};
+
+typedef Eigen::Map<Eigen::MatrixXd> Basis;
+
 template <int B>
 void gram_schmidt_kernels(const double* V, Eigen::Index ldv, Eigen::Index n, Eigen::Index c, double* rows, double* coef)
 {
@@ -94,7 +161,7 @@ void gram_schmidt_kernels(const double* V, Eigen::Index ldv, Eigen::Index n, Eig
 
 // One pass of block Gram–Schmidt: C = Vᵀ W, W −= V C, for W (n × b, column-major, b ≤ 16).
 // Against the columns [first, first + c) of V.
-inline void gram_schmidt_pass(const Eigen::MatrixXd& Vfull, Eigen::Index first, Eigen::Index c, Eigen::MatrixXd& W,
+inline void gram_schmidt_pass(const Basis& Vfull, Eigen::Index first, Eigen::Index c, Eigen::MatrixXd& W,
                               Eigen::MatrixXd& C, std::vector<double>& rows, std::vector<double>& coef)
 {
   const Eigen::Index n = W.rows(), b = W.cols();
@@ -120,7 +187,7 @@ inline void gram_schmidt_pass(const Eigen::MatrixXd& Vfull, Eigen::Index first, 
 }
 
 // U = V[:, 0:c] Y (Y is c × p), sixteen columns of U at a time.
-inline void multiply_basis(const Eigen::MatrixXd& Vfull, Eigen::Index c, const Eigen::MatrixXd& Y, Eigen::MatrixXd& U,
+inline void multiply_basis(const Basis& Vfull, Eigen::Index c, const Eigen::MatrixXd& Y, Eigen::MatrixXd& U,
                            std::vector<double>& rows, std::vector<double>& coef)
 {
   const Eigen::Index n = Vfull.rows(), p = Y.cols();
@@ -149,6 +216,88 @@ inline void thin_qr(const Eigen::MatrixXd& W, Eigen::MatrixXd& Q, Eigen::MatrixX
   Q.applyOnTheLeft(qr.householderQ());
 }
 
+
+// Rayleigh–Ritz on the projected matrix Hm (mm × mm): its eigenvalues (descending), for each the
+// residual coordinates B yₗ (B the coupling to the next block, yₗ the last block of the
+// eigenvector), and the leading eigenvectors on demand. Hm is tridiagonalised (Householder),
+// the eigenvalues and the last rows of the eigenvectors come from tridiagonal_qr() and the
+// wanted eigenvectors from inverse iteration, each checked (‖Hm y − θ y‖ ≤ 1000 ε ‖Hm‖); where a
+// step fails, Eigen's dense solver (all eigenvectors, O(mm³) with a larger constant) replaces it.
+class Projected_eigensolver
+{
+public:
+  Eigen::VectorXd values; // descending
+  Eigen::MatrixXd S;      // b × mm, column i for values[i]
+
+  explicit Projected_eigensolver(double tolerance) : m_tolerance(tolerance) {}
+
+  bool compute(const Eigen::MatrixXd& Hm, const Eigen::MatrixXd& Bl)
+  {
+    const Eigen::Index mm = Hm.rows(), b = Bl.rows();
+    m_dense = false;
+    m_tri.compute(Hm);
+    m_d = m_tri.diagonal();
+    m_e = m_tri.subDiagonal();
+    Eigen::MatrixXd Eb = Eigen::MatrixXd::Zero(b, mm);
+    Eb.rightCols(b).setIdentity();
+    Eb = Eb * m_tri.matrixQ(); // the last b rows of Q
+    Eigen::VectorXd ev = m_d;
+    if(!tridiagonal_qr(ev, m_e, Eb)) return compute_dense(Hm, Bl);
+    std::vector<Eigen::Index> order(static_cast<std::size_t>(mm));
+    std::iota(order.begin(), order.end(), Eigen::Index(0));
+    std::sort(order.begin(), order.end(), [&ev](Eigen::Index i, Eigen::Index j) { return ev[i] > ev[j]; });
+    values.resize(mm);
+    S.resize(b, mm);
+    for(Eigen::Index i = 0; i < mm; ++i)
+    {
+      values[i] = ev[order[std::size_t(i)]];
+      S.col(i).noalias() = Bl * Eb.col(order[std::size_t(i)]);
+    }
+    return true;
+  }
+
+  // Y (mm × p): the eigenvectors of values[0, p), orthonormal. May switch to the dense solver,
+  // which then also replaces values and S (the caller reads them after this call).
+  bool vectors(const Eigen::MatrixXd& Hm, const Eigen::MatrixXd& Bl, Eigen::Index p, Eigen::MatrixXd& Y)
+  {
+    if(!m_dense)
+    {
+      Eigen::MatrixXd Z;
+      tridiagonal_eigenvectors(m_d, m_e, values.head(p), Z);
+      // ‖Hm y − θ y‖ = ‖T z − θ z‖ up to the backward error of the tridiagonalisation.
+      if((tridiagonal_residuals(m_d, m_e, values.head(p), Z) <= m_tolerance * values.head(p).array().abs()).all())
+      {
+        Y = m_tri.matrixQ() * Z;
+        return true;
+      }
+      if(!compute_dense(Hm, Bl)) return false;
+    }
+    const Eigen::Index mm = Hm.rows();
+    Y.resize(mm, p);
+    for(Eigen::Index i = 0; i < p; ++i) Y.col(i) = m_es.eigenvectors().col(mm - 1 - i);
+    return true;
+  }
+
+private:
+  bool compute_dense(const Eigen::MatrixXd& Hm, const Eigen::MatrixXd& Bl)
+  {
+    m_dense = true;
+    m_es.compute(Hm);
+    if(m_es.info() != Eigen::Success) return false;
+    const Eigen::Index mm = Hm.rows();
+    values = m_es.eigenvalues().reverse();
+    S.noalias() = Bl * m_es.eigenvectors().bottomRows(Bl.rows()).rowwise().reverse();
+    (void)mm;
+    return true;
+  }
+
+  Eigen::Tridiagonalization<Eigen::MatrixXd> m_tri;
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> m_es;
+  Eigen::VectorXd m_d, m_e;
+  double m_tolerance;
+  bool m_dense = false;
+};
+
 } // namespace block_lanczos
 
 CGAL_BOF_INLINE bool block_lanczos_largest(const Block_operator& op, Eigen::Index n, const Block_lanczos_options& o,
@@ -164,10 +313,13 @@ CGAL_BOF_INLINE bool block_lanczos_largest(const Block_operator& op, Eigen::Inde
     return false;
   }
   const Eigen::Index cap = m + 2 * b;
-  Eigen::MatrixXd V(n, cap), H = Eigen::MatrixXd::Zero(cap, cap);
+  Basis_storage storage(n, cap);
+  Basis& V = storage.matrix();
+  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(cap, cap);
   Eigen::MatrixXd W, Q1, Q, R1, R2, Cl, C1, C2, C, Ry, U;
   std::vector<double> rows, coef;
   Eigen::HouseholderQR<Eigen::MatrixXd> qr;
+  Projected_eigensolver pe(o.tolerance);
   Random rng(o.seed);
   auto random_block = [&](Eigen::Ref<Eigen::MatrixXd> Z) {
     for(Eigen::Index c = 0; c < Z.cols(); ++c)
@@ -249,36 +401,34 @@ CGAL_BOF_INLINE bool block_lanczos_largest(const Block_operator& op, Eigen::Inde
     // Rayleigh–Ritz on the basis [0, mm); the block [mm, mm + b) is the next one.
     auto t0 = std::chrono::steady_clock::now();
     const Eigen::Index mm = cur - b;
-    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(H.topLeftCorner(mm, mm));
-    if(es.info() != Eigen::Success)
-    {
+    const Eigen::MatrixXd Hm = H.topLeftCorner(mm, mm), Bl = H.block(mm, mm - b, b, b);
+    auto projection_failed = [&]() {
       out.message = "block Lanczos: the eigensolver of the projected matrix failed";
       return false;
-    }
-    // Descending order: column mm − 1 − i of the ascending solver is Ritz pair i.
-    const Eigen::MatrixXd& Y = es.eigenvectors();
-    const Eigen::VectorXd& ev = es.eigenvalues();
-    const Eigen::MatrixXd Bl = H.block(mm, mm - b, b, b);
-    const Eigen::MatrixXd S = Bl * Y.bottomRows(b); // b × mm: residual coordinates of every Ritz pair
-    Eigen::Index nconv = 0;
-    for(Eigen::Index i = 0; i < nev; ++i)
-    {
-      const Eigen::Index col = mm - 1 - i;
-      if(S.col(col).norm() <= o.tolerance * std::abs(ev[col])) ++nconv;
-    }
+    };
+    if(!pe.compute(Hm, Bl)) return projection_failed();
+    // Converged pairs: ‖A x − θ x‖ = ‖B yₗ‖ ≤ tolerance · θ.
+    auto count_converged = [&]() {
+      Eigen::Index c = 0;
+      for(Eigen::Index i = 0; i < nev; ++i)
+        if(pe.S.col(i).norm() <= o.tolerance * std::abs(pe.values[i])) ++c;
+      return c;
+    };
+    Eigen::Index nconv = count_converged();
     if(nconv == nev)
     {
-      theta.resize(nev);
-      Eigen::MatrixXd Ysel(mm, nev);
-      for(Eigen::Index i = 0; i < nev; ++i)
+      Eigen::MatrixXd Ysel;
+      if(!pe.vectors(Hm, Bl, nev, Ysel)) return projection_failed();
+      if(count_converged() == nev) // the same test again if the dense solver took over
       {
-        theta[i] = ev[mm - 1 - i];
-        Ysel.col(i) = Y.col(mm - 1 - i);
+        theta = pe.values.head(nev);
+        multiply_basis(V, mm, Ysel, X, rows, coef);
+        out.next_ritz_value = mm > nev ? pe.values[nev] : std::numeric_limits<double>::quiet_NaN();
+        out.rayleigh_ritz_seconds += seconds_since(t0);
+        out.converged = true;
+        return true;
       }
-      multiply_basis(V, mm, Ysel, X, rows, coef);
-      out.rayleigh_ritz_seconds += seconds_since(t0);
-      out.converged = true;
-      return true;
+      nconv = count_converged();
     }
     if(mm < m) // an early check: go on expanding
     {
@@ -295,14 +445,10 @@ CGAL_BOF_INLINE bool block_lanczos_largest(const Block_operator& op, Eigen::Inde
     }
     // Thick restart from the p largest Ritz vectors and the next block.
     const Eigen::Index p = std::min(mm - b, nev + std::min(nconv, (mm - nev) / 2));
-    Eigen::MatrixXd Ysel(mm, p), Ssel(b, p);
-    Eigen::VectorXd tsel(p);
-    for(Eigen::Index i = 0; i < p; ++i)
-    {
-      Ysel.col(i) = Y.col(mm - 1 - i);
-      Ssel.col(i) = S.col(mm - 1 - i);
-      tsel[i] = ev[mm - 1 - i];
-    }
+    Eigen::MatrixXd Ysel;
+    if(!pe.vectors(Hm, Bl, p, Ysel)) return projection_failed();
+    const Eigen::MatrixXd Ssel = pe.S.leftCols(p);
+    const Eigen::VectorXd tsel = pe.values.head(p);
     multiply_basis(V, mm, Ysel, U, rows, coef);
     V.leftCols(p) = U;
     V.middleCols(p, b) = V.middleCols(mm, b).eval();
