@@ -12,7 +12,7 @@ mass M from cgal_bof.laplacian, and times, single-threaded, best of --repeat:
     sigma = -1e-3 / trace(M) (ARPACK, shift-invert mode, SuperLU);
 then prints a table: the times, scipy / ours, the largest relative eigenvalue difference to scipy
 (lambda_2..lambda_k), and where the default solver's time went (factorisation, solves,
-reorthogonalisation, Rayleigh-Ritz and restarts), from its report.
+reorthogonalisation, Rayleigh-Ritz and restarts, the inertia check), from its report.
 
 Usage: benchmark/compare_eigensolvers.py [--mesh FILE] [--refine 0,l1,l2,l2s1] [--k 100] [--repeat 2]
        [--module-dir build/test/python] [--meshes FILE ...]
@@ -89,10 +89,11 @@ def main():
             print(f"{len(V)} vertices done", file=sys.stderr)
     print(f"k = {args.k}, one thread, best of {args.repeat}; eigenvalues vs scipy: largest relative difference of lambda_2..lambda_k")
     print()
-    print("| vertices | ours (default) | block forced | previous default (Spectra_traits) | scipy `eigsh` | **scipy / ours** | max rel. diff | default: method | factorisation / solves / reorth. / Rayleigh–Ritz (s) |")
+    print("| vertices | ours (default) | block forced | previous default (Spectra_traits) | scipy `eigsh` | **scipy / ours** | max rel. diff | default: method | factorisation / solves / reorth. / Rayleigh–Ritz / inertia (s) |")
     print("|---|---|---|---|---|---|---|---|---|")
     for n, ta, tb, tsp, tsc, rel, rep in rows:
-        parts = f"{rep['factorization_seconds']:.3f} / {rep['solve_seconds']:.3f} / {rep['orthogonalization_seconds']:.3f} / {rep['rayleigh_ritz_seconds']:.3f}"
+        parts = (f"{rep['factorization_seconds']:.3f} / {rep['solve_seconds']:.3f} / {rep['orthogonalization_seconds']:.3f} / "
+                 f"{rep['rayleigh_ritz_seconds']:.3f} / {rep['inertia_seconds']:.3f}")
         method = rep["method"].split(" (")[0]
         print(f"| {n} | {ta:.3f} s | {tb:.3f} s | {tsp:.3f} s | {tsc:.3f} s | **{tsc / ta:.2f}×** | {rel:.1e} | {method}, {rep['operations']} vectors | {parts} |")
 

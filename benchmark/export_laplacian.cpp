@@ -5,7 +5,7 @@
 // stiffness S and lumped mass M (unit total area) in Matrix Market format, and solves
 // S φ = λ M φ for the k smallest pairs with
 //   (1) CGAL_bof::Block_lanczos_traits — the block method forced at any size, or with --auto the
-//       library's default (single-vector below 5,000 vertices); --block, --subspace-factor,
+//       library's default (single-vector below 5,000 vertices and 80 pairs); --block, --subspace-factor,
 //       --margin, --tol set its parameters; it prints where the time went;
 //   (2) with --spectra, CGAL_bof::Spectra_traits() (the previous default), and the ratio and the
 //       differences of eigenvalues and eigenvectors between the two;
@@ -143,7 +143,9 @@ int main(int argc, char** argv)
   std::cout << report.method << " b=" << report.block_size << " m=" << report.subspace_dimension << ": " << t_ours
             << " s (factor " << report.factorization_seconds << ", solves " << report.solve_seconds << ", orth "
             << report.orthogonalization_seconds << ", RR " << report.rayleigh_ritz_seconds << "), " << report.operations
-            << " vectors, " << report.iterations << " restarts, " << report.second_passes << "/" << report.expansions << " second passes, inertia " << report.inertia_count << " below " << report.inertia_threshold << " (" << report.inertia_seconds << " s)\n";
+            << " vectors, " << report.iterations << " restarts, " << report.second_passes << "/" << report.expansions
+            << " second passes, inertia " << report.inertia_count << " below " << report.inertia_threshold << " ("
+            << report.inertia_seconds << " s)\n";
   if(spectra)
   {
     Eigen::VectorXd sv;

@@ -231,6 +231,9 @@ py::dict solver_report_dict(const CGAL_bof::Eigensolver_report& report)
   r["solve_seconds"] = report.solve_seconds;
   r["orthogonalization_seconds"] = report.orthogonalization_seconds;
   r["rayleigh_ritz_seconds"] = report.rayleigh_ritz_seconds;
+  r["inertia_count"] = report.inertia_count;
+  r["inertia_threshold"] = report.inertia_threshold;
+  r["inertia_seconds"] = report.inertia_seconds;
   return r;
 }
 
@@ -306,10 +309,11 @@ PYBIND11_MODULE(cgal_bof, m)
       "With normalize_area (the library's default) the mesh is rescaled to unit area first: the eigenvalues are "
       "multiplied by the area and the mass sums to 1. The arrays are views of the library's result (no copy; "
       "evecs in Fortran order). solver: 'auto' (the library's default, Block_lanczos_traits: block Lanczos from "
-      "5,000 vertices, single-vector below), 'block' (block Lanczos at any size), 'spectra' (Spectra_traits with its defaults). "
+      "5,000 vertices or 80 pairs, single-vector below both), 'block' (block Lanczos at any size), 'spectra' (Spectra_traits with its defaults). "
       "return_report adds a fourth element: the solver's report as a dict (method, restarts, operations, "
       "shift, and the seconds of the whole solve, the factorisation, the solves, the reorthogonalisation and the "
-      "Rayleigh-Ritz steps; 0 where a method does not measure them).");
+      "Rayleigh-Ritz steps; 0 where a method does not measure them; inertia_count, the number of eigenvalues below "
+      "inertia_threshold by Sylvester's law of inertia, -1 when the method makes no such check).");
 
   m.def(
       "solve_eigenproblem",
