@@ -487,14 +487,18 @@ TEST(BlockLanczos, TheInertiaCountIsTheNumberOfEigenvaluesBelowTheThreshold)
   const Eigen::VectorXd mass = M.diagonal();
   CGAL_bof::internal::Ldlt_block_shift_invert op;
   ASSERT_TRUE(op.factorize(S, mass, -1e-3));
+  Eigen::MatrixXd R = Eigen::MatrixXd::Random(S.rows(), 4), before, after;
+  op.apply(R, before);
   for(Eigen::Index j : {1, 2, 17, 60, 99})
   {
     const double tau = 0.5 * (dense.eigenvalue(std::size_t(j - 1)) + dense.eigenvalue(std::size_t(j)));
     EXPECT_EQ(op.count_eigenvalues_below(S, mass, tau), j) << "tau = " << tau;
   }
   EXPECT_EQ(op.count_eigenvalues_below(S, mass, -1.0), 0);
-  // The operator of factorize() is not changed by the counts: the constant mode ψ = M^{1/2} 1
-  // has θ = 1/(0 − σ) = 1000.
+  // The operator of factorize() is the same after the counts, bit for bit, and the constant mode
+  // ψ = M^{1/2} 1 has θ = 1/(0 − σ) = 1000.
+  op.apply(R, after);
+  EXPECT_EQ(before, after);
   Eigen::MatrixXd X = mass.cwiseSqrt(), Y;
   op.apply(X, Y);
   EXPECT_LT((Y.col(0).cwiseQuotient(X.col(0)).array() - 1e3).abs().maxCoeff(), 1e-6);

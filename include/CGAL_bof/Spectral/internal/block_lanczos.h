@@ -58,21 +58,26 @@ public:
   // Factorises S − σM; false when the LDLᵀ fails (the matrix is not positive definite).
   bool factorize(const Eigen::SparseMatrix<double>& S, const Eigen::VectorXd& mass, double sigma);
   Eigen::Index rows() const { return m_n; }
-  // Non-zeros of the strictly lower factor.
-  std::size_t factor_nonzeros() const { return m_Lx.size(); }
   void apply(const Eigen::Ref<const Eigen::MatrixXd>& X, Eigen::MatrixXd& Y) const;
   // The number of eigenvalues of S φ = λ M φ below tau (any real tau): the negative pivots of the
   // LDLᵀ of S − tau M (Sylvester's law of inertia), on the ordering and symbolic factorisation of
-  // factorize(), without pivoting. −1 when that factorisation meets a zero pivot. The operator
-  // of factorize() is not changed.
+  // factorize(), without pivoting. −1 when that factorisation meets a zero pivot. It reuses the
+  // factor's storage: the next apply() factorises S − σM again (the same bits).
   std::ptrdiff_t count_eigenvalues_below(const Eigen::SparseMatrix<double>& S, const Eigen::VectorXd& mass, double tau);
 
 private:
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::AMDOrdering<int>> m_ldlt;
+  void point_at_factor() const;
+
+  mutable Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::AMDOrdering<int>> m_ldlt;
+  Eigen::SparseMatrix<double> m_shifted; // S − σM
+  mutable bool m_stale = false;
   Eigen::Index m_n = 0;
   std::vector<int> m_perm; // row i of the problem is row m_perm[i] of the factor
-  std::vector<int> m_Lp, m_Li;
-  std::vector<double> m_Lx;
+  // The strictly lower factor L, compressed columns (Eigen's storage, or the copies below).
+  mutable const int *m_Lp = nullptr, *m_Li = nullptr;
+  mutable const double* m_Lx = nullptr;
+  mutable std::vector<int> m_Lp_copy, m_Li_copy;
+  mutable std::vector<double> m_Lx_copy;
   Eigen::VectorXd m_sqrt_mass, m_inv_d;
   mutable std::vector<double> m_z;
 };

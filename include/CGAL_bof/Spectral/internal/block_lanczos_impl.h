@@ -18,8 +18,7 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstdlib>
-#include <new>
+#include <cstdint>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -36,35 +35,58 @@ CGAL_BOF_INLINE bool Ldlt_block_shift_invert::factorize(const Eigen::SparseMatri
                                                         double sigma)
 {
   m_n = S.rows();
-  Eigen::SparseMatrix<double> A = S;
-  for(Eigen::Index i = 0; i < m_n; ++i) A.coeffRef(i, i) -= sigma * mass[i];
-  auto& ldlt = m_ldlt;
-  ldlt.compute(A);
-  if(ldlt.info() != Eigen::Success) return false;
-  const Eigen::VectorXd d = ldlt.vectorD();
+  m_shifted = S;
+  for(Eigen::Index i = 0; i < m_n; ++i) m_shifted.coeffRef(i, i) -= sigma * mass[i];
+  m_ldlt.compute(m_shifted);
+  m_stale = false;
+  if(m_ldlt.info() != Eigen::Success) return false;
+  const Eigen::VectorXd d = m_ldlt.vectorD();
   if(!(d.array() > 0).all()) return false;
   m_inv_d = d.cwiseInverse();
   m_sqrt_mass = mass.cwiseSqrt();
   // P A Pᵀ = L D Lᵀ with (P x)[indices[i]] = x[i].
-  const auto& P = ldlt.permutationP().indices();
+  const auto& P = m_ldlt.permutationP().indices();
   m_perm.assign(P.data(), P.data() + m_n);
-  const Eigen::SparseMatrix<double>& L = ldlt.matrixL().nestedExpression();
-  m_Lp.assign(std::size_t(m_n) + 1, 0);
-  m_Li.clear();
-  m_Lx.clear();
-  m_Li.reserve(std::size_t(L.nonZeros()));
-  m_Lx.reserve(std::size_t(L.nonZeros()));
+  point_at_factor();
+  return true;
+}
+
+CGAL_BOF_INLINE void Ldlt_block_shift_invert::point_at_factor() const
+{
+  // The strictly lower part of L, compressed columns: Eigen's own storage when it holds exactly
+  // that (Eigen 3.4 does: the unit diagonal is not stored), else a copy.
+  const Eigen::SparseMatrix<double>& L = m_ldlt.matrixL().nestedExpression();
+  bool strictly_lower = L.isCompressed();
+  for(Eigen::Index j = 0; strictly_lower && j < m_n; ++j)
+    for(Eigen::SparseMatrix<double>::InnerIterator it(L, j); it; ++it)
+      if(it.row() <= j)
+      {
+        strictly_lower = false;
+        break;
+      }
+  if(strictly_lower)
+  {
+    m_Lp = L.outerIndexPtr();
+    m_Li = L.innerIndexPtr();
+    m_Lx = L.valuePtr();
+    return;
+  }
+  m_Lp_copy.assign(std::size_t(m_n) + 1, 0);
+  m_Li_copy.clear();
+  m_Lx_copy.clear();
   for(Eigen::Index j = 0; j < m_n; ++j)
   {
     for(Eigen::SparseMatrix<double>::InnerIterator it(L, j); it; ++it)
-      if(it.row() > j) // unit diagonal
+      if(it.row() > j)
       {
-        m_Li.push_back(int(it.row()));
-        m_Lx.push_back(it.value());
+        m_Li_copy.push_back(int(it.row()));
+        m_Lx_copy.push_back(it.value());
       }
-    m_Lp[std::size_t(j) + 1] = int(m_Li.size());
+    m_Lp_copy[std::size_t(j) + 1] = int(m_Li_copy.size());
   }
-  return true;
+  m_Lp = m_Lp_copy.data();
+  m_Li = m_Li_copy.data();
+  m_Lx = m_Lx_copy.data();
 }
 
 CGAL_BOF_INLINE std::ptrdiff_t Ldlt_block_shift_invert::count_eigenvalues_below(const Eigen::SparseMatrix<double>& S,
@@ -72,7 +94,8 @@ CGAL_BOF_INLINE std::ptrdiff_t Ldlt_block_shift_invert::count_eigenvalues_below(
 {
   Eigen::SparseMatrix<double> A = S;
   for(Eigen::Index i = 0; i < A.rows(); ++i) A.coeffRef(i, i) -= tau * mass[i];
-  m_ldlt.factorize(A);
+  m_ldlt.factorize(A); // overwrites the factor of S − σM: restored by the next apply()
+  m_stale = true;
   if(m_ldlt.info() != Eigen::Success) return -1;
   const Eigen::VectorXd d = m_ldlt.vectorD();
   if(!d.allFinite()) return -1;
@@ -81,6 +104,12 @@ CGAL_BOF_INLINE std::ptrdiff_t Ldlt_block_shift_invert::count_eigenvalues_below(
 
 CGAL_BOF_INLINE void Ldlt_block_shift_invert::apply(const Eigen::Ref<const Eigen::MatrixXd>& X, Eigen::MatrixXd& Y) const
 {
+  if(m_stale) // after an inertia count: the same numeric factorisation again, the same bits
+  {
+    m_ldlt.factorize(m_shifted);
+    m_stale = false;
+    point_at_factor();
+  }
   const Eigen::Index n = m_n, b = X.cols();
   Y.resize(n, b);
   for(Eigen::Index c0 = 0; c0 < b; c0 += 16)
@@ -92,8 +121,8 @@ CGAL_BOF_INLINE void Ldlt_block_shift_invert::apply(const Eigen::Ref<const Eigen
       for(Eigen::Index i = 0; i < n; ++i)
         m_z[std::size_t(m_perm[std::size_t(i)]) * std::size_t(B) + std::size_t(c)] = m_sqrt_mass[i] * X(i, c0 + c);
     const int nn = int(n);
-    const int *Lp = m_Lp.data(), *Li = m_Li.data();
-    const double *Lx = m_Lx.data(), *inv_d = m_inv_d.data();
+    const int *Lp = m_Lp, *Li = m_Li;
+    const double *Lx = m_Lx, *inv_d = m_inv_d.data();
     switch(B)
     {
     case 4: block_kernels::ldlt_solve<4>(nn, Lp, Li, Lx, inv_d, m_z.data()); break;
@@ -108,49 +137,25 @@ CGAL_BOF_INLINE void Ldlt_block_shift_invert::apply(const Eigen::Ref<const Eigen
 
 namespace block_lanczos {
 
-// The basis: n × cap doubles, column-major. Large bases (from 8 MiB) are allocated on 2 MiB
-// boundaries and, on Linux, advised to transparent huge pages: the first write of a 4 KiB page is
-// a page fault, and at 50k vertices (a basis of 150 MB, 38,000 pages) the faults cost about a
-// tenth of the solve.
-class Basis_storage
+// Advises the kernel to back a large matrix with transparent huge pages (Linux; elsewhere, and
+// for matrices under 8 MiB, nothing): the first write of each 4 KiB page is a page fault, and at
+// 50k vertices (a basis of 150 MB, 38,000 pages; the Ritz vectors, 38 MB) the faults cost a
+// fifth of the reorthogonalisation. Advice only: the results do not depend on it. The 2 MiB
+// pages inside the range are used; malloc returns such large blocks from mmap, page-aligned.
+inline void advise_huge_pages(Eigen::MatrixXd& A)
 {
-public:
-  Basis_storage(Eigen::Index n, Eigen::Index cap)
-  {
-    const std::size_t bytes = std::size_t(n) * std::size_t(cap) * sizeof(double);
-    const std::size_t huge = std::size_t(2) << 20;
-#if defined(__linux__)
-    if(bytes >= 4 * huge)
-    {
-      const std::size_t rounded = (bytes + huge - 1) / huge * huge;
-      void* p = nullptr;
-      if(posix_memalign(&p, huge, rounded) == 0)
-      {
-        m_data = static_cast<double*>(p);
-        m_free = [](double* q) { std::free(q); };
-        madvise(p, rounded, MADV_HUGEPAGE); // advice only: the result does not depend on it
-      }
-    }
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  const std::size_t huge = std::size_t(2) << 20, bytes = std::size_t(A.size()) * sizeof(double);
+  if(bytes < 4 * huge) return;
+  const std::uintptr_t begin = reinterpret_cast<std::uintptr_t>(A.data()), end = begin + bytes;
+  const std::uintptr_t first = (begin + huge - 1) / huge * huge, last = end / huge * huge;
+  if(last > first) madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
+#else
+  (void)A;
 #endif
-    if(!m_data)
-    {
-      m_data = static_cast<double*>(Eigen::internal::aligned_malloc(bytes == 0 ? sizeof(double) : bytes));
-      m_free = [](double* q) { Eigen::internal::aligned_free(q); };
-    }
-    new(&m_map) Eigen::Map<Eigen::MatrixXd>(m_data, n, cap);
-  }
-  ~Basis_storage() { m_free(m_data); }
-  Basis_storage(const Basis_storage&) = delete;
-  Basis_storage& operator=(const Basis_storage&) = delete;
-  Eigen::Map<Eigen::MatrixXd>& matrix() { return m_map; }
+}
 
-private:
-  double* m_data = nullptr;
-  void (*m_free)(double*) = nullptr;
-  Eigen::Map<Eigen::MatrixXd> m_map{nullptr, 0, 0};
-};
-
-typedef Eigen::Map<Eigen::MatrixXd> Basis;
+typedef Eigen::MatrixXd Basis;
 
 template <int B>
 void gram_schmidt_kernels(const double* V, Eigen::Index ldv, Eigen::Index n, Eigen::Index c, double* rows, double* coef)
@@ -191,7 +196,11 @@ inline void multiply_basis(const Basis& Vfull, Eigen::Index c, const Eigen::Matr
                            std::vector<double>& rows, std::vector<double>& coef)
 {
   const Eigen::Index n = Vfull.rows(), p = Y.cols();
-  U.resize(n, p);
+  if(U.rows() != n || U.cols() != p)
+  {
+    U.resize(n, p);
+    advise_huge_pages(U);
+  }
   for(Eigen::Index g = 0; g < p; g += 16)
   {
     const Eigen::Index w = (std::min<Eigen::Index>)(16, p - g);
@@ -313,8 +322,8 @@ CGAL_BOF_INLINE bool block_lanczos_largest(const Block_operator& op, Eigen::Inde
     return false;
   }
   const Eigen::Index cap = m + 2 * b;
-  Basis_storage storage(n, cap);
-  Basis& V = storage.matrix();
+  Basis V(n, cap);
+  advise_huge_pages(V);
   Eigen::MatrixXd H = Eigen::MatrixXd::Zero(cap, cap);
   Eigen::MatrixXd W, Q1, Q, R1, R2, Cl, C1, C2, C, Ry, U;
   std::vector<double> rows, coef;
