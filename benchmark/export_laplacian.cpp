@@ -5,7 +5,7 @@
 // stiffness S and lumped mass M (unit total area) in Matrix Market format, and solves
 // S φ = λ M φ for the k smallest pairs with
 //   (1) CGAL_bof::Block_lanczos_traits — the block method forced at any size, or with --auto the
-//       library's default (single-vector below 5,000 vertices and 80 pairs); --block, --subspace-factor,
+//       library's default (single-vector below 2,000 vertices and 150 pairs); --block, --subspace-factor,
 //       --margin, --tol set its parameters; it prints where the time went;
 //   (2) with --spectra, CGAL_bof::Spectra_traits() (the previous default), and the ratio and the
 //       differences of eigenvalues and eigenvectors between the two;
@@ -136,7 +136,7 @@ int main(int argc, char** argv)
   Eigen::MatrixXd vectors;
   CGAL_bof::Eigensolver_report report;
   t0 = std::chrono::steady_clock::now();
-  const bool ok = CGAL_bof::Block_lanczos_traits(1e-3, margin, tol, 1000, block, factor, automatic ? 5000 : 0)
+  const bool ok = CGAL_bof::Block_lanczos_traits(1e-3, margin, tol, 1000, block, factor, automatic ? 2000 : 0)
                       .solve_generalized_eigenproblem(S, M, k, ours_values, vectors, &report);
   const double t_ours = seconds_since(t0);
   if(!ok) { std::cerr << "our solver failed: " << report.message << '\n'; return 1; }

@@ -40,7 +40,7 @@ double max_rel_diff(const Eigen::VectorXd& a, const Eigen::VectorXd& b, Eigen::I
   return m;
 }
 
-// The block method at any size (below its thresholds of 5,000 vertices and 80 pairs). With a
+// The block method at any size (below its thresholds of 2,000 vertices and 150 pairs). With a
 // basis of 2 k it is restarted on these spectra, so the restart is exercised; 4 is the default
 // (convergence checks, no restart).
 CGAL_bof::Block_lanczos_traits forced_block(int block_size = 4, double subspace_factor = 2.0)
@@ -581,22 +581,22 @@ TEST(BlockLanczos, IsDeterministicAndFallsBackToSpectraWhereItDoesNotPay)
   const std::string file = bof_test::data_dir() + "/shrec10_subset25/meshes/T8.off";
   if(!bof_test::file_exists(file)) GTEST_SKIP() << "data not found (" << file << ")";
   CGAL_bof::read_triangle_mesh(file, tm);
-  // Below both size thresholds (5,000 vertices, 80 pairs) the default is Spectra_traits (the
+  // Below both size thresholds (2,000 vertices, 150 pairs) the default is Spectra_traits (the
   // previous default), bit for bit.
-  const auto few = CGAL_bof::compute_laplace_beltrami_eigenbasis(tm, bp::number_of_eigenpairs(40));
-  const auto few_spectra = CGAL_bof::compute_laplace_beltrami_eigenbasis(
-      tm, bp::number_of_eigenpairs(40).spectral_traits(CGAL_bof::Spectra_traits()));
-  EXPECT_EQ(few.eigenvalues(), few_spectra.eigenvalues());
-  EXPECT_EQ(few.eigenvectors(), few_spectra.eigenvectors());
-  EXPECT_NE(few.solver_report().method.find("Spectra"), std::string::npos) << few.solver_report().method;
-  // 100 pairs: the block method, certified, equal to Spectra's to 1e-10.
   const auto by_default = CGAL_bof::compute_laplace_beltrami_eigenbasis(tm);
   const auto spectra = CGAL_bof::compute_laplace_beltrami_eigenbasis(tm, bp::spectral_traits(CGAL_bof::Spectra_traits()));
-  EXPECT_EQ(by_default.solver_report().method, "block Lanczos");
-  EXPECT_LT(max_rel_diff(by_default.eigenvalues(), spectra.eigenvalues(), 1), 1e-10);
-  EXPECT_EQ(by_default.solver_report().computed, 100u);
-  EXPECT_EQ(by_default.solver_report().inertia_count, 100);
-  EXPECT_GT(by_default.solver_report().inertia_threshold, by_default.eigenvalue(99));
+  EXPECT_EQ(by_default.eigenvalues(), spectra.eigenvalues());
+  EXPECT_EQ(by_default.eigenvectors(), spectra.eigenvectors());
+  EXPECT_NE(by_default.solver_report().method.find("Spectra"), std::string::npos) << by_default.solver_report().method;
+  // 150 pairs: the block method, certified, equal to Spectra's to 1e-10.
+  const auto many = CGAL_bof::compute_laplace_beltrami_eigenbasis(tm, bp::number_of_eigenpairs(150));
+  const auto many_spectra = CGAL_bof::compute_laplace_beltrami_eigenbasis(
+      tm, bp::number_of_eigenpairs(150).spectral_traits(CGAL_bof::Spectra_traits()));
+  EXPECT_EQ(many.solver_report().method, "block Lanczos");
+  EXPECT_LT(max_rel_diff(many.eigenvalues(), many_spectra.eigenvalues(), 1), 1e-10);
+  EXPECT_EQ(many.solver_report().computed, 150u);
+  EXPECT_EQ(many.solver_report().inertia_count, 150);
+  EXPECT_GT(many.solver_report().inertia_threshold, many.eigenvalue(149));
   // The block method twice: the same bits (seeded start block).
   const auto a = CGAL_bof::compute_laplace_beltrami_eigenbasis(tm, bp::spectral_traits(forced_block()));
   const auto b = CGAL_bof::compute_laplace_beltrami_eigenbasis(tm, bp::spectral_traits(forced_block()));

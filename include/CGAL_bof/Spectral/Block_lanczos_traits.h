@@ -25,7 +25,7 @@
 ///   not covered). A `margin ≥ 0` computes `k + margin` pairs, certified the same way.
 ///   A pair is converged when `‖A ψ − θ ψ‖ ≤ tolerance · θ` (tolerance 1e-10: the eigenvalues are
 ///   then exact to far below 1e-8 relative). Eigenvalues ascending, eigenvectors `M`-orthonormal.
-/// - From `min_block_vertices` vertices (5,000) or `min_block_pairs` wanted pairs (80) on:
+/// - From `min_block_vertices` vertices (2,000) or `min_block_pairs` wanted pairs (150) on:
 ///   thick-restart block Lanczos (`internal/block_lanczos.h`), blocks of `block_size` vectors
 ///   (4), full reorthogonalisation (the three-term step, one full block Gram–Schmidt pass, a
 ///   second one only when the first lost more than 1 − 1/√2 of a vector's norm), convergence
@@ -37,10 +37,12 @@
 ///   the result is deterministic.
 /// - Below both: `Spectra_traits` with the same shift, tolerance and restarts and its margin
 ///   (`max(10, k/5)` unless given) — one vector at a time, bit for bit the library's previous
-///   default. Measured on one core (portable build, k = 100 on Loop/√3-refined SHREC meshes, k
-///   = 10–200 on 1,002 and 4,002 vertices): the block method is 1.5× faster than Spectra at
-///   1,002 vertices and k = 100, 2.4× at 4,002, 3× at 16,000 and 3.8× at 48,000, and slower
-///   (0.8×) below about 70 pairs on small meshes (the README's speed table).
+///   default. Measured on one core (k = 100, Loop/√3-refined SHREC meshes, the README's speed
+///   table; k = 10–200 on 1,002 and 4,002 vertices): the block method is 2.4× faster than
+///   Spectra at 4,002 vertices, 3× at 16,000 and 3.5× at 48,000; on 1,002-vertex meshes at
+///   k = 100 the two take the same time over the 200 models of `shrec10_nonrigid` in a release
+///   (-O3) build (the block method needs 308–392 vectors there), and Spectra is faster below
+///   about 100 pairs — hence the thresholds.
 /// - Also `Spectra_traits` when `M` is not diagonal, when the block basis does not fit, and when
 ///   the block iteration does not converge or the factorisation fails;
 ///   `Eigensolver_report::method` says which ran and why.
@@ -84,7 +86,7 @@ public:
   ///        `min_block_vertices = 0` forces the block method whenever it fits
   explicit Block_lanczos_traits(double shift_factor = 1e-3, int margin = -1, double tolerance = 1e-10,
                                 int max_restarts = 1000, int block_size = 4, double subspace_factor = 4.0,
-                                std::size_t min_block_vertices = 5000, std::size_t min_block_pairs = 80)
+                                std::size_t min_block_vertices = 2000, std::size_t min_block_pairs = 150)
     : m_shift_factor(shift_factor), m_margin(margin), m_tolerance(tolerance), m_max_restarts(max_restarts),
       m_block_size(block_size), m_subspace_factor(subspace_factor), m_min_block_vertices(min_block_vertices),
       m_min_block_pairs(min_block_pairs)
