@@ -75,12 +75,14 @@ public:
   typedef Eigen::MatrixXd Matrix;
 
   /// \param shift_factor σ = −shift_factor / trace(M)
-  /// \param margin extra eigenpairs computed and discarded; a negative value means `max(10, k/5)`
+  /// \param margin extra eigenpairs computed and discarded; a negative value (the default) means
+  ///        none, certified by the inertia count, with `max(10, k/5)` and twice that as retries
+  ///        (and for the `Spectra_traits` fallback, its own default)
   /// \param tolerance relative residual of a converged pair (`‖Aψ − θψ‖ ≤ tolerance · θ`)
   /// \param max_restarts maximum number of thick restarts
   /// \param block_size vectors per block (1 to 16)
-  /// \param subspace_factor basis size at a restart of the block method, as a multiple of
-  ///        `k + margin` (at least 1.2)
+  /// \param subspace_factor basis size at a restart of the block method, as a multiple of the
+  ///        pairs computed (at least 1.2)
   /// \param min_block_vertices, min_block_pairs problems with fewer vertices and fewer wanted
   ///        pairs than these are solved one vector at a time (`Spectra_traits`);
   ///        `min_block_vertices = 0` forces the block method whenever it fits
