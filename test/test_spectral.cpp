@@ -5,6 +5,7 @@
 #include <CGAL_bof/Spectral/Spectra_traits.h>
 #include <CGAL_bof/Spectral/internal/block_kernels.h>
 #include <CGAL_bof/Spectral/internal/block_lanczos.h>
+#include <CGAL_bof/Spectral/internal/projected_eigensolver.h>
 #include <CGAL_bof/Spectral/internal/tridiagonal_eigen.h>
 #include <CGAL_bof/internal/random.h>
 #include <CGAL_bof/Spectral/compute_laplace_beltrami_eigenbasis.h>
@@ -572,6 +573,45 @@ TEST(TridiagonalEigen, InverseIterationGivesOrthonormalEigenvectorsEvenForRepeat
     EXPECT_LT((Z.transpose() * Z - Eigen::MatrixXd::Identity(p, p)).cwiseAbs().maxCoeff(), 1e-13) << "case " << c;
     EXPECT_LT(CGAL_bof::internal::tridiagonal_residuals(d, e, ev.head(p), Z).maxCoeff(), 1e-12 * ev.cwiseAbs().maxCoeff())
         << "case " << c;
+  }
+}
+
+TEST(TridiagonalEigen, TheProjectedEigensolverMatchesTheDenseOneAndFallsBackToItWhenACheckFails)
+{
+  // A block-tridiagonal projected matrix as block Lanczos builds it (blocks of 3, one eigenvalue
+  // 10⁵ times the others, as the constant mode of shift-invert Lanczos), and its coupling B.
+  CGAL_bof::internal::Random rng(17);
+  const Eigen::Index m = 60, b = 3, p = 20;
+  Eigen::MatrixXd Q = Eigen::MatrixXd::Zero(m, m);
+  for(Eigen::Index i = 0; i < m; ++i)
+    for(Eigen::Index j = 0; j < m; ++j) Q(i, j) = rng.uniform(-1, 1);
+  Eigen::HouseholderQR<Eigen::MatrixXd> qr(Q);
+  Q = qr.householderQ();
+  Eigen::VectorXd lambda(m);
+  lambda[0] = 1000;
+  for(Eigen::Index i = 1; i < m; ++i) lambda[i] = 0.01 / double(i);
+  const Eigen::MatrixXd H = Q * lambda.asDiagonal() * Q.transpose();
+  Eigen::MatrixXd Bl(b, b);
+  for(Eigen::Index i = 0; i < b; ++i)
+    for(Eigen::Index j = 0; j < b; ++j) Bl(i, j) = rng.uniform(-1e-3, 1e-3);
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(H);
+  for(double tolerance : {1e-10, 1e-300}) // the second: no inverse-iteration vector passes, the dense solver takes over
+  {
+    CGAL_bof::internal::block_lanczos::Projected_eigensolver pe(tolerance);
+    ASSERT_TRUE(pe.compute(H, Bl));
+    Eigen::MatrixXd Y;
+    ASSERT_TRUE(pe.vectors(H, Bl, p, Y));
+    for(Eigen::Index i = 0; i < p; ++i)
+    {
+      const Eigen::Index col = m - 1 - i;
+      EXPECT_NEAR(pe.values[i], es.eigenvalues()[col], 1e-12 * 1000) << "tolerance " << tolerance << ", pair " << i;
+      // Residual coordinates B yₗ and the eigenvector, up to its sign.
+      const Eigen::VectorXd y = es.eigenvectors().col(col);
+      const double sign = y.dot(Y.col(i)) < 0 ? -1.0 : 1.0;
+      EXPECT_LT((Y.col(i) - sign * y).norm(), 1e-9) << "tolerance " << tolerance << ", pair " << i;
+      EXPECT_LT((pe.S.col(i) - sign * Bl * y.tail(b)).norm(), 1e-12) << "tolerance " << tolerance << ", pair " << i;
+    }
+    EXPECT_LT((Y.transpose() * Y - Eigen::MatrixXd::Identity(p, p)).cwiseAbs().maxCoeff(), 1e-13);
   }
 }
 

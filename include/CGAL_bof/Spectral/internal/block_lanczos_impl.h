@@ -8,7 +8,7 @@
 
 #include <CGAL_bof/Spectral/internal/block_kernels.h>
 #include <CGAL_bof/Spectral/internal/block_lanczos.h>
-#include <CGAL_bof/Spectral/internal/tridiagonal_eigen.h>
+#include <CGAL_bof/Spectral/internal/projected_eigensolver.h>
 #include <CGAL_bof/internal/random.h>
 #include <CGAL_bof/internal/seconds_since.h>
 
@@ -225,87 +225,6 @@ inline void thin_qr(const Eigen::MatrixXd& W, Eigen::MatrixXd& Q, Eigen::MatrixX
   Q.applyOnTheLeft(qr.householderQ());
 }
 
-
-// Rayleigh–Ritz on the projected matrix Hm (mm × mm): its eigenvalues (descending), for each the
-// residual coordinates B yₗ (B the coupling to the next block, yₗ the last block of the
-// eigenvector), and the leading eigenvectors on demand. Hm is tridiagonalised (Householder),
-// the eigenvalues and the last rows of the eigenvectors come from tridiagonal_qr() and the
-// wanted eigenvectors from inverse iteration, each checked (‖Hm y − θ y‖ ≤ 1000 ε ‖Hm‖); where a
-// step fails, Eigen's dense solver (all eigenvectors, O(mm³) with a larger constant) replaces it.
-class Projected_eigensolver
-{
-public:
-  Eigen::VectorXd values; // descending
-  Eigen::MatrixXd S;      // b × mm, column i for values[i]
-
-  explicit Projected_eigensolver(double tolerance) : m_tolerance(tolerance) {}
-
-  bool compute(const Eigen::MatrixXd& Hm, const Eigen::MatrixXd& Bl)
-  {
-    const Eigen::Index mm = Hm.rows(), b = Bl.rows();
-    m_dense = false;
-    m_tri.compute(Hm);
-    m_d = m_tri.diagonal();
-    m_e = m_tri.subDiagonal();
-    Eigen::MatrixXd Eb = Eigen::MatrixXd::Zero(b, mm);
-    Eb.rightCols(b).setIdentity();
-    Eb = Eb * m_tri.matrixQ(); // the last b rows of Q
-    Eigen::VectorXd ev = m_d;
-    if(!tridiagonal_qr(ev, m_e, Eb)) return compute_dense(Hm, Bl);
-    std::vector<Eigen::Index> order(static_cast<std::size_t>(mm));
-    std::iota(order.begin(), order.end(), Eigen::Index(0));
-    std::sort(order.begin(), order.end(), [&ev](Eigen::Index i, Eigen::Index j) { return ev[i] > ev[j]; });
-    values.resize(mm);
-    S.resize(b, mm);
-    for(Eigen::Index i = 0; i < mm; ++i)
-    {
-      values[i] = ev[order[std::size_t(i)]];
-      S.col(i).noalias() = Bl * Eb.col(order[std::size_t(i)]);
-    }
-    return true;
-  }
-
-  // Y (mm × p): the eigenvectors of values[0, p), orthonormal. May switch to the dense solver,
-  // which then also replaces values and S (the caller reads them after this call).
-  bool vectors(const Eigen::MatrixXd& Hm, const Eigen::MatrixXd& Bl, Eigen::Index p, Eigen::MatrixXd& Y)
-  {
-    if(!m_dense)
-    {
-      Eigen::MatrixXd Z;
-      tridiagonal_eigenvectors(m_d, m_e, values.head(p), Z);
-      // ‖Hm y − θ y‖ = ‖T z − θ z‖ up to the backward error of the tridiagonalisation.
-      if((tridiagonal_residuals(m_d, m_e, values.head(p), Z) <= m_tolerance * values.head(p).array().abs()).all())
-      {
-        Y = m_tri.matrixQ() * Z;
-        return true;
-      }
-      if(!compute_dense(Hm, Bl)) return false;
-    }
-    const Eigen::Index mm = Hm.rows();
-    Y.resize(mm, p);
-    for(Eigen::Index i = 0; i < p; ++i) Y.col(i) = m_es.eigenvectors().col(mm - 1 - i);
-    return true;
-  }
-
-private:
-  bool compute_dense(const Eigen::MatrixXd& Hm, const Eigen::MatrixXd& Bl)
-  {
-    m_dense = true;
-    m_es.compute(Hm);
-    if(m_es.info() != Eigen::Success) return false;
-    const Eigen::Index mm = Hm.rows();
-    values = m_es.eigenvalues().reverse();
-    S.noalias() = Bl * m_es.eigenvectors().bottomRows(Bl.rows()).rowwise().reverse();
-    (void)mm;
-    return true;
-  }
-
-  Eigen::Tridiagonalization<Eigen::MatrixXd> m_tri;
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> m_es;
-  Eigen::VectorXd m_d, m_e;
-  double m_tolerance;
-  bool m_dense = false;
-};
 
 } // namespace block_lanczos
 
