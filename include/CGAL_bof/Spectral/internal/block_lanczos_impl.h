@@ -31,12 +31,23 @@
 namespace CGAL_bof {
 namespace internal {
 
+namespace block_lanczos {
+
+// S − s M for a diagonal M = diag(mass).
+inline Eigen::SparseMatrix<double> shifted(const Eigen::SparseMatrix<double>& S, const Eigen::VectorXd& mass, double s)
+{
+  Eigen::SparseMatrix<double> A = S;
+  for(Eigen::Index i = 0; i < A.rows(); ++i) A.coeffRef(i, i) -= s * mass[i];
+  return A;
+}
+
+} // namespace block_lanczos
+
 CGAL_BOF_INLINE bool Ldlt_block_shift_invert::factorize(const Eigen::SparseMatrix<double>& S, const Eigen::VectorXd& mass,
                                                         double sigma)
 {
   m_n = S.rows();
-  m_shifted = S;
-  for(Eigen::Index i = 0; i < m_n; ++i) m_shifted.coeffRef(i, i) -= sigma * mass[i];
+  m_shifted = block_lanczos::shifted(S, mass, sigma);
   m_ldlt.compute(m_shifted);
   m_stale = false;
   if(m_ldlt.info() != Eigen::Success) return false;
@@ -92,9 +103,7 @@ CGAL_BOF_INLINE void Ldlt_block_shift_invert::point_at_factor() const
 CGAL_BOF_INLINE std::ptrdiff_t Ldlt_block_shift_invert::count_eigenvalues_below(const Eigen::SparseMatrix<double>& S,
                                                                                 const Eigen::VectorXd& mass, double tau)
 {
-  Eigen::SparseMatrix<double> A = S;
-  for(Eigen::Index i = 0; i < A.rows(); ++i) A.coeffRef(i, i) -= tau * mass[i];
-  m_ldlt.factorize(A); // overwrites the factor of S − σM: restored by the next apply()
+  m_ldlt.factorize(block_lanczos::shifted(S, mass, tau)); // overwrites the factor of S − σM: restored by the next apply()
   m_stale = true;
   if(m_ldlt.info() != Eigen::Success) return -1;
   const Eigen::VectorXd d = m_ldlt.vectorD();
@@ -155,8 +164,6 @@ inline void advise_huge_pages(Eigen::MatrixXd& A)
 #endif
 }
 
-typedef Eigen::MatrixXd Basis;
-
 template <int B>
 void gram_schmidt_kernels(const double* V, Eigen::Index ldv, Eigen::Index n, Eigen::Index c, double* rows, double* coef)
 {
@@ -166,7 +173,7 @@ void gram_schmidt_kernels(const double* V, Eigen::Index ldv, Eigen::Index n, Eig
 
 // One pass of block Gram–Schmidt: C = Vᵀ W, W −= V C, for W (n × b, column-major, b ≤ 16).
 // Against the columns [first, first + c) of V.
-inline void gram_schmidt_pass(const Basis& Vfull, Eigen::Index first, Eigen::Index c, Eigen::MatrixXd& W,
+inline void gram_schmidt_pass(const Eigen::MatrixXd& Vfull, Eigen::Index first, Eigen::Index c, Eigen::MatrixXd& W,
                               Eigen::MatrixXd& C, std::vector<double>& rows, std::vector<double>& coef)
 {
   const Eigen::Index n = W.rows(), b = W.cols();
@@ -192,7 +199,7 @@ inline void gram_schmidt_pass(const Basis& Vfull, Eigen::Index first, Eigen::Ind
 }
 
 // U = V[:, 0:c] Y (Y is c × p), sixteen columns of U at a time.
-inline void multiply_basis(const Basis& Vfull, Eigen::Index c, const Eigen::MatrixXd& Y, Eigen::MatrixXd& U,
+inline void multiply_basis(const Eigen::MatrixXd& Vfull, Eigen::Index c, const Eigen::MatrixXd& Y, Eigen::MatrixXd& U,
                            std::vector<double>& rows, std::vector<double>& coef)
 {
   const Eigen::Index n = Vfull.rows(), p = Y.cols();
@@ -241,7 +248,7 @@ CGAL_BOF_INLINE bool block_lanczos_largest(const Block_operator& op, Eigen::Inde
     return false;
   }
   const Eigen::Index cap = m + 2 * b;
-  Basis V(n, cap);
+  Eigen::MatrixXd V(n, cap);
   advise_huge_pages(V);
   Eigen::MatrixXd H = Eigen::MatrixXd::Zero(cap, cap);
   Eigen::MatrixXd W, Q1, Q, R1, R2, Cl, C1, C2, C, Ry, U;
@@ -329,7 +336,8 @@ CGAL_BOF_INLINE bool block_lanczos_largest(const Block_operator& op, Eigen::Inde
     // Rayleigh–Ritz on the basis [0, mm); the block [mm, mm + b) is the next one.
     auto t0 = std::chrono::steady_clock::now();
     const Eigen::Index mm = cur - b;
-    const Eigen::MatrixXd Hm = H.topLeftCorner(mm, mm), Bl = H.block(mm, mm - b, b, b);
+    const auto Hm = H.topLeftCorner(mm, mm);
+    const Eigen::MatrixXd Bl = H.block(mm, mm - b, b, b);
     auto projection_failed = [&]() {
       out.message = "block Lanczos: the eigensolver of the projected matrix failed";
       return false;

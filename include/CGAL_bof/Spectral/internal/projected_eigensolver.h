@@ -34,7 +34,7 @@ public:
 
   explicit Projected_eigensolver(double tolerance) : m_tolerance(tolerance) {}
 
-  bool compute(const Eigen::MatrixXd& Hm, const Eigen::MatrixXd& Bl)
+  bool compute(const Eigen::Ref<const Eigen::MatrixXd>& Hm, const Eigen::MatrixXd& Bl)
   {
     const Eigen::Index mm = Hm.rows(), b = Bl.rows();
     m_dense = false;
@@ -62,7 +62,7 @@ public:
   // Y (mm × p): the eigenvectors of values[0, p), orthonormal, and S's first p columns made
   // consistent with their signs. May switch to the dense solver, which then also replaces values
   // and S (the caller reads them after this call).
-  bool vectors(const Eigen::MatrixXd& Hm, const Eigen::MatrixXd& Bl, Eigen::Index p, Eigen::MatrixXd& Y)
+  bool vectors(const Eigen::Ref<const Eigen::MatrixXd>& Hm, const Eigen::MatrixXd& Bl, Eigen::Index p, Eigen::MatrixXd& Y)
   {
     if(!m_dense)
     {
@@ -86,7 +86,7 @@ public:
   }
 
 private:
-  bool compute_dense(const Eigen::MatrixXd& Hm, const Eigen::MatrixXd& Bl)
+  bool compute_dense(const Eigen::Ref<const Eigen::MatrixXd>& Hm, const Eigen::MatrixXd& Bl)
   {
     m_dense = true;
     m_es.compute(Hm);
