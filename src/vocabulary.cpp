@@ -5,6 +5,7 @@
 // non-template functions of Vocabulary/, Bag_of_features/ and internal/kmeans.h, compiled once.
 #include <CGAL_bof/Bag_of_features/internal/Curve_quantizer_impl.h>
 #include <CGAL_bof/Bag_of_features/internal/Fisher_vector_quantizer_impl.h>
+#include <CGAL_bof/Bag_of_features/internal/Level_band_quantizers_impl.h>
 #include <CGAL_bof/Bag_of_features/internal/Stacked_curve_quantizer_impl.h>
 #include <CGAL_bof/Bag_of_features/internal/Vlad_quantizer_impl.h>
 #include <CGAL_bof/Bag_of_features/internal/compute_bag_of_features_impl.h>

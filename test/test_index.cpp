@@ -696,13 +696,18 @@ TEST(BofEncodings, AnEncodingOtherThanTheWordsIsSavedWithTheIndexAndReadFromItsS
   const auto& [training, query, o] = encoder_setup();
   CGAL_bof::Bof_shared_work shared;
   const auto words = CGAL_bof::Bof_encoder::train(training, "bof:dp=0", o, &shared);
-  for(const std::string spec : {"bof:dp=0:enc=words+fisher:enck=4", "bof:dp=0:hks=0:enc=vlad:enck=4:encbands=5"})
+  const std::size_t d = std::size_t(words->vocabulary().dimension());
+  const std::pair<std::string, std::size_t> specs[] = {
+      {"bof:dp=0:enc=words+fisher:enck=4", 25 * 32 + 2 * 4 * d},
+      {"bof:dp=0:hks=0:enc=vlad:enck=4:encbands=5", 5 * 4 * d},
+      {"bof:dp=0:hks=0:enc=pyramid", (1 + 5 + 25) * 32},
+      {"bof:dp=0:hks=0:enc=bandwords:enck=4:encbands=5", 5 * 4 * 5},
+      {"bof:dp=0:hks=0:lsigma=1", 25 * 32}};
+  for(const auto& [spec, dimension] : specs)
   {
     const auto e = CGAL_bof::Bof_encoder::train(training, spec, o, &shared);
     ASSERT_TRUE(e->quantizer()) << spec;
-    const std::size_t d = std::size_t(words->vocabulary().dimension());
-    const bool stacked = spec.find("words+") != std::string::npos;
-    EXPECT_EQ(e->quantizer().dimension(), stacked ? 25 * 32 + 2 * 4 * d : 5 * 4 * d) << spec;
+    EXPECT_EQ(e->quantizer().dimension(), dimension) << spec;
     const std::vector<float> x0 = e->encode(*training[0]);
     ASSERT_EQ(x0.size(), e->training_vectors()[0].size());
     for(std::size_t k = 0; k < x0.size(); ++k) ASSERT_NEAR(x0[k], e->training_vectors()[0][k], 1e-5) << spec << ", " << k;

@@ -1,5 +1,6 @@
 // Stages 6-8: keyshape vocabulary, bags of features, the collection-level distances.
 #include <CGAL_bof/Bag_of_features/Fisher_vector_quantizer.h>
+#include <CGAL_bof/Bag_of_features/Level_band_quantizers.h>
 #include <CGAL_bof/Bag_of_features/Stacked_curve_quantizer.h>
 #include <CGAL_bof/Bag_of_features/Vlad_quantizer.h>
 #include <CGAL_bof/Bag_of_features/compute_bag_of_features.h>
@@ -304,6 +305,16 @@ TEST(BagOfClosedCurves, ConfigurationsParseDescribeThemselvesAndAreUnchangedByAB
   EXPECT_EQ(c.encoding, CGAL_bof::Curve_encoding::WORDS_AND_FISHER);
   for(const char* e : {"words", "vlad", "fisher", "words+vlad"}) EXPECT_EQ(c.apply_overrides(std::string("enc=") + e), "") << e;
   EXPECT_EQ(c.encoding, CGAL_bof::Curve_encoding::WORDS_AND_VLAD);
+  EXPECT_EQ(c.apply_overrides("lsigma=1.5"), "");
+  EXPECT_DOUBLE_EQ(c.level_spread, 1.5);
+  EXPECT_NE(c.describe().find("spread over the levels (sigma 1.5 levels)"), std::string::npos) << c.describe();
+  for(const char* bad : {"lsigma=-1", "lsigma=inf", "enc=vlad", "enc=pyramid", "enc=bandwords"})
+    EXPECT_NE(c.apply_overrides(bad), "") << bad; // lsigma spreads the words' votes only
+  EXPECT_EQ(c.apply_overrides("lsigma=0:enc=pyramid"), "");
+  EXPECT_EQ(c.encoding, CGAL_bof::Curve_encoding::PYRAMID);
+  EXPECT_NE(c.describe().find("a level pyramid of words"), std::string::npos) << c.describe();
+  EXPECT_EQ(c.apply_overrides("enc=bandwords"), "");
+  EXPECT_NE(c.describe().find("words per band of levels (8 components, 5 band(s))"), std::string::npos) << c.describe();
 }
 
 // Rows of word-space coordinates: `per` points around each of `centres` (Gaussian, spread s),
@@ -472,6 +483,176 @@ TEST(CurveEncodings, StackedPartsAreScaledToAMedianTrainingDistanceOfTheirWeight
   how.models.clear();
   s.train(X, levels, how);
   EXPECT_EQ(s.scale(1), 0.5);
+}
+
+// The histogram of `how`'s words over the rows of one model (m of 30, 12 rows each).
+static std::pair<CGAL_bof::internal::Row_matrix, std::vector<int>> model_rows(const CGAL_bof::internal::Row_matrix& X,
+                                                                              const std::vector<int>& levels, std::size_t m)
+{
+  return {X.middleRows(Eigen::Index(12 * m), 12),
+          std::vector<int>(levels.begin() + std::ptrdiff_t(12 * m), levels.begin() + std::ptrdiff_t(12 * m + 12))};
+}
+
+TEST(CurveEncodings, TheLevelPyramidHoldsOneVocabularyAtEveryResolutionEachOfMedianDistanceOne)
+{
+  std::vector<int> levels;
+  const auto X = blobs({row({0, 0}), row({6, 0}), row({0, 6})}, 120, 1.0, 2, levels);
+  CGAL_bof::Quantizer_training how;
+  how.number_of_words = 3;
+  how.histogram.soft_assignment = true;
+  how.histogram.number_of_level_bands = 25;
+  for(Eigen::Index i = 0; i < X.rows(); ++i) how.models.push_back(std::size_t(i / 12));
+  CGAL_bof::Level_pyramid_quantizer p;
+  p.train(X, levels, how);
+  ASSERT_EQ(p.dimension(), 3u * (1 + 5 + 25));
+  CGAL_bof::Keyshape_quantizer fine; // the same k-means, the finest resolution
+  fine.train(X, levels, how);
+  std::vector<Eigen::VectorXd> parts[3];
+  double scale[3] = {0, 0, 0};
+  for(std::size_t m = 0; m < 30; ++m)
+  {
+    const auto [x, l] = model_rows(X, levels, m);
+    const Eigen::VectorXd h = p.histogram(x, l), f = fine.histogram(x, l);
+    parts[0].push_back(h.head(3));
+    parts[1].push_back(h.segment(3, 15));
+    parts[2].push_back(h.tail(75));
+    for(int r = 0; r < 3; ++r)
+      if(m == 0) scale[r] = parts[r].back().sum() / f.sum(); // each resolution holds every vote once, times its scale
+    // the finest resolution is the plain words' histogram; a coarser band is the sum of the
+    // finer ones it covers
+    EXPECT_LT((h.tail(75) - scale[2] * f).norm(), 1e-12 * f.norm());
+    for(Eigen::Index b = 0; b < 5; ++b)
+    {
+      Eigen::VectorXd sum = Eigen::VectorXd::Zero(3);
+      for(Eigen::Index c = 5 * b; c < 5 * b + 5; ++c) sum += f.segment(3 * c, 3);
+      EXPECT_LT((h.segment(3 + 3 * b, 3) - scale[1] * sum).norm(), 1e-12 * f.norm()) << m << ", " << b;
+    }
+    EXPECT_LT((h.head(3) - scale[0] * f.reshaped(3, 25).rowwise().sum()).norm(), 1e-12 * f.norm());
+  }
+  for(int r = 0; r < 3; ++r) EXPECT_NEAR(CGAL_bof::internal::median_pairwise_l1_distance(parts[r]), 1.0, 1e-12) << r;
+  std::ostringstream out(std::ios::binary);
+  p.write(out);
+  CGAL_bof::Level_pyramid_quantizer back;
+  std::istringstream in(out.str(), std::ios::binary);
+  back.read(in);
+  const auto [x0, l0] = model_rows(X, levels, 0);
+  EXPECT_EQ(back.histogram(x0, l0), p.histogram(x0, l0));
+  CGAL_bof::Level_pyramid_quantizer other({1, 5, 24});
+  std::istringstream again(out.str(), std::ios::binary);
+  bof_test::expect_invalid_input([&] { other.read(again); }, {"pyramid", "25 bands", "24"});
+  bof_test::expect_invalid_input([] { CGAL_bof::Level_pyramid_quantizer({1, 0}); }, {"pyramid", "0 level bands"});
+}
+
+TEST(CurveEncodings, EachBandOfLevelsHasTheVocabularyOfItsOwnCurves)
+{
+  // three bands of 25 levels: 1-9, 10-17, 18-25 (as the histograms cut them); the curves of band
+  // v lie around (10 v, 0) and (10 v, 4)
+  std::vector<int> levels;
+  const auto X0 = blobs({row({0, 0}), row({0, 4})}, 180, 0.5, 7, levels);
+  CGAL_bof::internal::Row_matrix X = X0;
+  for(Eigen::Index i = 0; i < X.rows(); ++i)
+  {
+    const int l = levels[std::size_t(i)];
+    X(i, 0) += 10.0 * (l <= 9 ? 0 : l <= 17 ? 1 : 2);
+  }
+  CGAL_bof::Quantizer_training how;
+  how.number_of_words = 2;
+  how.histogram.soft_assignment = true;
+  how.histogram.number_of_level_bands = 25;
+  const CGAL_bof::Curve_quantizer words(CGAL_bof::Keyshape_quantizer{});
+  CGAL_bof::Per_level_band_quantizer q(words, 3);
+  q.train(X, levels, how);
+  // each band: 2 words and 25 / 3 = 8 level bands of its own
+  ASSERT_EQ(q.dimension(), 3u * 2 * 8);
+  const int first[] = {1, 10, 18}, last[] = {9, 17, 25};
+  for(int v = 0; v < 3; ++v)
+  {
+    // the part of band v is the words trained on band v's rows alone, levels renumbered
+    std::vector<Eigen::Index> rows;
+    std::vector<int> local;
+    for(std::size_t i = 0; i < levels.size(); ++i)
+      if(levels[i] >= first[v] && levels[i] <= last[v])
+      {
+        rows.push_back(Eigen::Index(i));
+        local.push_back(levels[i] - first[v] + 1);
+      }
+    CGAL_bof::internal::Row_matrix xv(Eigen::Index(rows.size()), 2);
+    for(std::size_t r = 0; r < rows.size(); ++r) xv.row(Eigen::Index(r)) = X.row(rows[r]);
+    CGAL_bof::Quantizer_training sub = how;
+    sub.histogram.number_of_levels = std::size_t(last[v] - first[v] + 1);
+    sub.histogram.number_of_level_bands = 8;
+    CGAL_bof::Keyshape_quantizer alone;
+    alone.train(xv, local, sub);
+    for(Eigen::Index k = 0; k < 2; ++k) EXPECT_NEAR(alone.words().centers(k, 0), 10.0 * v, 0.2) << v; // its own words
+    // a model with curves of band v only: that part, zeros elsewhere
+    const CGAL_bof::internal::Row_matrix x = xv.topRows(10);
+    std::vector<int> global(10);
+    for(int r = 0; r < 10; ++r) global[std::size_t(r)] = levels[std::size_t(rows[std::size_t(r)])];
+    const Eigen::VectorXd h = q.histogram(x, global);
+    EXPECT_LT((h.segment(16 * v, 16) - alone.histogram(x, std::vector<int>(local.begin(), local.begin() + 10))).norm(), 1e-12) << v;
+    EXPECT_DOUBLE_EQ(h.sum(), h.segment(16 * v, 16).sum()) << v;
+  }
+  std::ostringstream out(std::ios::binary);
+  q.write(out);
+  CGAL_bof::Per_level_band_quantizer back(words, 3);
+  std::istringstream in(out.str(), std::ios::binary);
+  back.read(in);
+  EXPECT_EQ(back.histogram(X.topRows(40), std::vector<int>(levels.begin(), levels.begin() + 40)),
+            q.histogram(X.topRows(40), std::vector<int>(levels.begin(), levels.begin() + 40)));
+  CGAL_bof::Per_level_band_quantizer five(words, 5);
+  std::istringstream again(out.str(), std::ios::binary);
+  bof_test::expect_invalid_input([&] { five.read(again); }, {"per-band", "3 bands"});
+  // a band without enough training curves is named
+  std::vector<int> low;
+  const auto Y = blobs({row({0, 0})}, 40, 0.5, 3, low);
+  for(int& l : low) l = 1 + (l - 1) % 9; // levels 1-9 only: bands 1 and 2 are empty
+  bof_test::expect_invalid_input([&] { q.train(Y, low, how); }, {"per-band", "band 1 (levels 10-17, 0 training curves)"});
+}
+
+TEST(CurveEncodings, TheLevelSpreadKeepsOneVotePerCurveAndIsTheBandsForASmallSigma)
+{
+  std::vector<int> levels;
+  const auto X = blobs({row({0, 0}), row({6, 0})}, 100, 1.0, 5, levels);
+  CGAL_bof::Quantizer_training how;
+  how.number_of_words = 2;
+  how.histogram.number_of_level_bands = 25; // hard votes, raw counts
+  how.histogram.normalization = CGAL_bof::Histogram_normalization::NONE;
+  const CGAL_bof::Curve_quantizer words(CGAL_bof::Keyshape_quantizer{});
+  CGAL_bof::Level_spread_quantizer s(words, 1.0), sharp(words, 1e-3);
+  s.train(X, levels, how);
+  sharp.train(X, levels, how);
+  CGAL_bof::Keyshape_quantizer plain;
+  plain.train(X, levels, how);
+  ASSERT_EQ(s.dimension(), 50u);
+  // one curve of level 13, hard vote for word k in band 12: spread over the bands as
+  // exp(-(b - 12)^2 / 2) / Z
+  const CGAL_bof::internal::Row_matrix one = X.topRows(1);
+  const Eigen::VectorXd h = plain.histogram(one, {13}), g = s.histogram(one, {13});
+  Eigen::Index k = 0;
+  h.segment(24, 2).maxCoeff(&k);
+  double z = 0;
+  for(int b = 0; b < 25; ++b) z += std::exp(-0.5 * (b - 12) * (b - 12));
+  for(int b = 0; b < 25; ++b)
+  {
+    EXPECT_NEAR(g[2 * b + k], std::exp(-0.5 * (b - 12) * (b - 12)) / z, 1e-14) << b;
+    EXPECT_EQ(g[2 * b + 1 - k], 0) << b;
+  }
+  // every curve one vote in all (also at the ends, where the Gaussian is cut); sigma -> 0 is the bands
+  const CGAL_bof::internal::Row_matrix many = X.topRows(60);
+  const std::vector<int> l(levels.begin(), levels.begin() + 60);
+  EXPECT_NEAR(s.histogram(many, l).sum(), 60.0, 1e-12);
+  EXPECT_NEAR(s.histogram(X.topRows(1), {25}).sum(), 1.0, 1e-14);
+  EXPECT_EQ(sharp.histogram(many, l), plain.histogram(many, l));
+  std::ostringstream out(std::ios::binary);
+  s.write(out);
+  CGAL_bof::Level_spread_quantizer back(words, 7.0);
+  std::istringstream in(out.str(), std::ios::binary);
+  back.read(in);
+  EXPECT_EQ(back.histogram(many, l), s.histogram(many, l));
+  EXPECT_EQ(back.weights(), s.weights());
+  bof_test::expect_invalid_input([&] { CGAL_bof::Level_spread_quantizer(words, 0.0); }, {"level spread", "sigma"});
+  CGAL_bof::Level_spread_quantizer odd(CGAL_bof::Curve_quantizer(CGAL_bof::Vlad_quantizer(2)), 1.0); // 2 x 2 values for 25 bands
+  bof_test::expect_invalid_input([&] { odd.train(X, levels, how); }, {"level spread", "not a multiple"});
 }
 
 TEST(BagOfClosedCurves, RegressionFloorsOnTheSubsetOfTwentyFiveModels)

@@ -20,7 +20,8 @@ by `read()`, which throws on bad data (the index then refuses the file, naming t
 Unlike `Quantizer` (the vocabulary as seen curve by curve), a `CurveQuantizer` sees all the curves
 of a model at once, so encodings that are not histograms of words fit it too: VLAD
 (`CGAL_bof::Vlad_quantizer`; `examples/user_curve_quantizer.cpp` writes its own), Fisher vectors
-(`CGAL_bof::Fisher_vector_quantizer`), per-band vocabularies. `Quantizer_training::models` tells a
+(`CGAL_bof::Fisher_vector_quantizer`), per-band vocabularies (`CGAL_bof::Per_level_band_quantizer`),
+pyramids over the levels (`CGAL_bof::Level_pyramid_quantizer`). `Quantizer_training::models` tells a
 model which training rows belong to which model (the library's methods always set it), which
 `CGAL_bof::Stacked_curve_quantizer` uses to balance its parts.
 
@@ -29,6 +30,9 @@ model which training rows belong to which model (the library's methods always se
 \cgalHasModels{CGAL_bof::Vlad_quantizer (VLAD vectors; `enc=vlad`)}
 \cgalHasModels{CGAL_bof::Fisher_vector_quantizer (Fisher vectors of a diagonal Gaussian mixture; `enc=fisher`)}
 \cgalHasModels{CGAL_bof::Stacked_curve_quantizer (several side by side, balanced by medians; `enc=words+fisher`, `enc=words+vlad`)}
+\cgalHasModels{CGAL_bof::Level_pyramid_quantizer (one vocabulary's histograms at 1, 5 and 25 level bands; `enc=pyramid`)}
+\cgalHasModels{CGAL_bof::Per_level_band_quantizer (a vocabulary per band of levels; `enc=bandwords`)}
+\cgalHasModels{CGAL_bof::Level_spread_quantizer (a banded quantiser's votes spread along the levels by a Gaussian; `lsigma`)}
 \cgalHasModels{CGAL_bof::Curve_quantizer (type-erased: any model, chosen at run time)}
 \cgalHasModelsEnd
 

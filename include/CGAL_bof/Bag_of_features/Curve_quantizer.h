@@ -109,6 +109,15 @@ public:
   /// The words (K × dimension of the coordinates) and the soft-vote bandwidth, as a vocabulary
   /// without embedding.
   const Keyshape_vocabulary& words() const { return m_words; }
+  /// The histogram options (those of `how` at training, or read).
+  const Bag_of_features_options& histogram_options() const { return m_histogram; }
+  /// A copy with the same words and `bands` level bands (`Level_pyramid_quantizer`).
+  Keyshape_quantizer with_level_bands(std::size_t bands) const
+  {
+    Keyshape_quantizer q = *this;
+    q.m_histogram.number_of_level_bands = bands;
+    return q;
+  }
 
 private:
   Keyshape_vocabulary m_words;

@@ -36,6 +36,10 @@ public:
   /// Trains every part on all the rows, then sets the scales (see the file documentation).
   /// \throws Invalid_input without parts, or what a part throws
   CGAL_BOF_INLINE void train(const Curve_coordinates& training, const std::vector<int>& levels, const Quantizer_training& how);
+  /// Sets the scales of the parts as they are (trained already), without training them: what
+  /// `train()` does after training the parts.
+  /// \throws Invalid_input without parts, or for a model index per row missing
+  CGAL_BOF_INLINE void calibrate(const Curve_coordinates& training, const std::vector<int>& levels, const Quantizer_training& how);
   /// The sum of the parts' dimensions.
   CGAL_BOF_INLINE std::size_t dimension() const;
   /// The concatenated, scaled vectors of the parts.

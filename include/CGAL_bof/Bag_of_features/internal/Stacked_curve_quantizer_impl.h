@@ -32,6 +32,15 @@ CGAL_BOF_INLINE void Stacked_curve_quantizer::train(const Curve_coordinates& tra
                                                     const Quantizer_training& how)
 {
   if(m_parts.empty()) throw Invalid_input("stacked quantiser", "no part to train");
+  for(Part& p : m_parts) p.quantizer = p.quantizer.trained(training, levels, how);
+  calibrate(training, levels, how);
+}
+
+CGAL_BOF_INLINE void Stacked_curve_quantizer::calibrate(const Curve_coordinates& training, const std::vector<int>& levels,
+                                                        const Quantizer_training& how)
+{
+  if(m_parts.empty()) throw Invalid_input("stacked quantiser", "no part to calibrate");
+  if(levels.size() != std::size_t(training.rows())) throw Invalid_input("stacked quantiser", "one level per training row is needed");
   if(!how.models.empty() && how.models.size() != std::size_t(training.rows()))
     throw Invalid_input("stacked quantiser", "one model index per training row is needed");
   // The rows and levels of each training model (gathered once for every part's median).
@@ -51,7 +60,6 @@ CGAL_BOF_INLINE void Stacked_curve_quantizer::train(const Curve_coordinates& tra
   }
   for(Part& p : m_parts)
   {
-    p.quantizer = p.quantizer.trained(training, levels, how);
     p.scale = p.weight;
     if(model_rows.size() < 2) continue;
     std::vector<Eigen::VectorXd> h(model_rows.size());

@@ -9,6 +9,7 @@
 #include <CGAL_bof/Retrieval/bag_of_closed_curves.h>
 
 #include <CGAL_bof/Bag_of_features/Fisher_vector_quantizer.h>
+#include <CGAL_bof/Bag_of_features/Level_band_quantizers.h>
 #include <CGAL_bof/Bag_of_features/Stacked_curve_quantizer.h>
 #include <CGAL_bof/Bag_of_features/Vlad_quantizer.h>
 #include <CGAL_bof/exceptions.h>
@@ -45,14 +46,18 @@ CGAL_BOF_INLINE std::string Bof_configuration::describe() const
     << (histogram.normalization == Histogram_normalization::L1 ? "L1-normalised" : "raw counts") << (tf_idf ? ", tf-idf" : "")
     << ", size weight " << size_weight << ", level weight " << level_weight << "; " << (chi_squared ? "chi2" : "L1")
     << " distance";
-  static const char* const encodings[] = {"words", "VLAD", "Fisher vectors", "words + VLAD", "words + Fisher vectors"};
-  if(encoding != Curve_encoding::WORDS)
+  static const char* const encodings[] = {"words",  "VLAD", "Fisher vectors", "words + VLAD", "words + Fisher vectors",
+                                          "a level pyramid of words", "words per band of levels"};
+  if(encoding == Curve_encoding::PYRAMID)
+    s << "; curves encoded by " << encodings[int(encoding)];
+  else if(encoding != Curve_encoding::WORDS)
   {
     s << "; curves encoded by " << encodings[int(encoding)] << " (" << encoding_components << " components, "
       << encoding_level_bands << " band(s)";
     if(encoding == Curve_encoding::WORDS_AND_VLAD || encoding == Curve_encoding::WORDS_AND_FISHER) s << ", weight " << encoding_weight;
     s << ")";
   }
+  if(level_spread > 0) s << "; votes spread over the levels (sigma " << level_spread << " levels)";
   if(hks_fusion > 0) s << "; late fusion with the HKS bag of features (weight " << hks_fusion << ")";
   if(hks_fusion > 0 && hks_time_scale_range > 1) s << ", time scales searched up to " << hks_time_scale_range;
   if(hks_fusion > 0 && hks_partial_tolerance > 0) s << ", partial tolerance " << hks_partial_tolerance;
@@ -107,6 +112,9 @@ CGAL_BOF_INLINE std::string Bof_configuration::apply_overrides_in_place(const st
       else if(k == "enc" && v == "fisher") encoding = Curve_encoding::FISHER;
       else if(k == "enc" && v == "words+vlad") encoding = Curve_encoding::WORDS_AND_VLAD;
       else if(k == "enc" && v == "words+fisher") encoding = Curve_encoding::WORDS_AND_FISHER;
+      else if(k == "enc" && v == "pyramid") encoding = Curve_encoding::PYRAMID;
+      else if(k == "enc" && v == "bandwords") encoding = Curve_encoding::BAND_WORDS;
+      else if(k == "lsigma") level_spread = std::stod(v);
       else if(k == "enck") encoding_components = std::stoi(v);
       else if(k == "encbands") encoding_level_bands = std::stoul(v);
       else if(k == "encw") encoding_weight = std::stod(v);
@@ -122,6 +130,10 @@ CGAL_BOF_INLINE std::string Bof_configuration::apply_overrides_in_place(const st
   if(keyshapes < 1 || histogram.number_of_level_bands < 1) return "k and bands must be positive";
   if(encoding_components < 1 || encoding_level_bands < 1) return "enck and encbands must be positive";
   if(!(encoding_weight > 0) || !std::isfinite(encoding_weight)) return "encw must be a positive number";
+  if(!(level_spread >= 0) || !std::isfinite(level_spread)) return "lsigma must be a finite number >= 0";
+  if(level_spread > 0 && encoding != Curve_encoding::WORDS && encoding != Curve_encoding::WORDS_AND_VLAD &&
+     encoding != Curve_encoding::WORDS_AND_FISHER)
+    return "lsigma spreads the words' votes: it needs enc=words, words+vlad or words+fisher";
   if(!(hks_time_scale_range >= 1) || !std::isfinite(hks_time_scale_range)) return "hscale must be a finite number >= 1";
   if(!(hks_partial_tolerance >= 0 && hks_partial_tolerance <= 1)) return "htol must be in [0, 1]";
   return std::string();
@@ -133,15 +145,21 @@ CGAL_BOF_INLINE Curve_quantizer encoding_quantizer(const Bof_configuration& cfg)
 {
   const Curve_quantizer vlad(Vlad_quantizer(cfg.encoding_components, cfg.encoding_level_bands));
   const Curve_quantizer fisher(Fisher_vector_quantizer(cfg.encoding_components, cfg.encoding_level_bands));
+  const Curve_quantizer plain_words(Keyshape_quantizer{});
+  const Curve_quantizer words = cfg.level_spread > 0 ? Curve_quantizer(Level_spread_quantizer(plain_words, cfg.level_spread)) : plain_words;
+  std::vector<std::size_t> resolutions;
+  for(std::size_t b : {std::size_t(1), std::size_t(5), cfg.histogram.number_of_level_bands})
+    if(b <= cfg.histogram.number_of_level_bands && (resolutions.empty() || resolutions.back() < b)) resolutions.push_back(b);
   switch(cfg.encoding)
   {
   case Curve_encoding::VLAD: return vlad;
   case Curve_encoding::FISHER: return fisher;
-  case Curve_encoding::WORDS_AND_VLAD:
-    return Curve_quantizer(Stacked_curve_quantizer().add(Curve_quantizer(Keyshape_quantizer())).add(vlad, cfg.encoding_weight));
-  case Curve_encoding::WORDS_AND_FISHER:
-    return Curve_quantizer(Stacked_curve_quantizer().add(Curve_quantizer(Keyshape_quantizer())).add(fisher, cfg.encoding_weight));
-  default: return Curve_quantizer();
+  case Curve_encoding::WORDS_AND_VLAD: return Curve_quantizer(Stacked_curve_quantizer().add(words).add(vlad, cfg.encoding_weight));
+  case Curve_encoding::WORDS_AND_FISHER: return Curve_quantizer(Stacked_curve_quantizer().add(words).add(fisher, cfg.encoding_weight));
+  case Curve_encoding::PYRAMID: return Curve_quantizer(Level_pyramid_quantizer(resolutions));
+  case Curve_encoding::BAND_WORDS:
+    return Curve_quantizer(Per_level_band_quantizer(plain_words, cfg.encoding_level_bands, cfg.encoding_components));
+  default: return cfg.level_spread > 0 ? words : Curve_quantizer();
   }
 }
 
@@ -161,8 +179,8 @@ CGAL_BOF_INLINE Bof_curve_training train_bof_curves(const std::vector<const std:
   }
   first[curves.size()] = all.size();
 
-  if(o.quantizer && cfg.encoding != Curve_encoding::WORDS)
-    throw Invalid_input("bag of closed curves", "a quantiser of one's own replaces the encoding: enc= must stay words");
+  if(o.quantizer && (cfg.encoding != Curve_encoding::WORDS || cfg.level_spread > 0))
+    throw Invalid_input("bag of closed curves", "a quantiser of one's own replaces the encoding: enc= must stay words, without lsigma");
   const Curve_quantizer quantizer = o.quantizer ? o.quantizer : encoding_quantizer(cfg);
   if(quantizer && cfg.clustering == Clustering_method::ELASTIC_KMEDOIDS)
     throw Invalid_input("bag of closed curves", "a quantiser of one's own works on word-space coordinates, which the elastic "

@@ -1,0 +1,280 @@
+// Copyright (c) 2026 CGAL_bof contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+#ifndef CGAL_BOF_BAG_OF_FEATURES_INTERNAL_LEVEL_BAND_QUANTIZERS_IMPL_H
+#define CGAL_BOF_BAG_OF_FEATURES_INTERNAL_LEVEL_BAND_QUANTIZERS_IMPL_H
+
+// Definitions of the non-template functions declared in <CGAL_bof/Bag_of_features/Level_band_quantizers.h>: included by it in
+// header-only mode, compiled once into CGAL_bof::compiled with CGAL_BOF_SEPARATE_COMPILATION.
+
+#include <CGAL_bof/Bag_of_features/Level_band_quantizers.h>
+#include <CGAL_bof/Bag_of_features/internal/quantizer_state_io.h>
+#include <CGAL_bof/exceptions.h>
+
+#include <cmath>
+#include <istream>
+#include <ostream>
+#include <sstream>
+#include <string>
+
+namespace CGAL_bof {
+
+// ---- Level_pyramid_quantizer ----
+
+CGAL_BOF_INLINE Level_pyramid_quantizer::Level_pyramid_quantizer(std::vector<std::size_t> band_counts)
+  : m_band_counts(std::move(band_counts))
+{
+  if(m_band_counts.empty()) throw Invalid_input("level pyramid quantiser", "no resolution");
+  for(std::size_t b : m_band_counts)
+    if(b == 0) throw Invalid_input("level pyramid quantiser", "a resolution has 0 level bands");
+  for(std::size_t i = 0; i < m_band_counts.size(); ++i) m_stack.add(Curve_quantizer(Keyshape_quantizer()));
+}
+
+CGAL_BOF_INLINE void Level_pyramid_quantizer::train(const Curve_coordinates& training, const std::vector<int>& levels,
+                                                    const Quantizer_training& how)
+{
+  Keyshape_quantizer words;
+  words.train(training, levels, how);
+  Stacked_curve_quantizer stack;
+  for(std::size_t b : m_band_counts) stack.add(Curve_quantizer(words.with_level_bands(b)));
+  stack.calibrate(training, levels, how);
+  m_stack = std::move(stack);
+}
+
+CGAL_BOF_INLINE void Level_pyramid_quantizer::write(std::ostream& out) const
+{
+  m_stack.write(out);
+}
+
+CGAL_BOF_INLINE void Level_pyramid_quantizer::read(std::istream& in)
+{
+  Stacked_curve_quantizer stack = m_stack;
+  stack.read(in);
+  for(std::size_t r = 0; r < m_band_counts.size(); ++r)
+  {
+    std::ostringstream s(std::ios::binary);
+    stack.part(r).write(s);
+    std::istringstream back(s.str(), std::ios::binary);
+    Keyshape_quantizer q;
+    q.read(back);
+    if(q.histogram_options().number_of_level_bands != m_band_counts[r])
+      throw Invalid_input("level pyramid quantiser", "resolution " + std::to_string(r) + " of the state has " +
+                                                         std::to_string(q.histogram_options().number_of_level_bands) +
+                                                         " bands, the quantiser " + std::to_string(m_band_counts[r]));
+  }
+  m_stack = std::move(stack);
+}
+
+// ---- Per_level_band_quantizer ----
+
+CGAL_BOF_INLINE Per_level_band_quantizer::Per_level_band_quantizer(const Curve_quantizer& part, std::size_t number_of_bands,
+                                                                   int number_of_words)
+  : m_prototype(part), m_bands(number_of_bands), m_number_of_words(number_of_words)
+{
+  if(!part) throw Invalid_input("per-band quantiser", "the prototype is an empty quantiser");
+  if(number_of_bands == 0) throw Invalid_input("per-band quantiser", "0 bands of levels");
+  if(number_of_words < 0) throw Invalid_input("per-band quantiser", "a negative number of words");
+}
+
+CGAL_BOF_INLINE std::pair<int, int> Per_level_band_quantizer::level_range(std::size_t v) const
+{
+  // The levels ℓ with ⌊(ℓ − 1) V / L⌋ = v: ℓ − 1 from ⌈v L / V⌉ to ⌈(v + 1) L / V⌉ − 1.
+  const std::size_t first = (v * m_levels + m_bands - 1) / m_bands, next = ((v + 1) * m_levels + m_bands - 1) / m_bands;
+  return {int(first) + 1, int(next)};
+}
+
+CGAL_BOF_INLINE void Per_level_band_quantizer::train(const Curve_coordinates& training, const std::vector<int>& levels,
+                                                     const Quantizer_training& how)
+{
+  const char* what = "per-band quantiser";
+  if(levels.size() != std::size_t(training.rows())) throw Invalid_input(what, "one level per training row is needed");
+  if(!how.models.empty() && how.models.size() != levels.size()) throw Invalid_input(what, "one model index per training row is needed");
+  m_levels = how.histogram.number_of_levels;
+  if(m_bands > m_levels)
+    throw Invalid_input(what, std::to_string(m_bands) + " bands of levels for " + std::to_string(m_levels) + " levels");
+  std::vector<Curve_quantizer> parts;
+  for(std::size_t v = 0; v < m_bands; ++v)
+  {
+    const auto range = level_range(v);
+    Quantizer_training sub = how;
+    sub.models.clear();
+    if(m_number_of_words > 0) sub.number_of_words = m_number_of_words;
+    sub.histogram.number_of_levels = std::size_t(range.second - range.first + 1);
+    sub.histogram.number_of_level_bands =
+        std::min(sub.histogram.number_of_levels, std::max<std::size_t>(1, how.histogram.number_of_level_bands / m_bands));
+    std::vector<Eigen::Index> rows;
+    std::vector<int> local;
+    for(std::size_t i = 0; i < levels.size(); ++i)
+    {
+      const int l = std::max(1, std::min(levels[i], int(m_levels)));
+      if(l < range.first || l > range.second) continue;
+      rows.push_back(Eigen::Index(i));
+      local.push_back(l - range.first + 1);
+      if(!how.models.empty()) sub.models.push_back(how.models[i]);
+    }
+    internal::Row_matrix x(Eigen::Index(rows.size()), training.cols());
+    for(std::size_t r = 0; r < rows.size(); ++r) x.row(Eigen::Index(r)) = training.row(rows[r]);
+    try
+    {
+      parts.push_back(m_prototype.trained(x, local, sub));
+    }
+    catch(const std::exception& e)
+    {
+      throw Invalid_input(what, "band " + std::to_string(v) + " (levels " + std::to_string(range.first) + "-" +
+                                    std::to_string(range.second) + ", " + std::to_string(rows.size()) +
+                                    " training curves): " + e.what());
+    }
+  }
+  m_parts = std::move(parts);
+}
+
+CGAL_BOF_INLINE std::size_t Per_level_band_quantizer::dimension() const
+{
+  std::size_t n = 0;
+  for(const Curve_quantizer& p : m_parts) n += p.dimension();
+  return n;
+}
+
+CGAL_BOF_INLINE Eigen::VectorXd Per_level_band_quantizer::histogram(const Curve_coordinates& curves, const std::vector<int>& levels) const
+{
+  const char* what = "per-band quantiser";
+  if(levels.size() != std::size_t(curves.rows())) throw Invalid_input(what, "one level per curve is needed");
+  if(m_parts.size() != m_bands) throw Invalid_input(what, "not trained");
+  Eigen::VectorXd h = Eigen::VectorXd::Zero(Eigen::Index(dimension()));
+  Eigen::Index offset = 0;
+  for(std::size_t v = 0; v < m_bands; ++v)
+  {
+    const auto range = level_range(v);
+    std::vector<Eigen::Index> rows;
+    std::vector<int> local;
+    for(std::size_t i = 0; i < levels.size(); ++i)
+    {
+      const int l = std::max(1, std::min(levels[i], int(m_levels)));
+      if(l < range.first || l > range.second) continue;
+      rows.push_back(Eigen::Index(i));
+      local.push_back(l - range.first + 1);
+    }
+    const Eigen::Index d = Eigen::Index(m_parts[v].dimension());
+    if(!rows.empty())
+    {
+      internal::Row_matrix x(Eigen::Index(rows.size()), curves.cols());
+      for(std::size_t r = 0; r < rows.size(); ++r) x.row(Eigen::Index(r)) = curves.row(rows[r]);
+      const Eigen::VectorXd part = m_parts[v].histogram(x, local);
+      if(part.size() != d)
+        throw Invalid_input(what, "band " + std::to_string(v) + " gave " + std::to_string(part.size()) + " values, not " + std::to_string(d));
+      h.segment(offset, d) = part;
+    }
+    offset += d;
+  }
+  return h;
+}
+
+CGAL_BOF_INLINE void Per_level_band_quantizer::write(std::ostream& out) const
+{
+  internal::put_raw(out, std::uint64_t(m_bands));
+  internal::put_raw(out, std::uint64_t(m_levels));
+  for(const Curve_quantizer& p : m_parts)
+  {
+    std::ostringstream s(std::ios::binary);
+    p.write(s);
+    internal::put_raw_string(out, s.str());
+  }
+}
+
+CGAL_BOF_INLINE void Per_level_band_quantizer::read(std::istream& in)
+{
+  const char* what = "per-band quantiser";
+  std::uint64_t bands = 0, levels = 0;
+  internal::get_raw(in, bands, what);
+  internal::get_raw(in, levels, what);
+  if(bands != m_bands) throw Invalid_input(what, "the state has " + std::to_string(bands) + " bands, the quantiser " + std::to_string(m_bands));
+  if(levels < bands || levels > 4096) throw Invalid_input(what, "inconsistent number of levels (" + std::to_string(levels) + ")");
+  std::vector<Curve_quantizer> parts;
+  for(std::uint64_t v = 0; v < bands; ++v)
+  {
+    std::string state;
+    internal::get_raw_string(in, state, what);
+    std::istringstream s(state, std::ios::binary);
+    parts.push_back(m_prototype.read(s));
+  }
+  m_levels = std::size_t(levels);
+  m_parts = std::move(parts);
+}
+
+// ---- Level_spread_quantizer ----
+
+CGAL_BOF_INLINE Level_spread_quantizer::Level_spread_quantizer(const Curve_quantizer& inner, double sigma)
+  : m_inner(inner), m_sigma(sigma)
+{
+  if(!inner) throw Invalid_input("level spread quantiser", "the inner quantiser is empty");
+  if(!(sigma > 0) || !std::isfinite(sigma)) throw Invalid_input("level spread quantiser", "sigma must be positive and finite");
+}
+
+CGAL_BOF_INLINE void Level_spread_quantizer::build_weights(std::size_t bands, std::size_t levels)
+{
+  const Eigen::Index B = Eigen::Index(bands);
+  const double width = double(levels) / double(bands);
+  m_levels = levels;
+  m_weights.resize(B, B);
+  for(Eigen::Index b = 0; b < B; ++b)
+  {
+    for(Eigen::Index c = 0; c < B; ++c)
+    {
+      const double d = double(b - c) * width / m_sigma;
+      m_weights(b, c) = std::exp(-0.5 * d * d);
+    }
+    m_weights.row(b) /= m_weights.row(b).sum();
+  }
+}
+
+CGAL_BOF_INLINE void Level_spread_quantizer::train(const Curve_coordinates& training, const std::vector<int>& levels,
+                                                   const Quantizer_training& how)
+{
+  Curve_quantizer inner = m_inner.trained(training, levels, how);
+  const std::size_t B = how.histogram.number_of_level_bands;
+  if(B == 0 || inner.dimension() % B != 0)
+    throw Invalid_input("level spread quantiser", "the inner dimension " + std::to_string(inner.dimension()) +
+                                                      " is not a multiple of the " + std::to_string(B) + " level bands");
+  m_inner = std::move(inner);
+  build_weights(B, how.histogram.number_of_levels);
+}
+
+CGAL_BOF_INLINE Eigen::VectorXd Level_spread_quantizer::histogram(const Curve_coordinates& curves, const std::vector<int>& levels) const
+{
+  const Eigen::VectorXd h = m_inner.histogram(curves, levels);
+  const Eigen::Index B = m_weights.rows();
+  if(B == 0 || h.size() % B != 0) throw Invalid_input("level spread quantiser", "not trained, or an inner vector of the wrong length");
+  const Eigen::Index P = h.size() / B;
+  // h as P × B (column b the block of band b): the spread blocks are its product with w.
+  const Eigen::Map<const Eigen::MatrixXd> blocks(h.data(), P, B);
+  Eigen::VectorXd out(h.size());
+  Eigen::Map<Eigen::MatrixXd>(out.data(), P, B).noalias() = blocks * m_weights;
+  return out;
+}
+
+CGAL_BOF_INLINE void Level_spread_quantizer::write(std::ostream& out) const
+{
+  internal::put_raw(out, m_sigma);
+  internal::put_raw(out, std::uint64_t(m_weights.rows()));
+  internal::put_raw(out, std::uint64_t(m_levels));
+  m_inner.write(out);
+}
+
+CGAL_BOF_INLINE void Level_spread_quantizer::read(std::istream& in)
+{
+  const char* what = "level spread quantiser";
+  double sigma = 0;
+  std::uint64_t bands = 0, levels = 0;
+  internal::get_raw(in, sigma, what);
+  internal::get_raw(in, bands, what);
+  internal::get_raw(in, levels, what);
+  if(!(sigma > 0) || !std::isfinite(sigma) || bands < 1 || levels < 1 || bands > 4096 || levels > 4096)
+    throw Invalid_input(what, "inconsistent state (sigma, bands or levels)");
+  Level_spread_quantizer q(m_inner.read(in), sigma);
+  if(q.m_inner.dimension() % bands != 0) throw Invalid_input(what, "the inner dimension is not a multiple of the level bands");
+  q.build_weights(std::size_t(bands), std::size_t(levels));
+  *this = std::move(q);
+}
+
+} // namespace CGAL_bof
+
+#endif // CGAL_BOF_BAG_OF_FEATURES_INTERNAL_LEVEL_BAND_QUANTIZERS_IMPL_H
