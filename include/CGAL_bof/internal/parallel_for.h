@@ -89,7 +89,7 @@ inline std::size_t resolve_threads(std::size_t requested)
 // conventions above). `grain` is the smallest chunk TBB may hand out. On one thread f is called
 // once, with (0, n), so a body may keep one workspace per call.
 template <class F>
-void parallel_chunks(std::size_t n, std::size_t threads, const F& f, std::size_t grain = 1)
+void parallel_chunks(std::size_t n, std::size_t threads, const F& f, [[maybe_unused]] std::size_t grain = 1)
 {
   if(n == 0) return;
   const std::size_t t = (std::min)(resolve_threads(threads), n);
