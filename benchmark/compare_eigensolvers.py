@@ -15,11 +15,13 @@ then prints a table: the times, scipy / ours, the largest relative eigenvalue di
 reorthogonalisation, Rayleigh-Ritz and restarts, the inertia check), from its report.
 
 Usage: benchmark/compare_eigensolvers.py [--mesh FILE] [--refine 0,l1,l2,l2s1] [--k 100] [--repeat 2]
-       [--module-dir build/test/python] [--meshes FILE ...]
-Needs python3-scipy and the Python module (scripts/bootstrap.sh --with-python; the module is built
-by the test preset into build/test/python).
+       [--module-dir DIR] [--meshes FILE ...]
+Needs python3-scipy and the Python module (scripts/bootstrap.sh --with-python): by default the
+release build's (build/release/python, -O3, what the speed tables measure), else the test preset's
+(build/test/python, -O2).
 """
 import argparse
+import glob
 import os
 import subprocess
 import sys
@@ -53,7 +55,9 @@ def main():
     ap.add_argument("--meshes", nargs="*", default=None, help="mesh files to use instead of refining --mesh")
     ap.add_argument("--k", type=int, default=100)
     ap.add_argument("--repeat", type=int, default=2)
-    ap.add_argument("--module-dir", default=os.path.join(root, "build", "test", "python"))
+    release = os.path.join(root, "build", "release", "python")
+    built = glob.glob(os.path.join(release, "cgal_bof*.so"))
+    ap.add_argument("--module-dir", default=release if built else os.path.join(root, "build", "test", "python"))
     ap.add_argument("--refiner", default=os.path.join(root, "build", "release", "benchmark", "bof_refine_mesh"))
     args = ap.parse_args()
     sys.path.insert(0, args.module_dir)

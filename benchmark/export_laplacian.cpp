@@ -5,7 +5,7 @@
 // stiffness S and lumped mass M (unit total area) in Matrix Market format, and solves
 // S φ = λ M φ for the k smallest pairs with
 //   (1) CGAL_bof::Block_lanczos_traits — the block method forced at any size, or with --auto the
-//       library's default (single-vector below 2,000 vertices and 150 pairs); --block, --subspace-factor,
+//       library's default (single-vector below 2,000 vertices and 80 pairs); --block, --subspace-factor,
 //       --margin, --tol set its parameters; it prints where the time went;
 //   (2) with --spectra, CGAL_bof::Spectra_traits() (the previous default), and the ratio and the
 //       differences of eigenvalues and eigenvectors between the two;
@@ -14,7 +14,8 @@
 // and writes the eigenvalues and timings (seconds, wall clock) as JSON.
 //
 // Usage: export_laplacian OUT_DIR [--torus N] [--mesh FILE] [--k K] [--no-sparselu] [--spectra]
-//        [--auto] [--block B] [--subspace-factor F] [--margin M] [--tol T]
+//        [--auto] [--block B] [--subspace-factor F] [--margin M] [--tol T] [--repeat R]
+// (--repeat: the solve of (1) R times, the fastest reported — for profilers and noisy machines).
 #include <CGAL_bof/Preparation/read_triangle_mesh.h>
 #include <CGAL_bof/Spectral/Block_lanczos_traits.h>
 #include <CGAL_bof/Spectral/Spectra_traits.h>
@@ -29,6 +30,7 @@
 #include <unsupported/Eigen/SparseExtra>
 
 #include <algorithm>
+#include <limits>
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -88,7 +90,7 @@ int main(int argc, char** argv)
   }
   const std::string out_dir = argv[1];
   std::size_t torus = 100, k = 100;
-  int block = 4, margin = -1;
+  int block = 4, margin = -1, repeat = 1;
   double tol = 1e-10;
   double factor = 4.0;
   bool spectra = false, automatic = false;
@@ -107,6 +109,7 @@ int main(int argc, char** argv)
     else if(a == "--auto") automatic = true;
     else if(a == "--margin" && i + 1 < argc) margin = std::stoi(argv[++i]);
     else if(a == "--tol" && i + 1 < argc) tol = std::stod(argv[++i]);
+    else if(a == "--repeat" && i + 1 < argc) repeat = std::max(1, std::stoi(argv[++i]));
     else { std::cerr << "export_laplacian: unknown argument '" << a << "'\n"; return 2; }
   }
   Mesh tm;
@@ -135,10 +138,17 @@ int main(int argc, char** argv)
   Eigen::VectorXd ours_values, lu_values;
   Eigen::MatrixXd vectors;
   CGAL_bof::Eigensolver_report report;
-  t0 = std::chrono::steady_clock::now();
-  const bool ok = CGAL_bof::Block_lanczos_traits(1e-3, margin, tol, 1000, block, factor, automatic ? 2000 : 0)
-                      .solve_generalized_eigenproblem(S, M, k, ours_values, vectors, &report);
-  const double t_ours = seconds_since(t0);
+  bool ok = true;
+  double t_ours = std::numeric_limits<double>::infinity();
+  for(int r = 0; r < repeat && ok; ++r)
+  {
+    CGAL_bof::Eigensolver_report rep;
+    t0 = std::chrono::steady_clock::now();
+    ok = CGAL_bof::Block_lanczos_traits(1e-3, margin, tol, 1000, block, factor, automatic ? 2000 : 0)
+             .solve_generalized_eigenproblem(S, M, k, ours_values, vectors, &rep);
+    const double t = seconds_since(t0);
+    if(t < t_ours || !ok) { t_ours = t; report = rep; }
+  }
   if(!ok) { std::cerr << "our solver failed: " << report.message << '\n'; return 1; }
   std::cout << report.method << " b=" << report.block_size << " m=" << report.subspace_dimension << ": " << t_ours
             << " s (factor " << report.factorization_seconds << ", solves " << report.solve_seconds << ", orth "

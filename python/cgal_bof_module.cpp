@@ -309,7 +309,7 @@ PYBIND11_MODULE(cgal_bof, m)
       "With normalize_area (the library's default) the mesh is rescaled to unit area first: the eigenvalues are "
       "multiplied by the area and the mass sums to 1. The arrays are views of the library's result (no copy; "
       "evecs in Fortran order). solver: 'auto' (the library's default, Block_lanczos_traits: block Lanczos from "
-      "2,000 vertices or 150 pairs, single-vector below both), 'block' (block Lanczos at any size), 'spectra' (Spectra_traits with its defaults). "
+      "2,000 vertices or 80 pairs, single-vector below both), 'block' (block Lanczos at any size), 'spectra' (Spectra_traits with its defaults). "
       "return_report adds a fourth element: the solver's report as a dict (method, restarts, operations, "
       "shift, and the seconds of the whole solve, the factorisation, the solves, the reorthogonalisation and the "
       "Rayleigh-Ritz steps; 0 where a method does not measure them; inertia_count, the number of eigenvalues below "

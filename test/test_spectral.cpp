@@ -3,6 +3,7 @@
 #include <CGAL_bof/Spectral/Block_lanczos_traits.h>
 #include <CGAL_bof/Spectral/Dense_eigen_traits.h>
 #include <CGAL_bof/Spectral/Spectra_traits.h>
+#include <CGAL_bof/Spectral/internal/band_tridiagonalization.h>
 #include <CGAL_bof/Spectral/internal/block_kernels.h>
 #include <CGAL_bof/Spectral/internal/block_lanczos.h>
 #include <CGAL_bof/Spectral/internal/projected_eigensolver.h>
@@ -41,7 +42,7 @@ double max_rel_diff(const Eigen::VectorXd& a, const Eigen::VectorXd& b, Eigen::I
   return m;
 }
 
-// The block method at any size (below its thresholds of 2,000 vertices and 150 pairs). With a
+// The block method at any size (below its thresholds of 2,000 vertices and 80 pairs). With a
 // basis of 2 k it is restarted on these spectra, so the restart is exercised; 4 is the default
 // (convergence checks, no restart).
 CGAL_bof::Block_lanczos_traits forced_block(int block_size = 4, double subspace_factor = 2.0)
@@ -615,28 +616,99 @@ TEST(TridiagonalEigen, TheProjectedEigensolverMatchesTheDenseOneAndFallsBackToIt
   }
 }
 
+// A random symmetric matrix of half-bandwidth b, and the same with entries of size `noise`
+// outside the band (what the band reduction must ignore).
+static std::pair<Eigen::MatrixXd, Eigen::MatrixXd> random_band(Eigen::Index m, Eigen::Index b, double noise, unsigned seed)
+{
+  CGAL_bof::internal::Random rng(seed);
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(m, m), N = Eigen::MatrixXd::Zero(m, m);
+  for(Eigen::Index j = 0; j < m; ++j)
+    for(Eigen::Index i = j; i < m; ++i)
+    {
+      if(i - j <= b) A(i, j) = A(j, i) = rng.uniform(-1, 1);
+      else N(i, j) = N(j, i) = noise * rng.uniform(-1, 1);
+    }
+  return {A, A + N};
+}
+
+TEST(TridiagonalEigen, TheBandReductionIsAnOrthogonalSimilarityToATridiagonalMatrix)
+{
+  const std::pair<Eigen::Index, Eigen::Index> cases[] = {{1, 1}, {2, 1}, {3, 2}, {40, 1}, {40, 3}, {61, 4}, {30, 29}, {30, 40}};
+  for(const auto& [m, b] : cases)
+  {
+    const auto [A, noisy] = random_band(m, b, 1e-3, unsigned(m * 100 + b));
+    CGAL_bof::internal::Band_tridiagonalization band;
+    const Eigen::Index r = std::min<Eigen::Index>(3, m);
+    band.compute(noisy, b, r);
+    Eigen::MatrixXd Q = Eigen::MatrixXd::Identity(m, m);
+    band.apply_q(Q);
+    Eigen::MatrixXd T = Eigen::MatrixXd::Zero(m, m);
+    T.diagonal() = band.diagonal();
+    if(m > 1)
+    {
+      T.diagonal(-1) = band.sub_diagonal();
+      T.diagonal(1) = band.sub_diagonal();
+    }
+    const double scale = A.norm();
+    EXPECT_LT((Q.transpose() * Q - Eigen::MatrixXd::Identity(m, m)).norm(), 1e-13) << m << ", " << b;
+    // Qᵀ A Q = T for the band part of the input: the entries outside it are not read
+    EXPECT_LT((Q.transpose() * A * Q - T).norm(), 1e-13 * scale) << m << ", " << b;
+    EXPECT_LT((band.last_rows_of_q() - Q.bottomRows(r)).norm(), 1e-14) << m << ", " << b;
+    if(b >= 2 && b < m - 1) EXPECT_GT(band.number_of_rotations(), std::size_t(m)) << m << ", " << b;
+  }
+}
+
+TEST(TridiagonalEigen, TheBandedPathOfTheProjectedEigensolverMatchesTheDenseSolver)
+{
+  // A banded projected matrix (half-bandwidth 4, as block Lanczos with blocks of 4 builds it
+  // before any restart) with rounding-level entries outside the band, one eigenvalue 10⁴ times
+  // the others.
+  const Eigen::Index m = 80, b = 4, p = 25;
+  auto [H, noisy] = random_band(m, b, 1e-15, 5);
+  H(0, 0) += 1e4;
+  noisy(0, 0) += 1e4;
+  CGAL_bof::internal::Random rng(6);
+  Eigen::MatrixXd Bl(b, b);
+  for(Eigen::Index i = 0; i < b; ++i)
+    for(Eigen::Index j = 0; j < b; ++j) Bl(i, j) = rng.uniform(-1e-3, 1e-3);
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(H);
+  CGAL_bof::internal::block_lanczos::Projected_eigensolver pe(1e-10);
+  ASSERT_TRUE(pe.compute(noisy, Bl, b));
+  for(Eigen::Index i = 0; i < m; ++i) EXPECT_NEAR(pe.values[i], es.eigenvalues()[m - 1 - i], 1e-12 * 1e4) << i;
+  Eigen::MatrixXd Y;
+  ASSERT_TRUE(pe.vectors(noisy, Bl, p, Y));
+  for(Eigen::Index i = 0; i < p; ++i)
+  {
+    const Eigen::VectorXd y = es.eigenvectors().col(m - 1 - i);
+    const double sign = y.dot(Y.col(i)) < 0 ? -1.0 : 1.0;
+    EXPECT_LT((Y.col(i) - sign * y).norm(), 1e-9) << i;
+    EXPECT_LT((pe.S.col(i) - sign * Bl * y.tail(b)).norm(), 1e-12) << i;
+  }
+  EXPECT_LT((Y.transpose() * Y - Eigen::MatrixXd::Identity(p, p)).cwiseAbs().maxCoeff(), 1e-13);
+}
+
 TEST(BlockLanczos, IsDeterministicAndFallsBackToSpectraWhereItDoesNotPay)
 {
   Mesh tm;
   const std::string file = bof_test::data_dir() + "/shrec10_subset25/meshes/T8.off";
   if(!bof_test::file_exists(file)) GTEST_SKIP() << "data not found (" << file << ")";
   CGAL_bof::read_triangle_mesh(file, tm);
-  // Below both size thresholds (2,000 vertices, 150 pairs) the default is Spectra_traits (the
+  // Below both size thresholds (2,000 vertices, 80 pairs) the default is Spectra_traits (the
   // previous default), bit for bit.
+  const auto few = CGAL_bof::compute_laplace_beltrami_eigenbasis(tm, bp::number_of_eigenpairs(50));
+  const auto few_spectra = CGAL_bof::compute_laplace_beltrami_eigenbasis(
+      tm, bp::number_of_eigenpairs(50).spectral_traits(CGAL_bof::Spectra_traits()));
+  EXPECT_EQ(few.eigenvalues(), few_spectra.eigenvalues());
+  EXPECT_EQ(few.eigenvectors(), few_spectra.eigenvectors());
+  EXPECT_NE(few.solver_report().method.find("Spectra"), std::string::npos) << few.solver_report().method;
+  // The default 100 pairs: the block method, certified, equal to Spectra's to 1e-10.
   const auto by_default = CGAL_bof::compute_laplace_beltrami_eigenbasis(tm);
   const auto spectra = CGAL_bof::compute_laplace_beltrami_eigenbasis(tm, bp::spectral_traits(CGAL_bof::Spectra_traits()));
-  EXPECT_EQ(by_default.eigenvalues(), spectra.eigenvalues());
-  EXPECT_EQ(by_default.eigenvectors(), spectra.eigenvectors());
-  EXPECT_NE(by_default.solver_report().method.find("Spectra"), std::string::npos) << by_default.solver_report().method;
-  // 150 pairs: the block method, certified, equal to Spectra's to 1e-10.
-  const auto many = CGAL_bof::compute_laplace_beltrami_eigenbasis(tm, bp::number_of_eigenpairs(150));
-  const auto many_spectra = CGAL_bof::compute_laplace_beltrami_eigenbasis(
-      tm, bp::number_of_eigenpairs(150).spectral_traits(CGAL_bof::Spectra_traits()));
-  EXPECT_EQ(many.solver_report().method, "block Lanczos");
-  EXPECT_LT(max_rel_diff(many.eigenvalues(), many_spectra.eigenvalues(), 1), 1e-10);
-  EXPECT_EQ(many.solver_report().computed, 150u);
-  EXPECT_EQ(many.solver_report().inertia_count, 150);
-  EXPECT_GT(many.solver_report().inertia_threshold, many.eigenvalue(149));
+  EXPECT_EQ(by_default.solver_report().method, "block Lanczos");
+  EXPECT_LT(max_rel_diff(by_default.eigenvalues(), spectra.eigenvalues(), 1), 1e-10);
+  EXPECT_EQ(by_default.solver_report().computed, 100u);
+  EXPECT_EQ(by_default.solver_report().inertia_count, 100);
+  EXPECT_GT(by_default.solver_report().inertia_threshold, by_default.eigenvalue(99));
   // The block method twice: the same bits (seeded start block).
   const auto a = CGAL_bof::compute_laplace_beltrami_eigenbasis(tm, bp::spectral_traits(forced_block()));
   const auto b = CGAL_bof::compute_laplace_beltrami_eigenbasis(tm, bp::spectral_traits(forced_block()));

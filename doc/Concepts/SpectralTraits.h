@@ -37,7 +37,7 @@ On failure it returns `false` and explains why in `report->message`; the caller 
 \f$\lambda_2 > 10^{-10}\,|\lambda_k|\f$ (a connected mesh).
 
 \cgalHasModelsBegin
-\cgalHasModels{CGAL_bof::Block_lanczos_traits (default: shift-invert block Lanczos certified by inertia, from 2,000 vertices or 150 pairs; Spectra_traits below both)}
+\cgalHasModels{CGAL_bof::Block_lanczos_traits (default: shift-invert block Lanczos certified by inertia, from 2,000 vertices or 80 pairs; Spectra_traits below both)}
 \cgalHasModels{CGAL_bof::Spectra_traits (shift-invert Lanczos with a sparse Cholesky factorisation, one vector at a time)}
 \cgalHasModels{CGAL_bof::Dense_eigen_traits (all eigenpairs of the dense problem; tests and very small meshes)}
 \cgalHasModelsEnd

@@ -237,15 +237,15 @@ def test_eigenvalues_agree_with_scipy_eigsh_on_the_same_matrices():
         assert np.allclose(vals[1:], theirs[1:], rtol=1e-8, atol=0), solver
         assert np.abs(vecs.T @ (M @ vecs) - np.eye(30)).max() < 1e-10, solver
         assert report["total_seconds"] > 0 and report["operations"] > 0, report
-        # auto: single-vector below 2,000 vertices and 150 pairs
+        # auto: single-vector below 2,000 vertices and 80 pairs
         assert ("block" in report["method"]) == (solver == "block"), report["method"]
         # The block method certifies its pairs: as many eigenvalues below the threshold as scipy finds there.
         if solver == "block":
             assert report["inertia_count"] == np.sum(theirs < report["inertia_threshold"]) == 30, report
     _, _, _, report = cgal_bof.eigenbasis(V, F, k=30, return_report=True)
     assert "Spectra" in report["method"] and report["inertia_count"] == -1
-    _, _, _, report = cgal_bof.eigenbasis(V, F, k=150, return_report=True)
-    assert report["method"] == "block Lanczos" and report["inertia_count"] == 150, report
+    _, _, _, report = cgal_bof.eigenbasis(V, F, k=100, return_report=True)
+    assert report["method"] == "block Lanczos" and report["inertia_count"] == 100, report
     with pytest.raises(ValueError, match="solver"):
         cgal_bof.solve_eigenproblem(S, M, 30, solver="lobpcg")
 

@@ -25,24 +25,25 @@
 ///   not covered). A `margin ≥ 0` computes `k + margin` pairs, certified the same way.
 ///   A pair is converged when `‖A ψ − θ ψ‖ ≤ tolerance · θ` (tolerance 1e-10: the eigenvalues are
 ///   then exact to far below 1e-8 relative). Eigenvalues ascending, eigenvectors `M`-orthonormal.
-/// - From `min_block_vertices` vertices (2,000) or `min_block_pairs` wanted pairs (150) on:
+/// - From `min_block_vertices` vertices (2,000) or `min_block_pairs` wanted pairs (80) on:
 ///   thick-restart block Lanczos (`internal/block_lanczos.h`), blocks of `block_size` vectors
 ///   (4), full reorthogonalisation (the three-term step, one full block Gram–Schmidt pass, a
 ///   second one only when the first lost more than 1 − 1/√2 of a vector's norm), convergence
 ///   checked from 2.5 k basis vectors on, every k/4, a restart at `subspace_factor` k (4). The
-///   Rayleigh–Ritz steps tridiagonalise the projected matrix and take its eigenvalues and the
-///   last rows of its eigenvectors by implicit QR, the wanted eigenvectors by inverse iteration
-///   (`internal/tridiagonal_eigen.h`; Eigen's dense solver if a check fails). The dense kernels
-///   run on AVX2 when the CPU has it, with the same bits either way. The start block is seeded:
-///   the result is deterministic.
+///   Rayleigh–Ritz steps tridiagonalise the projected matrix — before any restart it is banded
+///   (half-bandwidth the block size) and is reduced by Givens rotations within the band
+///   (`internal/band_tridiagonalization.h`, O(b m²)), after a restart by Householder — and take
+///   its eigenvalues and the last rows of its eigenvectors by implicit QR, the wanted
+///   eigenvectors by inverse iteration (`internal/tridiagonal_eigen.h`; Eigen's dense solver if a
+///   check fails). The dense kernels run on AVX2 when the CPU has it, with the same bits either
+///   way. The start block is seeded: the result is deterministic.
 /// - Below both: `Spectra_traits` with the same shift, tolerance and restarts and its margin
-///   (`max(10, k/5)` unless given) — one vector at a time, bit for bit the library's previous
-///   default. Measured on one core (k = 100, Loop/√3-refined SHREC meshes, the README's speed
-///   table; k = 10–200 on 1,002 and 4,002 vertices): the block method is 2.4× faster than
-///   Spectra at 4,002 vertices, 3× at 16,000 and 3.5× at 48,000; on 1,002-vertex meshes at
-///   k = 100 the two take the same time over the 200 models of `shrec10_nonrigid` in a release
-///   (-O3) build (the block method needs 308–392 vectors there), and Spectra is faster below
-///   about 100 pairs — hence the thresholds.
+///   (`max(10, k/5)` unless given) — one vector at a time, the library's previous default.
+///   Measured on one core (the README's speed table): at k = 100 the block method is 2× faster
+///   than Spectra on 1,002-vertex meshes (over the 200 models of `shrec10_nonrigid` the eigenbasis
+///   stage takes 3.0 s instead of 4.7 s on 2 threads), 2.4× at 4,002 vertices, 3× at 16,000 and
+///   3.5× at 48,000; below about 80 pairs on meshes under 2,000 vertices the two take the same
+///   time (k = 10–50 on 1,002 vertices) — hence the thresholds.
 /// - Also `Spectra_traits` when `M` is not diagonal, when the block basis does not fit, and when
 ///   the block iteration does not converge or the factorisation fails;
 ///   `Eigensolver_report::method` says which ran and why.
@@ -88,7 +89,7 @@ public:
   ///        `min_block_vertices = 0` forces the block method whenever it fits
   explicit Block_lanczos_traits(double shift_factor = 1e-3, int margin = -1, double tolerance = 1e-10,
                                 int max_restarts = 1000, int block_size = 4, double subspace_factor = 4.0,
-                                std::size_t min_block_vertices = 2000, std::size_t min_block_pairs = 150)
+                                std::size_t min_block_vertices = 2000, std::size_t min_block_pairs = 80)
     : m_shift_factor(shift_factor), m_margin(margin), m_tolerance(tolerance), m_max_restarts(max_restarts),
       m_block_size(block_size), m_subspace_factor(subspace_factor), m_min_block_vertices(min_block_vertices),
       m_min_block_pairs(min_block_pairs)

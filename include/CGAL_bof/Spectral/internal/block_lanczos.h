@@ -25,7 +25,10 @@
 //   space is invariant to working precision) is replaced by a random vector orthogonal to the
 //   basis, its coupling set to zero (its true size is at the rounding level);
 // - from `check_from` basis vectors on, every `check_every`, and at `subspace` vectors:
-//   Rayleigh–Ritz on H (dense, size of the basis), residual
+//   Rayleigh–Ritz on H (size of the basis; before any restart H is banded, half-bandwidth b,
+//   and is tridiagonalised by Givens rotations within the band, band_tridiagonalization.h,
+//   the rounding-level coefficients of the reorthogonalisation outside it dropped; after a
+//   restart, dense Householder), residual
 //   of a Ritz pair ‖A x − θ x‖ = ‖B yₗ‖ (B the coupling of the last block to the next one, yₗ the
 //   Ritz vector's last block of coordinates); converged when all `wanted` largest pairs have
 //   ‖A x − θ x‖ ≤ tolerance · θ; otherwise, at `subspace` vectors, restart from the p largest Ritz vectors

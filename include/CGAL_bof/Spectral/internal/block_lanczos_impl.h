@@ -342,7 +342,11 @@ CGAL_BOF_INLINE bool block_lanczos_largest(const Block_operator& op, Eigen::Inde
       out.message = "block Lanczos: the eigensolver of the projected matrix failed";
       return false;
     };
-    if(!pe.compute(Hm, Bl)) return projection_failed();
+    // Before any restart Hm is block tridiagonal with upper-triangular coupling blocks (R of the
+    // QR of each new block): banded, half-bandwidth b, up to the rounding-level coefficients of
+    // the full reorthogonalisation, which the band reduction drops. After a restart it has an
+    // arrow shape: dense.
+    if(!pe.compute(Hm, Bl, out.restarts == 0 ? b : 0)) return projection_failed();
     // Converged pairs: ‖A x − θ x‖ = ‖B yₗ‖ ≤ tolerance · θ.
     auto count_converged = [&]() {
       Eigen::Index c = 0;

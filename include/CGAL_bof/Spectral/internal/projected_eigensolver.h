@@ -5,6 +5,7 @@
 
 // The Rayleigh–Ritz step of block Lanczos (internal/block_lanczos.h).
 
+#include <CGAL_bof/Spectral/internal/band_tridiagonalization.h>
 #include <CGAL_bof/Spectral/internal/tridiagonal_eigen.h>
 
 #include <Eigen/Core>
@@ -21,7 +22,8 @@ namespace block_lanczos {
 
 // Rayleigh–Ritz on the projected matrix Hm (mm × mm): its eigenvalues (descending), for each the
 // residual coordinates B yₗ (B the coupling to the next block, yₗ the last block of the
-// eigenvector), and the leading eigenvectors on demand. Hm is tridiagonalised (Householder),
+// eigenvector), and the leading eigenvectors on demand. Hm is tridiagonalised (Householder, or
+// Givens rotations within the band when the caller says it is banded),
 // the eigenvalues and the last rows of the eigenvectors come from tridiagonal_qr() and the
 // wanted eigenvectors from inverse iteration, each checked (‖T z − θ z‖ ≤ tolerance · |θ|, T the
 // tridiagonal matrix); where a step fails, Eigen's dense solver (all eigenvectors, O(mm³) with a
@@ -34,16 +36,30 @@ public:
 
   explicit Projected_eigensolver(double tolerance) : m_tolerance(tolerance) {}
 
-  bool compute(const Eigen::Ref<const Eigen::MatrixXd>& Hm, const Eigen::MatrixXd& Bl)
+  // bandwidth > 0: Hm is banded with that half-bandwidth (entries farther out are treated as
+  // zeros) and is tridiagonalised by band_tridiagonalization.h, O(b mm²) instead of O(mm³).
+  bool compute(const Eigen::Ref<const Eigen::MatrixXd>& Hm, const Eigen::MatrixXd& Bl, Eigen::Index bandwidth = 0)
   {
     const Eigen::Index mm = Hm.rows(), b = Bl.rows();
     m_dense = false;
-    m_tri.compute(Hm);
-    m_d = m_tri.diagonal();
-    m_e = m_tri.subDiagonal();
-    Eigen::MatrixXd Eb = Eigen::MatrixXd::Zero(b, mm);
-    Eb.rightCols(b).setIdentity();
-    Eb = Eb * m_tri.matrixQ(); // the last b rows of Q
+    m_banded = bandwidth > 0 && bandwidth < mm - 1;
+    Eigen::MatrixXd Eb;
+    if(m_banded)
+    {
+      m_band.compute(Hm, bandwidth, b);
+      m_d = m_band.diagonal();
+      m_e = m_band.sub_diagonal();
+      Eb = m_band.last_rows_of_q();
+    }
+    else
+    {
+      m_tri.compute(Hm);
+      m_d = m_tri.diagonal();
+      m_e = m_tri.subDiagonal();
+      Eb = Eigen::MatrixXd::Zero(b, mm);
+      Eb.rightCols(b).setIdentity();
+      Eb = Eb * m_tri.matrixQ(); // the last b rows of Q
+    }
     Eigen::VectorXd ev = m_d;
     if(!tridiagonal_qr(ev, m_e, Eb)) return compute_dense(Hm, Bl);
     std::vector<Eigen::Index> order(static_cast<std::size_t>(mm));
@@ -71,7 +87,13 @@ public:
       // ‖Hm y − θ y‖ = ‖T z − θ z‖ up to the backward error of the tridiagonalisation.
       if((tridiagonal_residuals(m_d, m_e, values.head(p), Z) <= m_tolerance * values.head(p).array().abs()).all())
       {
-        Y = m_tri.matrixQ() * Z;
+        if(m_banded)
+        {
+          m_band.apply_q(Z);
+          Y.swap(Z);
+        }
+        else
+          Y = m_tri.matrixQ() * Z;
         // The residual coordinates of these pairs with the signs of these vectors (those of
         // compute() came from the QR's rotations: a thick restart needs the two to agree).
         S.leftCols(p).noalias() = Bl * Y.bottomRows(Bl.rows());
@@ -97,10 +119,11 @@ private:
   }
 
   Eigen::Tridiagonalization<Eigen::MatrixXd> m_tri;
+  Band_tridiagonalization m_band;
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> m_es;
   Eigen::VectorXd m_d, m_e;
   double m_tolerance;
-  bool m_dense = false;
+  bool m_dense = false, m_banded = false;
 };
 
 } // namespace block_lanczos
