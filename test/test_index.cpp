@@ -702,7 +702,8 @@ TEST(BofEncodings, AnEncodingOtherThanTheWordsIsSavedWithTheIndexAndReadFromItsS
       {"bof:dp=0:hks=0:enc=vlad:enck=4:encbands=5", 5 * 4 * d},
       {"bof:dp=0:hks=0:enc=pyramid", (1 + 5 + 25) * 32},
       {"bof:dp=0:hks=0:enc=bandwords:enck=4:encbands=5", 5 * 4 * 5},
-      {"bof:dp=0:hks=0:lsigma=1", 25 * 32}};
+      {"bof:dp=0:hks=0:lsigma=1", 25 * 32},
+      {"bof:dp=0:hks=0:enc=words+pairs:enck=4", 25 * 32 + 4 * 4}};
   for(const auto& [spec, dimension] : specs)
   {
     const auto e = CGAL_bof::Bof_encoder::train(training, spec, o, &shared);

@@ -313,6 +313,12 @@ TEST(BagOfClosedCurves, ConfigurationsParseDescribeThemselvesAndAreUnchangedByAB
   EXPECT_EQ(c.apply_overrides("lsigma=0:enc=pyramid"), "");
   EXPECT_EQ(c.encoding, CGAL_bof::Curve_encoding::PYRAMID);
   EXPECT_NE(c.describe().find("a level pyramid of words"), std::string::npos) << c.describe();
+  EXPECT_EQ(c.apply_overrides("enc=words+pairs:lsigma=1"), "");
+  EXPECT_EQ(c.encoding, CGAL_bof::Curve_encoding::WORDS_AND_PAIRS);
+  EXPECT_NE(c.describe().find("words + pairs of neighbouring levels"), std::string::npos) << c.describe();
+  EXPECT_NE(c.apply_overrides("enc=pairs"), ""); // lsigma is still 1
+  EXPECT_EQ(c.apply_overrides("lsigma=0:enc=pairs"), "");
+  EXPECT_EQ(c.encoding, CGAL_bof::Curve_encoding::PAIRS);
   EXPECT_EQ(c.apply_overrides("enc=bandwords"), "");
   EXPECT_NE(c.describe().find("words per band of levels (8 components, 5 band(s))"), std::string::npos) << c.describe();
 }
@@ -653,6 +659,55 @@ TEST(CurveEncodings, TheLevelSpreadKeepsOneVotePerCurveAndIsTheBandsForASmallSig
   bof_test::expect_invalid_input([&] { CGAL_bof::Level_spread_quantizer(words, 0.0); }, {"level spread", "sigma"});
   CGAL_bof::Level_spread_quantizer odd(CGAL_bof::Curve_quantizer(CGAL_bof::Vlad_quantizer(2)), 1.0); // 2 x 2 values for 25 bands
   bof_test::expect_invalid_input([&] { odd.train(X, levels, how); }, {"level spread", "not a multiple"});
+}
+
+TEST(CurveEncodings, LevelPairsCountTheWordsOfNeighbouringLevelsFromTheCentreOutwards)
+{
+  std::vector<int> levels;
+  const auto X = blobs({row({0, 0}), row({10, 0})}, 100, 0.3, 8, levels);
+  CGAL_bof::Quantizer_training how;
+  how.number_of_words = 7; // the quantiser's own K = 2 wins
+  CGAL_bof::Level_pair_quantizer one(2), two(2, 2);
+  one.train(X, levels, how);
+  two.train(X, levels, how);
+  ASSERT_EQ(one.dimension(), 4u);
+  ASSERT_EQ(two.dimension(), 8u);
+  const auto& c = one.words().words().centers;
+  const Eigen::Index a = c(0, 0) < 5 ? 0 : 1, b = 1 - a; // word a near (0, 0), word b near (10, 0)
+  // A model: two curves of word a at level 1, one of b at level 2, one of a at level 3, and one
+  // of b at level 15 after one of a at level 14 (levels 14-25 are the second of two bands).
+  CGAL_bof::internal::Row_matrix m(6, 2);
+  m << 0.1, 0, -0.1, 0.1, 10, 0.2, 0.2, 0, 0, -0.2, 9.9, 0;
+  const std::vector<int> l = {1, 1, 2, 3, 14, 15};
+  const Eigen::VectorXd h = one.histogram(m, l);
+  // hard votes: (inner word, outer word) pairs a→b: 2 (levels 1→2) + 1 (14→15), b→a: 1 (2→3)
+  EXPECT_EQ(h[a * 2 + b], 3);
+  EXPECT_EQ(h[b * 2 + a], 1);
+  EXPECT_EQ(h[a * 2 + a], 0);
+  EXPECT_EQ(h[b * 2 + b], 0);
+  // per band of the inner level: 1→2 and 2→3 in band 0, 14→15 in band 1
+  const Eigen::VectorXd g = two.histogram(m, l);
+  EXPECT_EQ(g[a * 2 + b], 2);
+  EXPECT_EQ(g[b * 2 + a], 1);
+  EXPECT_EQ(g[4 + a * 2 + b], 1);
+  EXPECT_EQ(g.sum(), h.sum());
+  // order of the curves does not matter
+  CGAL_bof::internal::Row_matrix r = m.colwise().reverse();
+  EXPECT_EQ(one.histogram(r, std::vector<int>(l.rbegin(), l.rend())), h);
+  // soft votes: every vote sums to one, so the entries sum to Σ_ℓ n_ℓ n_{ℓ+1} = 2·1 + 1·1 + 1·1
+  how.histogram.soft_assignment = true;
+  CGAL_bof::Level_pair_quantizer soft(2);
+  soft.train(X, levels, how);
+  EXPECT_NEAR(soft.histogram(m, l).sum(), 4.0, 1e-12);
+  std::ostringstream out(std::ios::binary);
+  two.write(out);
+  CGAL_bof::Level_pair_quantizer back(2, 2), other(2, 3);
+  std::istringstream in(out.str(), std::ios::binary);
+  back.read(in);
+  EXPECT_EQ(back.histogram(m, l), g);
+  std::istringstream again(out.str(), std::ios::binary);
+  bof_test::expect_invalid_input([&] { other.read(again); }, {"level pair", "2 bands"});
+  bof_test::expect_invalid_input([] { CGAL_bof::Level_pair_quantizer(2, 0); }, {"level pair", "0 level bands"});
 }
 
 TEST(BagOfClosedCurves, RegressionFloorsOnTheSubsetOfTwentyFiveModels)

@@ -33,6 +33,7 @@ model which training rows belong to which model (the library's methods always se
 \cgalHasModels{CGAL_bof::Level_pyramid_quantizer (one vocabulary's histograms at 1, 5 and 25 level bands; `enc=pyramid`)}
 \cgalHasModels{CGAL_bof::Per_level_band_quantizer (a vocabulary per band of levels; `enc=bandwords`)}
 \cgalHasModels{CGAL_bof::Level_spread_quantizer (a banded quantiser's votes spread along the levels by a Gaussian; `lsigma`)}
+\cgalHasModels{CGAL_bof::Level_pair_quantizer (co-occurrences of the words of neighbouring levels; `enc=pairs`, `enc=words+pairs`)}
 \cgalHasModels{CGAL_bof::Curve_quantizer (type-erased: any model, chosen at run time)}
 \cgalHasModelsEnd
 

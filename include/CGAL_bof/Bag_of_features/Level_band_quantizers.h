@@ -18,7 +18,10 @@
 ///   (`enc=bandwords`);
 /// - `Level_spread_quantizer`: the vote of a curve of level ℓ spread over the bands by a Gaussian
 ///   of σ levels around ℓ instead of falling in one band — a soft position along the mapping
-///   function (`lsigma` of `Bof_configuration`).
+///   function (`lsigma` of `Bof_configuration`);
+/// - `Level_pair_quantizer`: pairs of curves of neighbouring levels — the co-occurrences of the
+///   words of level ℓ with those of level ℓ + 1 (a bag of word bigrams along the mapping function,
+///   which says which shape follows which from the centre outwards; `enc=pairs`, `words+pairs`).
 ///
 /// They were candidates of the curve-encoding study (README, "What the curves carry"); none of
 /// them beats the default words on both test collections.
@@ -149,6 +152,46 @@ private:
   double m_sigma;
   std::size_t m_levels = 0;
   Eigen::MatrixXd m_weights;
+};
+
+/// \ingroup PkgCGAL_bofBagOfFeatures
+/// Co-occurrences of the words of neighbouring levels (see the file documentation). K words by
+/// the k-means of `Keyshape_quantizer` (`number_of_words`, or the method's); for a model, v_ℓ is the
+/// sum of the votes (soft or hard, as `how.histogram` says) of its curves of level ℓ, and its
+/// vector is Σ_ℓ v_ℓ v_{ℓ+1}ᵀ (K × K, row: the word of the inner level, column: that of the outer
+/// one, flattened row by row), per band of the inner level when B > 1 (B K² values): with hard
+/// votes, entry (a, b) counts the pairs of a curve of word a and a curve of word b one level
+/// further out. Raw counts, like the words' histogram; stacked with it by medians
+/// (`Stacked_curve_quantizer`, `enc=words+pairs`). Every pair of curves of neighbouring levels of
+/// a model counts, not only those that touch (a quantiser sees the curves' coordinates and levels,
+/// not where they lie on the mesh).
+///
+/// \cgalModels `CurveQuantizer`
+class Level_pair_quantizer
+{
+public:
+  /// K = `number_of_words` (0: `Quantizer_training::number_of_words`), B = `number_of_level_bands`.
+  /// \throws Invalid_input for B = 0 or a negative number of words
+  CGAL_BOF_INLINE explicit Level_pair_quantizer(int number_of_words = 0, std::size_t number_of_level_bands = 1);
+  /// Trains the words.
+  /// \throws Invalid_input as `Keyshape_quantizer::train()`
+  CGAL_BOF_INLINE void train(const Curve_coordinates& training, const std::vector<int>& levels, const Quantizer_training& how);
+  /// B × K².
+  std::size_t dimension() const { return m_bands * m_words.words().size() * m_words.words().size(); }
+  /// The co-occurrence vector of a model's curves.
+  CGAL_BOF_INLINE Eigen::VectorXd histogram(const Curve_coordinates& curves, const std::vector<int>& levels) const;
+  /// Writes B and the words' state.
+  CGAL_BOF_INLINE void write(std::ostream& out) const;
+  /// Reads what `write()` wrote.
+  /// \throws Invalid_input on truncated or inconsistent data
+  CGAL_BOF_INLINE void read(std::istream& in);
+  /// The words (trained or read).
+  const Keyshape_quantizer& words() const { return m_words; }
+
+private:
+  int m_number_of_words;
+  std::size_t m_bands;
+  Keyshape_quantizer m_words;
 };
 
 } // namespace CGAL_bof

@@ -56,7 +56,9 @@ enum class Curve_encoding
   WORDS_AND_VLAD,  ///< `words+vlad`: both, stacked by medians (`Stacked_curve_quantizer`)
   WORDS_AND_FISHER, ///< `words+fisher`: both, stacked by medians
   PYRAMID,          ///< `pyramid`: the words at 1, 5 and `bands` level bands (`Level_pyramid_quantizer`)
-  BAND_WORDS        ///< `bandwords`: `enck` words per each of `encbands` bands of levels (`Per_level_band_quantizer`)
+  BAND_WORDS,       ///< `bandwords`: `enck` words per each of `encbands` bands of levels (`Per_level_band_quantizer`)
+  PAIRS,            ///< `pairs`: co-occurrences of the `enck` words of neighbouring levels (`Level_pair_quantizer`)
+  WORDS_AND_PAIRS   ///< `words+pairs`: the words' histogram and the pairs, stacked by medians
 };
 
 /// \ingroup PkgCGAL_bofRetrieval
@@ -97,17 +99,17 @@ struct Bof_configuration
   /// The encoding of the curves (`enc`): the words' histogram, VLAD or Fisher vectors, or the
   /// words' histogram stacked with either (see `Curve_encoding`).
   Curve_encoding encoding = Curve_encoding::WORDS;
-  /// Words of the VLAD, mixture components of the Fisher encoding, or words per band of
-  /// `bandwords` (`enck`).
+  /// Words of the VLAD, mixture components of the Fisher encoding, words per band of
+  /// `bandwords`, or words of the pairs (`enck`).
   int encoding_components = 16;
-  /// Level bands of the VLAD or Fisher vectors, or bands of levels with a vocabulary of their own
-  /// of `bandwords` (`encbands`).
+  /// Level bands of the VLAD, Fisher or pair vectors, or bands of levels with a vocabulary of
+  /// their own of `bandwords` (`encbands`).
   std::size_t encoding_level_bands = 1;
   /// Spread of each curve's vote in the words' histogram along the levels, in levels (`lsigma`;
   /// 0: none, a curve votes in its band only; `Level_spread_quantizer`). For `enc=words`,
-  /// `words+vlad` and `words+fisher` (the words part).
+  /// `words+vlad`, `words+fisher` and `words+pairs` (the words part).
   double level_spread = 0;
-  /// Weight of the VLAD or Fisher vectors stacked with the words' histogram (`encw`), each part
+  /// Weight of the VLAD, Fisher or pair vectors stacked with the words' histogram (`encw`), each part
   /// divided by the median distance of the training models (`Stacked_curve_quantizer`).
   double encoding_weight = 1;
 
@@ -128,7 +130,7 @@ struct Bof_configuration
 
   /// Applies `key=value` overrides separated by ':' (keys: `k`, `pca`, `restarts`, `dp`, `polish` (`each`|`best`), `bands`,
   /// `soft`, `norm` (`l1`|`none`), `tfidf`, `size`, `level`, `hks`, `hscale`, `htol`, `dist` (`l1`|`chi2`),
-  /// `clustering` (`tangent`|`literal`), `enc` (`words`|`vlad`|`fisher`|`words+vlad`|`words+fisher`|`pyramid`|`bandwords`),
+  /// `clustering` (`tangent`|`literal`), `enc` (`words`|`vlad`|`fisher`|`words+vlad`|`words+fisher`|`pyramid`|`bandwords`|`pairs`|`words+pairs`),
   /// `enck`, `encbands`, `encw`, `lsigma`). Returns an empty string, or what is wrong.
   /// On an error the configuration is left as it was.
   std::string apply_overrides(const std::string& overrides);

@@ -275,6 +275,83 @@ CGAL_BOF_INLINE void Level_spread_quantizer::read(std::istream& in)
   *this = std::move(q);
 }
 
+// ---- Level_pair_quantizer ----
+
+CGAL_BOF_INLINE Level_pair_quantizer::Level_pair_quantizer(int number_of_words, std::size_t number_of_level_bands)
+  : m_number_of_words(number_of_words), m_bands(number_of_level_bands)
+{
+  if(number_of_level_bands == 0) throw Invalid_input("level pair quantiser", "0 level bands");
+  if(number_of_words < 0) throw Invalid_input("level pair quantiser", "a negative number of words");
+}
+
+CGAL_BOF_INLINE void Level_pair_quantizer::train(const Curve_coordinates& training, const std::vector<int>& levels,
+                                                 const Quantizer_training& how)
+{
+  Quantizer_training w = how;
+  if(m_number_of_words > 0) w.number_of_words = m_number_of_words;
+  w.histogram.number_of_level_bands = 1;
+  Keyshape_quantizer words;
+  words.train(training, levels, w);
+  m_words = words;
+}
+
+CGAL_BOF_INLINE Eigen::VectorXd Level_pair_quantizer::histogram(const Curve_coordinates& curves, const std::vector<int>& levels) const
+{
+  const char* what = "level pair quantiser";
+  if(levels.size() != std::size_t(curves.rows())) throw Invalid_input(what, "one level per curve is needed");
+  const Keyshape_vocabulary& voc = m_words.words();
+  const Bag_of_features_options& o = m_words.histogram_options();
+  if(voc.size() == 0) throw Invalid_input(what, "not trained");
+  if(curves.cols() != voc.dimension())
+    throw Invalid_input(what, "curves of " + std::to_string(curves.cols()) + " coordinates for words of " +
+                                  std::to_string(voc.dimension()));
+  const Eigen::Index K = Eigen::Index(voc.size()), L = Eigen::Index(o.number_of_levels);
+  Eigen::MatrixXd v = Eigen::MatrixXd::Zero(K, L); // column ℓ − 1: the votes of level ℓ
+  for(Eigen::Index i = 0; i < curves.rows(); ++i)
+  {
+    const Eigen::VectorXd d = voc.squared_word_distances(curves.row(i));
+    if(!d.allFinite()) throw Invalid_input(what, "a non-finite coordinate of curve " + std::to_string(i));
+    const Eigen::Index l = std::max<Eigen::Index>(1, std::min<Eigen::Index>(levels[std::size_t(i)], L)) - 1;
+    if(o.soft_assignment)
+      v.col(l) += voc.soft_weights(d);
+    else
+    {
+      Eigen::Index k = 0;
+      d.minCoeff(&k);
+      v(k, l) += 1;
+    }
+  }
+  Bag_of_features_options bands = o;
+  bands.number_of_level_bands = m_bands;
+  Eigen::VectorXd h = Eigen::VectorXd::Zero(Eigen::Index(dimension()));
+  for(Eigen::Index l = 0; l + 1 < L; ++l)
+  {
+    // Row-major K × K block of the inner level's band: entry (a, b) at a K + b.
+    Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> c(
+        h.data() + Eigen::Index(bands.band(int(l) + 1)) * K * K, K, K);
+    c.noalias() += v.col(l) * v.col(l + 1).transpose();
+  }
+  return h;
+}
+
+CGAL_BOF_INLINE void Level_pair_quantizer::write(std::ostream& out) const
+{
+  internal::put_raw(out, std::uint64_t(m_bands));
+  m_words.write(out);
+}
+
+CGAL_BOF_INLINE void Level_pair_quantizer::read(std::istream& in)
+{
+  const char* what = "level pair quantiser";
+  std::uint64_t bands = 0;
+  internal::get_raw(in, bands, what);
+  if(bands != m_bands) throw Invalid_input(what, "the state has " + std::to_string(bands) + " bands, the quantiser " + std::to_string(m_bands));
+  Keyshape_quantizer words;
+  words.read(in);
+  if(words.histogram_options().number_of_level_bands != 1) throw Invalid_input(what, "inconsistent state (words with level bands)");
+  m_words = words;
+}
+
 } // namespace CGAL_bof
 
 #endif // CGAL_BOF_BAG_OF_FEATURES_INTERNAL_LEVEL_BAND_QUANTIZERS_IMPL_H

@@ -47,14 +47,17 @@ CGAL_BOF_INLINE std::string Bof_configuration::describe() const
     << ", size weight " << size_weight << ", level weight " << level_weight << "; " << (chi_squared ? "chi2" : "L1")
     << " distance";
   static const char* const encodings[] = {"words",  "VLAD", "Fisher vectors", "words + VLAD", "words + Fisher vectors",
-                                          "a level pyramid of words", "words per band of levels"};
+                                          "a level pyramid of words", "words per band of levels",
+                                          "pairs of words of neighbouring levels", "words + pairs of neighbouring levels"};
   if(encoding == Curve_encoding::PYRAMID)
     s << "; curves encoded by " << encodings[int(encoding)];
   else if(encoding != Curve_encoding::WORDS)
   {
     s << "; curves encoded by " << encodings[int(encoding)] << " (" << encoding_components << " components, "
       << encoding_level_bands << " band(s)";
-    if(encoding == Curve_encoding::WORDS_AND_VLAD || encoding == Curve_encoding::WORDS_AND_FISHER) s << ", weight " << encoding_weight;
+    if(encoding == Curve_encoding::WORDS_AND_VLAD || encoding == Curve_encoding::WORDS_AND_FISHER ||
+       encoding == Curve_encoding::WORDS_AND_PAIRS)
+      s << ", weight " << encoding_weight;
     s << ")";
   }
   if(level_spread > 0) s << "; votes spread over the levels (sigma " << level_spread << " levels)";
@@ -114,6 +117,8 @@ CGAL_BOF_INLINE std::string Bof_configuration::apply_overrides_in_place(const st
       else if(k == "enc" && v == "words+fisher") encoding = Curve_encoding::WORDS_AND_FISHER;
       else if(k == "enc" && v == "pyramid") encoding = Curve_encoding::PYRAMID;
       else if(k == "enc" && v == "bandwords") encoding = Curve_encoding::BAND_WORDS;
+      else if(k == "enc" && v == "pairs") encoding = Curve_encoding::PAIRS;
+      else if(k == "enc" && v == "words+pairs") encoding = Curve_encoding::WORDS_AND_PAIRS;
       else if(k == "lsigma") level_spread = std::stod(v);
       else if(k == "enck") encoding_components = std::stoi(v);
       else if(k == "encbands") encoding_level_bands = std::stoul(v);
@@ -132,8 +137,8 @@ CGAL_BOF_INLINE std::string Bof_configuration::apply_overrides_in_place(const st
   if(!(encoding_weight > 0) || !std::isfinite(encoding_weight)) return "encw must be a positive number";
   if(!(level_spread >= 0) || !std::isfinite(level_spread)) return "lsigma must be a finite number >= 0";
   if(level_spread > 0 && encoding != Curve_encoding::WORDS && encoding != Curve_encoding::WORDS_AND_VLAD &&
-     encoding != Curve_encoding::WORDS_AND_FISHER)
-    return "lsigma spreads the words' votes: it needs enc=words, words+vlad or words+fisher";
+     encoding != Curve_encoding::WORDS_AND_FISHER && encoding != Curve_encoding::WORDS_AND_PAIRS)
+    return "lsigma spreads the words' votes: it needs enc=words, words+vlad, words+fisher or words+pairs";
   if(!(hks_time_scale_range >= 1) || !std::isfinite(hks_time_scale_range)) return "hscale must be a finite number >= 1";
   if(!(hks_partial_tolerance >= 0 && hks_partial_tolerance <= 1)) return "htol must be in [0, 1]";
   return std::string();
@@ -145,6 +150,7 @@ CGAL_BOF_INLINE Curve_quantizer encoding_quantizer(const Bof_configuration& cfg)
 {
   const Curve_quantizer vlad(Vlad_quantizer(cfg.encoding_components, cfg.encoding_level_bands));
   const Curve_quantizer fisher(Fisher_vector_quantizer(cfg.encoding_components, cfg.encoding_level_bands));
+  const Curve_quantizer pairs(Level_pair_quantizer(cfg.encoding_components, cfg.encoding_level_bands));
   const Curve_quantizer plain_words(Keyshape_quantizer{});
   const Curve_quantizer words = cfg.level_spread > 0 ? Curve_quantizer(Level_spread_quantizer(plain_words, cfg.level_spread)) : plain_words;
   std::vector<std::size_t> resolutions;
@@ -157,6 +163,8 @@ CGAL_BOF_INLINE Curve_quantizer encoding_quantizer(const Bof_configuration& cfg)
   case Curve_encoding::WORDS_AND_VLAD: return Curve_quantizer(Stacked_curve_quantizer().add(words).add(vlad, cfg.encoding_weight));
   case Curve_encoding::WORDS_AND_FISHER: return Curve_quantizer(Stacked_curve_quantizer().add(words).add(fisher, cfg.encoding_weight));
   case Curve_encoding::PYRAMID: return Curve_quantizer(Level_pyramid_quantizer(resolutions));
+  case Curve_encoding::PAIRS: return pairs;
+  case Curve_encoding::WORDS_AND_PAIRS: return Curve_quantizer(Stacked_curve_quantizer().add(words).add(pairs, cfg.encoding_weight));
   case Curve_encoding::BAND_WORDS:
     return Curve_quantizer(Per_level_band_quantizer(plain_words, cfg.encoding_level_bands, cfg.encoding_components));
   default: return cfg.level_spread > 0 ? words : Curve_quantizer();
