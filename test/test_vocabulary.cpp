@@ -485,6 +485,12 @@ TEST(CurveEncodings, StackedPartsAreScaledToAMedianTrainingDistanceOfTheirWeight
   one.add(CGAL_bof::Curve_quantizer(CGAL_bof::Keyshape_quantizer()));
   std::istringstream again(out.str(), std::ios::binary);
   bof_test::expect_invalid_input([&] { one.read(again); }, {"stacked", "2 parts"});
+  // a model index per row missing: refused before training, the quantiser left as it was
+  const double scale1 = s.scale(1);
+  CGAL_bof::Quantizer_training bad = how;
+  bad.models.pop_back();
+  bof_test::expect_invalid_input([&] { s.train(X, levels, bad); }, {"stacked", "one model index per training row"});
+  EXPECT_EQ(s.scale(1), scale1);
   // without the models the scale is the weight
   how.models.clear();
   s.train(X, levels, how);
@@ -613,6 +619,12 @@ TEST(CurveEncodings, EachBandOfLevelsHasTheVocabularyOfItsOwnCurves)
   const auto Y = blobs({row({0, 0})}, 40, 0.5, 3, low);
   for(int& l : low) l = 1 + (l - 1) % 9; // levels 1-9 only: bands 1 and 2 are empty
   bof_test::expect_invalid_input([&] { q.train(Y, low, how); }, {"per-band", "band 1 (levels 10-17, 0 training curves)"});
+  // a failed training (here: more bands than levels) leaves the trained quantiser as it was
+  const Eigen::VectorXd before = q.histogram(X.topRows(40), std::vector<int>(levels.begin(), levels.begin() + 40));
+  CGAL_bof::Quantizer_training two_levels = how;
+  two_levels.histogram.number_of_levels = 2;
+  bof_test::expect_invalid_input([&] { q.train(X, levels, two_levels); }, {"per-band", "3 bands of levels for 2 levels"});
+  EXPECT_EQ(q.histogram(X.topRows(40), std::vector<int>(levels.begin(), levels.begin() + 40)), before);
 }
 
 TEST(CurveEncodings, TheLevelSpreadKeepsOneVotePerCurveAndIsTheBandsForASmallSigma)
@@ -651,11 +663,13 @@ TEST(CurveEncodings, TheLevelSpreadKeepsOneVotePerCurveAndIsTheBandsForASmallSig
   EXPECT_EQ(sharp.histogram(many, l), plain.histogram(many, l));
   std::ostringstream out(std::ios::binary);
   s.write(out);
-  CGAL_bof::Level_spread_quantizer back(words, 7.0);
+  CGAL_bof::Level_spread_quantizer back(words, 1.0), wider(words, 7.0);
   std::istringstream in(out.str(), std::ios::binary);
   back.read(in);
   EXPECT_EQ(back.histogram(many, l), s.histogram(many, l));
   EXPECT_EQ(back.weights(), s.weights());
+  std::istringstream again(out.str(), std::ios::binary);
+  bof_test::expect_invalid_input([&] { wider.read(again); }, {"level spread", "sigma"});
   bof_test::expect_invalid_input([&] { CGAL_bof::Level_spread_quantizer(words, 0.0); }, {"level spread", "sigma"});
   CGAL_bof::Level_spread_quantizer odd(CGAL_bof::Curve_quantizer(CGAL_bof::Vlad_quantizer(2)), 1.0); // 2 x 2 values for 25 bands
   bof_test::expect_invalid_input([&] { odd.train(X, levels, how); }, {"level spread", "not a multiple"});
@@ -667,6 +681,7 @@ TEST(CurveEncodings, LevelPairsCountTheWordsOfNeighbouringLevelsFromTheCentreOut
   const auto X = blobs({row({0, 0}), row({10, 0})}, 100, 0.3, 8, levels);
   CGAL_bof::Quantizer_training how;
   how.number_of_words = 7; // the quantiser's own K = 2 wins
+  how.histogram.normalization = CGAL_bof::Histogram_normalization::NONE; // raw counts, as bof's
   CGAL_bof::Level_pair_quantizer one(2), two(2, 2);
   one.train(X, levels, how);
   two.train(X, levels, how);
@@ -699,6 +714,12 @@ TEST(CurveEncodings, LevelPairsCountTheWordsOfNeighbouringLevelsFromTheCentreOut
   CGAL_bof::Level_pair_quantizer soft(2);
   soft.train(X, levels, how);
   EXPECT_NEAR(soft.histogram(m, l).sum(), 4.0, 1e-12);
+  // L1-normalised (bof-paper's histograms): divided by the number of pairs
+  how.histogram.normalization = CGAL_bof::Histogram_normalization::L1;
+  CGAL_bof::Level_pair_quantizer l1(2);
+  l1.train(X, levels, how);
+  EXPECT_NEAR(l1.histogram(m, l).sum(), 1.0, 1e-12);
+  EXPECT_LT((4.0 * l1.histogram(m, l) - soft.histogram(m, l)).norm(), 1e-12);
   std::ostringstream out(std::ios::binary);
   two.write(out);
   CGAL_bof::Level_pair_quantizer back(2, 2), other(2, 3);

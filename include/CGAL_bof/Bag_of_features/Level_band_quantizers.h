@@ -4,7 +4,7 @@
 #define CGAL_BOF_BAG_OF_FEATURES_LEVEL_BAND_QUANTIZERS_H
 
 /// \file Level_band_quantizers.h
-/// Three quantisers that use a curve's *level* — its position along the mapping function, 1 … L
+/// Four quantisers that use a curve's *level* — its position along the mapping function, 1 … L
 /// (L = `Bag_of_features_options::number_of_levels`, 25), 1 at the centre of the shape — other
 /// than through the fixed level bands of `Keyshape_quantizer` (a curve of level ℓ votes in band
 /// b = ⌊(ℓ − 1) B / L⌋ only):
@@ -23,8 +23,8 @@
 ///   words of level ℓ with those of level ℓ + 1 (a bag of word bigrams along the mapping function,
 ///   which says which shape follows which from the centre outwards; `enc=pairs`, `words+pairs`).
 ///
-/// They were candidates of the curve-encoding study (README, "What the curves carry"); none of
-/// them beats the default words on both test collections.
+/// They were candidates of the curve-encoding study (README, "What the curves carry"); none was
+/// made the default (the words with pairs gain less than 0.01 FT fused, the others nothing).
 
 #include <CGAL_bof/config.h>
 #include <CGAL_bof/Bag_of_features/Curve_quantizer.h>
@@ -79,8 +79,8 @@ private:
 /// A vocabulary per band of levels (see the file documentation): the levels 1 … L are cut into V
 /// bands as the histograms cut them (band v holds the levels ℓ with ⌊(ℓ − 1) V / L⌋ = v); band v
 /// has its own copy of the prototype quantiser, trained on the training curves of that band only,
-/// with their levels renumbered from 1 inside the band (L_v levels) and max(1, B / V) level bands
-/// of its own (B the bands of `how.histogram`), so that V = 1 is the prototype itself. A model's
+/// with their levels renumbered from 1 inside the band (L_v levels) and min(L_v, max(1, B / V))
+/// level bands of its own (B the bands of `how.histogram`), so that V = 1 is the prototype itself. A model's
 /// vector is the parts' vectors side by side, the zero vector for a band where it has no curve.
 ///
 /// \cgalModels `CurveQuantizer`
@@ -105,8 +105,8 @@ public:
   CGAL_BOF_INLINE void read(std::istream& in);
 
 private:
-  // The first and last level (1-based) of band v.
-  std::pair<int, int> level_range(std::size_t v) const;
+  // The first and last level (1-based) of band v of L levels.
+  std::pair<int, int> level_range(std::size_t v, std::size_t levels) const;
 
   Curve_quantizer m_prototype;
   std::size_t m_bands;
@@ -139,8 +139,8 @@ public:
   CGAL_BOF_INLINE Eigen::VectorXd histogram(const Curve_coordinates& curves, const std::vector<int>& levels) const;
   /// Writes σ, B, L and the inner state.
   CGAL_BOF_INLINE void write(std::ostream& out) const;
-  /// Reads what `write()` wrote.
-  /// \throws Invalid_input on truncated or inconsistent data
+  /// Reads what `write()` wrote (with the same σ).
+  /// \throws Invalid_input on truncated or inconsistent data, or another σ
   CGAL_BOF_INLINE void read(std::istream& in);
   /// The weights w (B × B, rows summing to 1; empty before training).
   const Eigen::MatrixXd& weights() const { return m_weights; }
@@ -161,7 +161,8 @@ private:
 /// vector is Σ_ℓ v_ℓ v_{ℓ+1}ᵀ (K × K, row: the word of the inner level, column: that of the outer
 /// one, flattened row by row), per band of the inner level when B > 1 (B K² values): with hard
 /// votes, entry (a, b) counts the pairs of a curve of word a and a curve of word b one level
-/// further out. Raw counts, like the words' histogram; stacked with it by medians
+/// further out. Raw counts, like the words' histogram of `bof` (divided by the number of pairs
+/// Σ_ℓ n_ℓ n_{ℓ+1} when `how.histogram` is L1-normalised, as `bof-paper`'s); stacked with it by medians
 /// (`Stacked_curve_quantizer`, `enc=words+pairs`). Every pair of curves of neighbouring levels of
 /// a model counts, not only those that touch (a quantiser sees the curves' coordinates and levels,
 /// not where they lie on the mesh).

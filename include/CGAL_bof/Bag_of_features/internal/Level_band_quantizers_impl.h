@@ -75,10 +75,10 @@ CGAL_BOF_INLINE Per_level_band_quantizer::Per_level_band_quantizer(const Curve_q
   if(number_of_words < 0) throw Invalid_input("per-band quantiser", "a negative number of words");
 }
 
-CGAL_BOF_INLINE std::pair<int, int> Per_level_band_quantizer::level_range(std::size_t v) const
+CGAL_BOF_INLINE std::pair<int, int> Per_level_band_quantizer::level_range(std::size_t v, std::size_t levels) const
 {
   // The levels ℓ with ⌊(ℓ − 1) V / L⌋ = v: ℓ − 1 from ⌈v L / V⌉ to ⌈(v + 1) L / V⌉ − 1.
-  const std::size_t first = (v * m_levels + m_bands - 1) / m_bands, next = ((v + 1) * m_levels + m_bands - 1) / m_bands;
+  const std::size_t first = (v * levels + m_bands - 1) / m_bands, next = ((v + 1) * levels + m_bands - 1) / m_bands;
   return {int(first) + 1, int(next)};
 }
 
@@ -88,13 +88,12 @@ CGAL_BOF_INLINE void Per_level_band_quantizer::train(const Curve_coordinates& tr
   const char* what = "per-band quantiser";
   if(levels.size() != std::size_t(training.rows())) throw Invalid_input(what, "one level per training row is needed");
   if(!how.models.empty() && how.models.size() != levels.size()) throw Invalid_input(what, "one model index per training row is needed");
-  m_levels = how.histogram.number_of_levels;
-  if(m_bands > m_levels)
-    throw Invalid_input(what, std::to_string(m_bands) + " bands of levels for " + std::to_string(m_levels) + " levels");
+  const std::size_t L = how.histogram.number_of_levels;
+  if(m_bands > L) throw Invalid_input(what, std::to_string(m_bands) + " bands of levels for " + std::to_string(L) + " levels");
   std::vector<Curve_quantizer> parts;
   for(std::size_t v = 0; v < m_bands; ++v)
   {
-    const auto range = level_range(v);
+    const auto range = level_range(v, L);
     Quantizer_training sub = how;
     sub.models.clear();
     if(m_number_of_words > 0) sub.number_of_words = m_number_of_words;
@@ -105,7 +104,7 @@ CGAL_BOF_INLINE void Per_level_band_quantizer::train(const Curve_coordinates& tr
     std::vector<int> local;
     for(std::size_t i = 0; i < levels.size(); ++i)
     {
-      const int l = std::max(1, std::min(levels[i], int(m_levels)));
+      const int l = std::max(1, std::min(levels[i], int(L)));
       if(l < range.first || l > range.second) continue;
       rows.push_back(Eigen::Index(i));
       local.push_back(l - range.first + 1);
@@ -124,6 +123,7 @@ CGAL_BOF_INLINE void Per_level_band_quantizer::train(const Curve_coordinates& tr
                                     " training curves): " + e.what());
     }
   }
+  m_levels = L;
   m_parts = std::move(parts);
 }
 
@@ -143,7 +143,7 @@ CGAL_BOF_INLINE Eigen::VectorXd Per_level_band_quantizer::histogram(const Curve_
   Eigen::Index offset = 0;
   for(std::size_t v = 0; v < m_bands; ++v)
   {
-    const auto range = level_range(v);
+    const auto range = level_range(v, m_levels);
     std::vector<Eigen::Index> rows;
     std::vector<int> local;
     for(std::size_t i = 0; i < levels.size(); ++i)
@@ -269,6 +269,9 @@ CGAL_BOF_INLINE void Level_spread_quantizer::read(std::istream& in)
   internal::get_raw(in, levels, what);
   if(!(sigma > 0) || !std::isfinite(sigma) || bands < 1 || levels < 1 || bands > 4096 || levels > 4096)
     throw Invalid_input(what, "inconsistent state (sigma, bands or levels)");
+  if(sigma != m_sigma)
+    throw Invalid_input(what, "the state's sigma (" + std::to_string(sigma) + " levels) is not the quantiser's (" +
+                                  std::to_string(m_sigma) + ")");
   Level_spread_quantizer q(m_inner.read(in), sigma);
   if(q.m_inner.dimension() % bands != 0) throw Invalid_input(what, "the inner dimension is not a multiple of the level bands");
   q.build_weights(std::size_t(bands), std::size_t(levels));
@@ -330,6 +333,12 @@ CGAL_BOF_INLINE Eigen::VectorXd Level_pair_quantizer::histogram(const Curve_coor
     Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> c(
         h.data() + Eigen::Index(bands.band(int(l) + 1)) * K * K, K, K);
     c.noalias() += v.col(l) * v.col(l + 1).transpose();
+  }
+  // L1-normalised histograms (bof-paper's): divided by the number of pairs, Σ_ℓ n_ℓ n_{ℓ+1}.
+  if(o.normalization == Histogram_normalization::L1)
+  {
+    const double pairs = h.sum();
+    if(pairs > 0) h /= pairs;
   }
   return h;
 }

@@ -32,8 +32,14 @@ CGAL_BOF_INLINE void Stacked_curve_quantizer::train(const Curve_coordinates& tra
                                                     const Quantizer_training& how)
 {
   if(m_parts.empty()) throw Invalid_input("stacked quantiser", "no part to train");
-  for(Part& p : m_parts) p.quantizer = p.quantizer.trained(training, levels, how);
-  calibrate(training, levels, how);
+  if(levels.size() != std::size_t(training.rows())) throw Invalid_input("stacked quantiser", "one level per training row is needed");
+  if(!how.models.empty() && how.models.size() != std::size_t(training.rows()))
+    throw Invalid_input("stacked quantiser", "one model index per training row is needed");
+  // Trained into a copy: on an exception the quantiser is left as it was.
+  Stacked_curve_quantizer trained = *this;
+  for(Part& p : trained.m_parts) p.quantizer = p.quantizer.trained(training, levels, how);
+  trained.calibrate(training, levels, how);
+  *this = std::move(trained);
 }
 
 CGAL_BOF_INLINE void Stacked_curve_quantizer::calibrate(const Curve_coordinates& training, const std::vector<int>& levels,
@@ -58,15 +64,17 @@ CGAL_BOF_INLINE void Stacked_curve_quantizer::calibrate(const Curve_coordinates&
       model_levels.back().push_back(levels[std::size_t(m.second[r])]);
     }
   }
-  for(Part& p : m_parts)
+  std::vector<double> scales;
+  for(const Part& p : m_parts)
   {
-    p.scale = p.weight;
+    scales.push_back(p.weight);
     if(model_rows.size() < 2) continue;
     std::vector<Eigen::VectorXd> h(model_rows.size());
     internal::parallel_for(model_rows.size(), how.number_of_threads,
                            [&](std::size_t m) { h[m] = p.quantizer.histogram(model_rows[m], model_levels[m]); });
-    p.scale = p.weight / internal::median_pairwise_l1_distance(h);
+    scales.back() = p.weight / internal::median_pairwise_l1_distance(h);
   }
+  for(std::size_t i = 0; i < m_parts.size(); ++i) m_parts[i].scale = scales[i];
 }
 
 CGAL_BOF_INLINE std::size_t Stacked_curve_quantizer::dimension() const
