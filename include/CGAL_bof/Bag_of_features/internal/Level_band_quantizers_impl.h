@@ -10,6 +10,7 @@
 #include <CGAL_bof/Bag_of_features/internal/quantizer_state_io.h>
 #include <CGAL_bof/exceptions.h>
 
+#include <algorithm>
 #include <cmath>
 #include <istream>
 #include <ostream>
@@ -49,18 +50,13 @@ CGAL_BOF_INLINE void Level_pyramid_quantizer::read(std::istream& in)
 {
   Stacked_curve_quantizer stack = m_stack;
   stack.read(in);
+  // Every resolution holds the same K words: resolution r has dimension K B_r.
+  const std::size_t K = stack.part(0).dimension() / m_band_counts[0];
   for(std::size_t r = 0; r < m_band_counts.size(); ++r)
-  {
-    std::ostringstream s(std::ios::binary);
-    stack.part(r).write(s);
-    std::istringstream back(s.str(), std::ios::binary);
-    Keyshape_quantizer q;
-    q.read(back);
-    if(q.histogram_options().number_of_level_bands != m_band_counts[r])
+    if(K == 0 || stack.part(r).dimension() != K * m_band_counts[r])
       throw Invalid_input("level pyramid quantiser", "resolution " + std::to_string(r) + " of the state has " +
-                                                         std::to_string(q.histogram_options().number_of_level_bands) +
+                                                         std::to_string(K == 0 ? 0 : stack.part(r).dimension() / K) +
                                                          " bands, the quantiser " + std::to_string(m_band_counts[r]));
-  }
   m_stack = std::move(stack);
 }
 
@@ -82,6 +78,35 @@ CGAL_BOF_INLINE std::pair<int, int> Per_level_band_quantizer::level_range(std::s
   return {int(first) + 1, int(next)};
 }
 
+namespace internal {
+
+// The rows of the curves whose level (clamped to 1 … L) lies in [range.first, range.second], their
+// levels renumbered from 1 inside it, and their indices.
+struct Band_rows
+{
+  Row_matrix x;
+  std::vector<int> local;
+  std::vector<Eigen::Index> rows;
+};
+
+inline Band_rows rows_of_band(const Curve_coordinates& coordinates, const std::vector<int>& levels, std::pair<int, int> range,
+                              std::size_t L)
+{
+  Band_rows b;
+  for(std::size_t i = 0; i < levels.size(); ++i)
+  {
+    const int l = std::max(1, std::min(levels[i], int(L)));
+    if(l < range.first || l > range.second) continue;
+    b.rows.push_back(Eigen::Index(i));
+    b.local.push_back(l - range.first + 1);
+  }
+  b.x.resize(Eigen::Index(b.rows.size()), coordinates.cols());
+  for(std::size_t r = 0; r < b.rows.size(); ++r) b.x.row(Eigen::Index(r)) = coordinates.row(b.rows[r]);
+  return b;
+}
+
+} // namespace internal
+
 CGAL_BOF_INLINE void Per_level_band_quantizer::train(const Curve_coordinates& training, const std::vector<int>& levels,
                                                      const Quantizer_training& how)
 {
@@ -100,26 +125,17 @@ CGAL_BOF_INLINE void Per_level_band_quantizer::train(const Curve_coordinates& tr
     sub.histogram.number_of_levels = std::size_t(range.second - range.first + 1);
     sub.histogram.number_of_level_bands =
         std::min(sub.histogram.number_of_levels, std::max<std::size_t>(1, how.histogram.number_of_level_bands / m_bands));
-    std::vector<Eigen::Index> rows;
-    std::vector<int> local;
-    for(std::size_t i = 0; i < levels.size(); ++i)
-    {
-      const int l = std::max(1, std::min(levels[i], int(L)));
-      if(l < range.first || l > range.second) continue;
-      rows.push_back(Eigen::Index(i));
-      local.push_back(l - range.first + 1);
-      if(!how.models.empty()) sub.models.push_back(how.models[i]);
-    }
-    internal::Row_matrix x(Eigen::Index(rows.size()), training.cols());
-    for(std::size_t r = 0; r < rows.size(); ++r) x.row(Eigen::Index(r)) = training.row(rows[r]);
+    const internal::Band_rows band = internal::rows_of_band(training, levels, range, L);
+    if(!how.models.empty())
+      for(Eigen::Index i : band.rows) sub.models.push_back(how.models[std::size_t(i)]);
     try
     {
-      parts.push_back(m_prototype.trained(x, local, sub));
+      parts.push_back(m_prototype.trained(band.x, band.local, sub));
     }
     catch(const std::exception& e)
     {
       throw Invalid_input(what, "band " + std::to_string(v) + " (levels " + std::to_string(range.first) + "-" +
-                                    std::to_string(range.second) + ", " + std::to_string(rows.size()) +
+                                    std::to_string(range.second) + ", " + std::to_string(band.rows.size()) +
                                     " training curves): " + e.what());
     }
   }
@@ -143,22 +159,11 @@ CGAL_BOF_INLINE Eigen::VectorXd Per_level_band_quantizer::histogram(const Curve_
   Eigen::Index offset = 0;
   for(std::size_t v = 0; v < m_bands; ++v)
   {
-    const auto range = level_range(v, m_levels);
-    std::vector<Eigen::Index> rows;
-    std::vector<int> local;
-    for(std::size_t i = 0; i < levels.size(); ++i)
-    {
-      const int l = std::max(1, std::min(levels[i], int(m_levels)));
-      if(l < range.first || l > range.second) continue;
-      rows.push_back(Eigen::Index(i));
-      local.push_back(l - range.first + 1);
-    }
+    const internal::Band_rows band = internal::rows_of_band(curves, levels, level_range(v, m_levels), m_levels);
     const Eigen::Index d = Eigen::Index(m_parts[v].dimension());
-    if(!rows.empty())
+    if(!band.rows.empty())
     {
-      internal::Row_matrix x(Eigen::Index(rows.size()), curves.cols());
-      for(std::size_t r = 0; r < rows.size(); ++r) x.row(Eigen::Index(r)) = curves.row(rows[r]);
-      const Eigen::VectorXd part = m_parts[v].histogram(x, local);
+      const Eigen::VectorXd part = m_parts[v].histogram(band.x, band.local);
       if(part.size() != d)
         throw Invalid_input(what, "band " + std::to_string(v) + " gave " + std::to_string(part.size()) + " values, not " + std::to_string(d));
       h.segment(offset, d) = part;

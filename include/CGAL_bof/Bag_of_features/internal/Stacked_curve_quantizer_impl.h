@@ -28,13 +28,22 @@ CGAL_BOF_INLINE Stacked_curve_quantizer& Stacked_curve_quantizer::add(const Curv
   return *this;
 }
 
+namespace internal {
+
+inline void check_stacked_training(const Curve_coordinates& training, const std::vector<int>& levels, const Quantizer_training& how)
+{
+  if(levels.size() != std::size_t(training.rows())) throw Invalid_input("stacked quantiser", "one level per training row is needed");
+  if(!how.models.empty() && how.models.size() != std::size_t(training.rows()))
+    throw Invalid_input("stacked quantiser", "one model index per training row is needed");
+}
+
+} // namespace internal
+
 CGAL_BOF_INLINE void Stacked_curve_quantizer::train(const Curve_coordinates& training, const std::vector<int>& levels,
                                                     const Quantizer_training& how)
 {
   if(m_parts.empty()) throw Invalid_input("stacked quantiser", "no part to train");
-  if(levels.size() != std::size_t(training.rows())) throw Invalid_input("stacked quantiser", "one level per training row is needed");
-  if(!how.models.empty() && how.models.size() != std::size_t(training.rows()))
-    throw Invalid_input("stacked quantiser", "one model index per training row is needed");
+  internal::check_stacked_training(training, levels, how);
   // Trained into a copy: on an exception the quantiser is left as it was.
   Stacked_curve_quantizer trained = *this;
   for(Part& p : trained.m_parts) p.quantizer = p.quantizer.trained(training, levels, how);
@@ -46,9 +55,7 @@ CGAL_BOF_INLINE void Stacked_curve_quantizer::calibrate(const Curve_coordinates&
                                                         const Quantizer_training& how)
 {
   if(m_parts.empty()) throw Invalid_input("stacked quantiser", "no part to calibrate");
-  if(levels.size() != std::size_t(training.rows())) throw Invalid_input("stacked quantiser", "one level per training row is needed");
-  if(!how.models.empty() && how.models.size() != std::size_t(training.rows()))
-    throw Invalid_input("stacked quantiser", "one model index per training row is needed");
+  internal::check_stacked_training(training, levels, how);
   // The rows and levels of each training model (gathered once for every part's median).
   std::map<std::size_t, std::vector<Eigen::Index>> rows_of;
   for(std::size_t i = 0; i < how.models.size(); ++i) rows_of[how.models[i]].push_back(Eigen::Index(i));
